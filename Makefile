@@ -1,0 +1,109 @@
+# ehalab -- terminal workbench for electro-hydrostatic actuators.
+# make            build build/ehalab
+# make demo       install missing Debian packages, build, run the default study
+# make check      install missing Debian packages, build, run every test (TAP via prove)
+# make bench      benchmark figures (never fails on speed)
+# make install    PREFIX=/usr/local DESTDIR=
+# make check SAN=1  build with AddressSanitizer + UndefinedBehaviorSanitizer
+
+PREFIX    ?= /usr/local
+BINDIR    ?= $(PREFIX)/bin
+DATADIR   ?= $(PREFIX)/share/ehalab
+MANPREFIX ?= $(PREFIX)/share/man
+DESTDIR   ?=
+
+CC         ?= cc
+PKG_CONFIG ?= pkg-config
+VERSION    := 0.1.0
+
+# Recursive (=) so that pkg-config runs after scripts/deps installed what is missing.
+LUA_CFLAGS     = $(shell $(PKG_CONFIG) --cflags lua5.4 2>/dev/null || echo -I/usr/include/lua5.4)
+LUA_LIBS       = $(shell $(PKG_CONFIG) --libs lua5.4 2>/dev/null || echo -llua5.4)
+CURSES_CFLAGS  = $(shell $(PKG_CONFIG) --cflags ncursesw 2>/dev/null)
+CURSES_LIBS    = $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
+# SUNDIALS 6.4 ships no pkg-config file.
+SUNDIALS_LIBS ?= -lsundials_cvode -lsundials_nvecserial
+
+WARN    = -Wall -Wextra -Wshadow -Wno-unused-parameter
+ifeq ($(CI),true)
+WARN   += -Werror
+endif
+ifdef WERROR
+WARN   += -Werror
+endif
+OPT    ?= -O2 -g
+ifeq ($(SAN),1)
+OPT     = -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+BUILD  ?= build-san
+endif
+BUILD  ?= build
+
+CPPFLAGS += -D_POSIX_C_SOURCE=200809L -DEHALAB_VERSION='"$(VERSION)"' \
+            -DEHALAB_LUADIR='"$(DATADIR)/lua"' -Isrc
+CFLAGS   += -std=c11 $(WARN) $(OPT)
+ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(CURSES_CFLAGS)
+LDLIBS_ALL = $(LUA_LIBS) $(CURSES_LIBS) $(SUNDIALS_LIBS) -lm
+
+LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/study/*.c \
+                               src/plot/*.c src/lua/*.c src/tui/*.c))
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
+TEST_BIN := $(TEST_SRC:tests/c/%.c=$(BUILD)/tests/%)
+BENCH_BIN := $(BUILD)/tests/bench_core
+
+.PHONY: all demo check check-only bench install uninstall clean deps tests
+
+all: $(BUILD)/ehalab
+
+deps:
+	@scripts/deps
+
+$(BUILD)/obj/%.o: %.c $(wildcard src/*/*.h src/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/libehalab.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/ehalab: $(BUILD)/obj/src/main.o $(BUILD)/libehalab.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
+
+$(BUILD)/tests/%: tests/c/%.c tests/c/tap.h $(BUILD)/libehalab.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(BUILD)/libehalab.a $(LDLIBS_ALL)
+
+tests: $(BUILD)/ehalab $(TEST_BIN)
+
+# The two set-up commands of the README: each installs what is missing first.
+demo: deps
+	@$(MAKE) --no-print-directory all
+	@scripts/demo $(BUILD)/ehalab
+
+check: deps
+	@$(MAKE) --no-print-directory check-only
+
+check-only: tests
+	EHALAB=$(abspath $(BUILD)/ehalab) EHALAB_BUILD=$(abspath $(BUILD)) \
+	  prove --exec '' $(TEST_BIN) tests/*.t
+
+bench: deps
+	@$(MAKE) --no-print-directory all $(BENCH_BIN)
+	@scripts/bench $(BUILD)
+
+install: $(BUILD)/ehalab
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/lua/ehalab $(DESTDIR)$(DATADIR)/examples \
+	           $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
+	install -m 755 $(BUILD)/ehalab $(DESTDIR)$(BINDIR)/ehalab
+	install -m 644 lua/ehalab/*.lua $(DESTDIR)$(DATADIR)/lua/ehalab/
+	install -m 644 examples/*.lua $(DESTDIR)$(DATADIR)/examples/
+	install -m 644 man/ehalab.1 $(DESTDIR)$(MANPREFIX)/man1/ehalab.1
+	install -m 644 man/ehalab-lua.7 $(DESTDIR)$(MANPREFIX)/man7/ehalab-lua.7
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/ehalab $(DESTDIR)$(MANPREFIX)/man1/ehalab.1 \
+	      $(DESTDIR)$(MANPREFIX)/man7/ehalab-lua.7
+	rm -rf $(DESTDIR)$(DATADIR)
+
+clean:
+	rm -rf build build-san out

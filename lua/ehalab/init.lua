@@ -1,0 +1,62 @@
+-- ehalab: the Lua API.  The components, the actuator builder, signals and
+-- units come from the C core; this file adds the pure-Lua helpers.
+-- See ehalab-lua(7).
+local core = require "ehalab.core"
+
+local M = {}
+for k, v in pairs(core) do
+  if k:sub(1, 1) ~= "_" then M[k] = v end
+end
+
+M.test = require "ehalab.test"
+
+-- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
+function M.format(value, unit, digits)
+  if value == nil then return "n/a" end
+  if value ~= value then return "n/a" end
+  local v = unit and unit ~= "" and core.units.to(value, unit) or value
+  return string.format("%." .. (digits or 4) .. "g%s%s", v, unit and unit ~= "" and " " or "", unit or "")
+end
+
+-- text_table{ header = {...}, rows = {{...}, ...} }: aligned columns for reports
+function M.text_table(t)
+  local widths, lines = {}, {}
+  local function measure(row)
+    for i, cell in ipairs(row) do
+      local n = utf8.len(tostring(cell)) or #tostring(cell)
+      if n > (widths[i] or 0) then widths[i] = n end
+    end
+  end
+  measure(t.header)
+  for _, row in ipairs(t.rows) do measure(row) end
+  local function line(row)
+    local out = {}
+    for i, cell in ipairs(row) do
+      local s = tostring(cell)
+      local pad = widths[i] - (utf8.len(s) or #s)
+      out[i] = i == 1 and s .. string.rep(" ", pad) or string.rep(" ", pad) .. s
+    end
+    return table.concat(out, "  ")
+  end
+  lines[1] = line(t.header)
+  local rule = {}
+  for i = 1, #widths do rule[i] = string.rep("-", widths[i]) end
+  lines[2] = table.concat(rule, "  ")
+  for _, row in ipairs(t.rows) do lines[#lines + 1] = line(row) end
+  return table.concat(lines, "\n")
+end
+
+-- ledger_table(r): the energy of every power term of a result, by kind
+function M.ledger_table(r)
+  local rows, input = {}, r.balance.input
+  for _, term in ipairs(r.ledger) do
+    rows[#rows + 1] = { term.name, term.kind, string.format("%.3f", term.energy),
+                        input ~= 0 and string.format("%.2f", 100 * term.energy / input) or "" }
+  end
+  local b = r.balance
+  rows[#rows + 1] = { "residual", "balance", string.format("%.3g", b.residual),
+                      string.format("%.2g", 100 * b.relative) }
+  return M.text_table{ header = { "term", "kind", "energy [J]", "% of input" }, rows = rows }
+end
+
+return M

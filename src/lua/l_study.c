@@ -1,0 +1,198 @@
+/*
+** l_study.c -- act:run{...} and act:step{...}: one simulation each.
+**
+** A run that the solver cannot finish returns nil, the reason (with the time)
+** and the partial result, as io.open returns nil and a message; a run that is
+** stopped by Ctrl-C or the time limit raises, because the script must stop.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "core/metrics.h"
+#include "lua/l_actuator.h"
+#include "lua/l_result.h"
+#include "lua/l_signal.h"
+#include "lua/lx.h"
+
+/* refuse unknown option names, suggesting the nearest */
+static void check_options(lua_State *L, int t, const char *what, const char *const *known)
+{
+	lua_pushnil(L);
+	while (lua_next(L, t)) {
+		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+		const char *best = NULL;
+		int bestd = 1 << 20, found = 0;
+		for (const char *const *k = known; key && *k; k++) {
+			if (strcmp(*k, key) == 0)
+				found = 1;
+			int d = eha_edit_distance(key, *k);
+			if (d < bestd) { bestd = d; best = *k; }
+		}
+		if (!found) {
+			if (key && bestd <= 2)
+				lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
+			luaL_Buffer b;
+			luaL_buffinit(L, &b);
+			for (const char *const *k = known; *k; k++) {
+				luaL_addstring(&b, k == known ? "" : ", ");
+				luaL_addstring(&b, *k);
+			}
+			luaL_pushresult(&b);
+			lx_error(L, "%s: unknown option '%s' (known: %s)", what, key ? key : "(not a name)", lua_tostring(L, -1));
+		}
+		lua_pop(L, 1);
+	}
+}
+
+static void read_run_opts(lua_State *L, int t, const char *what, eha_run_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->duration = lx_opt_field(L, t, "duration", &EHA_DIM_TIME, 10.0, what);
+	o->dt_out = lx_opt_field(L, t, "dt", &EHA_DIM_TIME, 1e-3, what);
+	o->rtol = lx_opt_field(L, t, "rtol", &EHA_DIM_NONE, 1e-6, what);
+	o->hmax = lx_opt_field(L, t, "max_step", &EHA_DIM_TIME, 0.0, what);
+	eha_err err;
+	char prefix[64];
+	if (eha_run_check_opts(o, &err) < 0) {
+		snprintf(prefix, sizeof prefix, "%s", what);
+		lx_error(L, "%s: %s", prefix, err.msg + (strncmp(err.msg, "run: ", 5) == 0 ? 5 : 0));
+	}
+	if (o->hmax < 0.0)
+		lx_error(L, "%s: 'max_step' = %g s must be >= 0 s", what, o->hmax);
+}
+
+/*
+** Run the actuator with the command s; push the result.  Returns 1 when the
+** run completed, 0 when the solver failed (the reason is in res->r.message).
+** Raises when the run was interrupted.
+*/
+static int run_actuator(lua_State *L, lx_actuator *a, const eha_signal *cmd, eha_run_opts *o, lx_result **out)
+{
+	eha_lua_ctx *c = lx_ctx(L);
+	eha_err err;
+	lx_result *res = lx_new_result(L, a->fpvs.base.cls, o);
+	o->abort_flag = c->abort_flag;
+	o->should_stop = lx_should_stop;
+	o->stop_user = c;
+	a->fpvs.base.command = *cmd;
+	int rc = eha_run(&a->fpvs.base, o, &res->r, &err);
+	*out = res;
+	if (rc == 0)
+		return 1;
+	if (res->r.status == EHA_ODE_BADINPUT)
+		lx_error(L, "%s", err.msg);
+	if (res->r.status == EHA_ODE_INTERRUPTED) {
+		if (c->abort_flag && *c->abort_flag)
+			lx_error(L, "script stopped: interrupted during a simulation at t = %g s", res->r.t_reached);
+		c->killed = 1;
+		c->kill_reason = "time limit exceeded";
+		lx_error(L, "script stopped: time limit of %g s exceeded (--time-limit) during a simulation at t = %g s",
+		         c->opts.time_limit, res->r.t_reached);
+	}
+	if (c->opts.sim_failures)
+		(*c->opts.sim_failures)++;
+	return 0;
+}
+
+static int push_outcome(lua_State *L, lx_result *res, int ok)
+{
+	if (ok)
+		return 1;                      /* result */
+	lua_pushnil(L);
+	lua_pushstring(L, res->r.message);
+	lua_rotate(L, -3, -1);             /* nil msg result */
+	return 3;
+}
+
+static const char *const run_known[] = { "command", "duration", "dt", "rtol", "max_step", NULL };
+
+/* act:run{ command = signal or number, duration = ..., dt = ..., rtol = ..., max_step = ... } */
+static int act_run(lua_State *L)
+{
+	lx_actuator *a = lx_check_actuator(L, 1);
+	luaL_checktype(L, 2, LUA_TTABLE);
+	check_options(L, 2, "run", run_known);
+	eha_run_opts o;
+	read_run_opts(L, 2, "run", &o);
+	double *buf = lua_newuserdatauv(L, sizeof(double) * 2 * LX_SIGNAL_MAXPWL, 0);
+	eha_signal cmd;
+	lua_getfield(L, 2, "command");
+	if (lua_isnil(L, -1))
+		return lx_error(L, "run: 'command' is required (a position signal such as eha.signal.step{ to = \"10 mm\" })");
+	lx_to_signal(L, -1, &EHA_DIM_LENGTH, "run: command", &cmd, buf, LX_SIGNAL_MAXPWL);
+	lua_pop(L, 1);
+	lx_result *res;
+	int ok = run_actuator(L, a, &cmd, &o, &res);
+	return push_outcome(L, res, ok);
+}
+
+static const char *const step_known[] = { "to", "from", "at", "duration", "dt", "rtol", "max_step",
+                                          "settling", "settle_rule", NULL };
+
+/*
+** act:step{ to = ..., from = 0, at = 0, duration = "10 s", dt = "1 ms", rtol = 1e-6,
+**           settling = 0.02, settle_rule = "step" | "peak_error" }
+*/
+static int act_step(lua_State *L)
+{
+	lx_actuator *a = lx_check_actuator(L, 1);
+	luaL_checktype(L, 2, LUA_TTABLE);
+	check_options(L, 2, "step", step_known);
+	eha_run_opts o;
+	read_run_opts(L, 2, "step", &o);
+	lua_getfield(L, 2, "to");
+	if (lua_isnil(L, -1))
+		return lx_error(L, "step: 'to' is required (the commanded position, e.g. \"50 mm\")");
+	lua_pop(L, 1);
+	double to = lx_opt_field(L, 2, "to", &EHA_DIM_LENGTH, 0.0, "step");
+	double from = lx_opt_field(L, 2, "from", &EHA_DIM_LENGTH, 0.0, "step");
+	double at = lx_opt_field(L, 2, "at", &EHA_DIM_TIME, 0.0, "step");
+	double frac = lx_opt_field(L, 2, "settling", &EHA_DIM_NONE, 0.02, "step");
+	const eha_cylinder *cyl = &a->fpvs.cyl;
+	if (!(to >= cyl->x_min && to <= cyl->x_max) || !(from >= cyl->x_min && from <= cyl->x_max))
+		return lx_error(L, "step: from %g m to %g m leaves the stroke [%g, %g] m", from, to, cyl->x_min, cyl->x_max);
+	if (to == from)
+		return lx_error(L, "step: 'to' equals 'from' (%g m): the step size is zero", to);
+	if (!(at >= 0.0 && at < o.duration))
+		return lx_error(L, "step: 'at' = %g s must be within [0, duration) = [0, %g) s", at, o.duration);
+	if (!(frac > 0.0 && frac < 1.0))
+		return lx_error(L, "step: 'settling' = %g must be a fraction between 0 and 1 (0.02 for 2 %%)", frac);
+	lua_getfield(L, 2, "settle_rule");
+	static const char *const rules[] = { "step", "peak_error", NULL };
+	int rule = 0;
+	if (!lua_isnil(L, -1)) {
+		const char *r = lua_tostring(L, -1);
+		for (rule = 0; rules[rule] && (!r || strcmp(rules[rule], r)); rule++)
+			;
+		if (!rules[rule])
+			return lx_error(L, "step: 'settle_rule' must be \"step\" (band = fraction of the step size) "
+			                "or \"peak_error\" (fraction of the largest error)");
+	}
+	lua_pop(L, 1);
+
+	eha_signal cmd = { .kind = EHA_SIG_STEP, .t0 = at, .y0 = from, .y1 = to };
+	lx_result *res;
+	int ok = run_actuator(L, a, &cmd, &o, &res);
+	res->step_from = from;
+	res->step_to = to;
+	res->step_at = at;
+	eha_stepinfo_defaults(&res->step_opts);
+	res->step_opts.settle_frac = frac;
+	res->step_opts.rule = rule ? EHA_SETTLE_PEAK_ERROR : EHA_SETTLE_STEP;
+	const eha_result *r = &res->r;
+	eha_err err = { "no samples after the step" };
+	int cx = 1 + r->cls->out_position;
+	if (r->n >= 2 && eha_result_series(r, 0)[r->n - 1] > at &&
+	    eha_stepinfo_compute(eha_result_series(r, 0), eha_result_series(r, cx), r->n, at, from, NAN, to,
+	                         &res->step_opts, &res->step, &err) == 0)
+		res->has_step = 1;
+	else
+		snprintf(res->step_error, sizeof res->step_error, "%s", err.msg);
+	return push_outcome(L, res, ok);
+}
+
+const luaL_Reg lx_actuator_study_methods[] = {
+	{ "run", act_run },
+	{ "step", act_step },
+	{ NULL, NULL }
+};

@@ -1,0 +1,193 @@
+/*
+** lx.c -- helpers shared by the binding files (see lx.h).
+*/
+#include "lua/lx.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <string.h>
+
+#include "plot/outfile.h"
+
+int lx_error(lua_State *L, const char *fmt, ...)
+{
+	va_list ap;
+	luaL_where(L, 2);
+	va_start(ap, fmt);
+	lua_pushvfstring(L, fmt, ap);
+	va_end(ap);
+	lua_concat(L, 2);
+	return lua_error(L);
+}
+
+int lx_raise(lua_State *L, const eha_err *err)
+{
+	return lx_error(L, "%s", err->msg);
+}
+
+int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const char *what, double *out, eha_err *err)
+{
+	int t = lua_type(L, idx);
+	if (t == LUA_TNUMBER) {
+		*out = lua_tonumber(L, idx);
+		return 0;
+	}
+	if (t != LUA_TSTRING) {
+		char u[48];
+		eha_dim_format(*dim, u, sizeof u);
+		return eha_err_set(err, "%s: expected a number in %s or a string with units, got a %s",
+		                   what, u, lua_typename(L, t));
+	}
+	const char *text = lua_tostring(L, idx);
+	eha_err e;
+	if (eha_units_convert(text, *dim, out, &e) < 0)
+		return eha_err_set(err, "%s: %s", what, e.msg);
+	if (angular) {
+		eha_quantity q;
+		if (eha_units_parse(text, &q, NULL) == 0 && q.has_hz)
+			return eha_err_set(err, "%s: '%s' is a frequency in cycles per second; give an angular rate "
+			                   "(rad/s or rpm): %s = %.6g rad/s", what, text, text, q.value * 2.0 * 3.14159265358979323846);
+	}
+	return 0;
+}
+
+double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, double def, const char *what)
+{
+	double v = def;
+	eha_err err;
+	char name[128];
+	lua_getfield(L, t, field);
+	if (!lua_isnil(L, -1)) {
+		snprintf(name, sizeof name, "%s: option '%s'", what, field);
+		if (lx_quantity(L, -1, dim, 0, name, &v, &err) < 0)
+			lx_raise(L, &err);
+		if (!isfinite(v))
+			lx_error(L, "%s: option '%s' must be a finite number", what, field);
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
+/* nearest of the descriptor's names and the extra names */
+static const char *suggest(const eha_component_desc *d, const char *const *extra, const char *name)
+{
+	const char *best = NULL;
+	int bestd = 1 << 20;
+	for (int i = 0; i < d->nparams; i++) {
+		int k = eha_edit_distance(name, d->params[i].name);
+		if (k < bestd) { bestd = k; best = d->params[i].name; }
+	}
+	for (const char *const *x = extra; x && *x; x++) {
+		int k = eha_edit_distance(name, *x);
+		if (k < bestd) { bestd = k; best = *x; }
+	}
+	int len = (int)strlen(name);
+	return (best && bestd <= (len < 6 ? 2 : len / 3 + 1)) ? best : NULL;
+}
+
+static int is_extra(const char *const *extra, const char *name)
+{
+	for (const char *const *x = extra; x && *x; x++)
+		if (strcmp(*x, name) == 0)
+			return 1;
+	return 0;
+}
+
+static void list_names(luaL_Buffer *b, const eha_component_desc *d, const char *const *extra)
+{
+	for (int i = 0; i < d->nparams; i++) {
+		if (i)
+			luaL_addstring(b, ", ");
+		luaL_addstring(b, d->params[i].name);
+	}
+	for (const char *const *x = extra; x && *x; x++) {
+		luaL_addstring(b, ", ");
+		luaL_addstring(b, *x);
+	}
+}
+
+void lx_read_params(lua_State *L, int idx, const eha_component_desc *desc, void *obj, const char *const *extra)
+{
+	eha_err err;
+	idx = lua_absindex(L, idx);
+	if (!lua_istable(L, idx))
+		lx_error(L, "%s: expected a table of parameters, got a %s", desc->name, luaL_typename(L, idx));
+	eha_params_defaults(desc, obj);
+	lua_pushnil(L);
+	while (lua_next(L, idx)) {                   /* key value */
+		if (lua_type(L, -2) != LUA_TSTRING)
+			lx_error(L, "%s: parameters are named (name = value); found a %s key",
+			         desc->name, luaL_typename(L, -2));
+		const char *name = lua_tostring(L, -2);
+		const eha_param *p = eha_param_find(desc, name);
+		if (p != NULL) {
+			char what[128];
+			snprintf(what, sizeof what, "%s: parameter '%s'", desc->name, name);
+			if (lx_quantity(L, -1, p->dim, (p->flags & EHA_P_ANGULAR) != 0, what, eha_param_ptr(obj, p), &err) < 0)
+				lx_raise(L, &err);
+		} else if (!is_extra(extra, name)) {
+			const char *s = suggest(desc, extra, name);
+			if (s)
+				lx_error(L, "%s: unknown parameter '%s' (did you mean '%s'?)", desc->name, name, s);
+			luaL_Buffer b;
+			luaL_buffinit(L, &b);
+			list_names(&b, desc, extra);
+			luaL_pushresult(&b);
+			lx_error(L, "%s: unknown parameter '%s' (known: %s)", desc->name, name, lua_tostring(L, -1));
+		}
+		lua_pop(L, 1);
+	}
+	if (eha_params_check(desc, obj, &err) < 0)
+		lx_raise(L, &err);
+}
+
+void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *obj)
+{
+	lua_createtable(L, 0, desc->nparams);
+	for (int i = 0; i < desc->nparams; i++) {
+		double v = *eha_param_ptr((void *)obj, &desc->params[i]);
+		if (isnan(v))
+			continue;
+		lua_pushnumber(L, v);
+		lua_setfield(L, -2, desc->params[i].name);
+	}
+}
+
+static int has_dotdot(const char *p)
+{
+	for (const char *s = p; *s; ) {
+		const char *e = strchr(s, '/');
+		size_t n = e ? (size_t)(e - s) : strlen(s);
+		if (n == 2 && s[0] == '.' && s[1] == '.')
+			return 1;
+		if (!e)
+			break;
+		s = e + 1;
+	}
+	return 0;
+}
+
+const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n)
+{
+	eha_lua_ctx *c = lx_ctx(L);
+	eha_err err;
+	if (path == NULL || !path[0])
+		lx_error(L, "output path is empty");
+	if (!c->opts.trust && (path[0] == '/' || has_dotdot(path)))
+		lx_error(L, "output path '%s' leaves the output folder: sandboxed scripts write only below "
+		         "--out DIR (use a relative path, or run with --trust)", path);
+	if (path[0] == '/')
+		snprintf(buf, n, "%s", path);
+	else if ((size_t)snprintf(buf, n, "%s/%s", c->opts.out_dir ? c->opts.out_dir : ".", path) >= n)
+		lx_error(L, "output path '%s' is too long", path);
+	/* create the folders it needs */
+	char dir[4096];
+	snprintf(dir, sizeof dir, "%s", buf);
+	char *slash = strrchr(dir, '/');
+	if (slash != NULL && slash != dir) {
+		*slash = '\0';
+		if (eha_mkdir_p(dir, &err) < 0)
+			lx_raise(L, &err);
+	}
+	return buf;
+}

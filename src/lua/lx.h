@@ -1,0 +1,103 @@
+/*
+** lx.h -- what the Lua binding files share: the per-state context, error
+** helpers that blame the script line, and reading parameters with units.
+**
+** The context lives in the state's extra space (lua_getextraspace), so any
+** C function can reach it without a registry lookup.
+*/
+#ifndef EHA_LX_H
+#define EHA_LX_H
+
+#include <signal.h>
+#include <stdio.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "core/err.h"
+#include "core/units.h"
+#include "model/param.h"
+
+/* the TAP report of `ehalab test`, shared by the states of all test files */
+typedef struct eha_tap {
+	int count, failed, errors;
+	int file_checks;           /* checks in the current file */
+	const char *file;          /* the test file being run */
+	FILE *junit;               /* <testcase> elements collect here (tmpfile), or NULL */
+	double file_start;         /* for the JUnit time attribute */
+} eha_tap;
+
+typedef struct eha_lua_opts {
+	int trust;                 /* full standard library, no sandbox */
+	double time_limit;         /* s of wall time, 0 = none */
+	size_t memory_limit;       /* bytes, 0 = none */
+	const char *out_dir;       /* where relative output paths go */
+	int plot_dump;             /* write gnuplot streams to stdout instead of running gnuplot */
+	const char *lib_dir;       /* ehalab's Lua library */
+	const char *script_dir;    /* folder of the main script (for require) */
+	eha_tap *tap;              /* test mode: TAP report; print() lines become TAP comments */
+	int *sim_failures;         /* counts simulations the solver could not finish (may be NULL) */
+} eha_lua_opts;
+
+typedef struct eha_lua_ctx {
+	eha_lua_opts opts;
+	size_t mem_used, mem_peak;
+	double deadline;           /* monotonic seconds, 0 = none */
+	int killed;                /* a limit tripped: keep raising until the script is out */
+	const char *kill_reason;
+	volatile sig_atomic_t *abort_flag;
+} eha_lua_ctx;
+
+static inline eha_lua_ctx *lx_ctx(lua_State *L)
+{
+	return *(eha_lua_ctx **)lua_getextraspace(L);
+}
+
+/* raise an error located at the calling script line (level 2: the Lua caller of this C function) */
+int lx_error(lua_State *L, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* raise err->msg at the script line */
+int lx_raise(lua_State *L, const eha_err *err);
+
+/* monotonic clock, s */
+double lx_now(void);
+/* deadline or abort reached (also polled by long simulations) */
+int lx_should_stop(void *ctx);
+
+/* value at idx (number in SI, or a string with units) converted to the dimension;
+   `what` names it in the message ("cylinder: parameter 'area'") */
+int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const char *what, double *out, eha_err *err);
+/* optional field of the table at t: a quantity, or def when absent */
+double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, double def, const char *what);
+
+/*
+** Read the parameters of a component from the table at idx into obj
+** (defaults first).  Every key must be a parameter of desc or one of the
+** extra names (NULL-terminated, handled by the caller); an unknown key is an
+** error that suggests the nearest name.  Values are checked for dimension,
+** finiteness and range.  Raises on error.
+*/
+void lx_read_params(lua_State *L, int idx, const eha_component_desc *desc, void *obj, const char *const *extra);
+/* push the parameters of obj as a table of SI numbers (for inspection and the workbench) */
+void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *obj);
+
+/* resolve an output path under the output folder; sandboxed scripts may not
+   leave it (no absolute paths, no ".."). Creates the folders. Raises on error. */
+const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n);
+
+/* the module pieces, registered by luaopen_ehalab_core */
+void lx_open_units(lua_State *L);        /* core.units */
+void lx_open_model(lua_State *L);        /* core.motor, core.pump, ..., core.actuator */
+void lx_open_result(lua_State *L);       /* the Result metatable */
+void lx_open_signal(lua_State *L);       /* core.signal */
+void lx_open_test(lua_State *L);         /* core._report, core._note */
+
+int luaopen_ehalab_core(lua_State *L);
+
+/* the result userdata, created by a run */
+struct eha_result;
+struct eha_result *lx_check_result(lua_State *L, int idx);
+#define LX_RESULT "ehalab.Result"
+#define LX_ACTUATOR "ehalab.Actuator"
+#define LX_COMPONENT "ehalab.Component"
+
+#endif

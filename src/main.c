@@ -1,0 +1,353 @@
+/*
+** main.c -- ehalab's subcommands and options.  Everything real happens in the
+** layers; this file parses the command line, finds the Lua library, runs the
+** scripts and turns their outcome into an exit status:
+**   0  everything ran and every check held
+**   1  a check failed, or a simulation could not be finished
+**   2  a usage error or a script error (syntax, runtime, limits)
+**   130 interrupted (Ctrl-C)
+*/
+#include <errno.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "lua/sandbox.h"
+#include "plot/outfile.h"
+
+static volatile sig_atomic_t g_abort;
+static lua_State *volatile g_L;
+
+static const char usage_text[] =
+	"usage: ehalab [OPTIONS] run FILE.lua [ARGS...]\n"
+	"       ehalab [OPTIONS] test FILE.lua... [--junit FILE]\n"
+	"       ehalab --help | --version\n"
+	"\n"
+	"ehalab, a terminal workbench for electro-hydrostatic actuators: actuators and\n"
+	"test procedures are Lua scripts; models are integrated by SUNDIALS CVODE.\n"
+	"\n"
+	"commands:\n"
+	"  run FILE [ARGS]     run a script; ARGS become the script's arg table and ...;\n"
+	"                      procedures it registers run at its end (PASS/FAIL lines)\n"
+	"  test FILE...        run the test procedures of each file; TAP on stdout\n"
+	"\n"
+	"options:\n"
+	"  --out DIR           folder for the files scripts write (default: .)\n"
+	"  --junit FILE        test: also write a JUnit XML report to FILE\n"
+	"  --trust             lift the sandbox: full Lua standard library, any output path\n"
+	"  --time-limit SEC    stop a script after SEC seconds of wall time (default 600, 0: none)\n"
+	"  --memory-limit MB   stop a script that allocates more than MB MiB (default 2048, 0: none)\n"
+	"  --plot-dump         write gnuplot command streams to stdout instead of running gnuplot\n"
+	"  -h, --help          this text\n"
+	"  -V, --version       the version\n"
+	"\n"
+	"exit status: 0 all good, 1 a check failed or a simulation did not finish,\n"
+	"2 usage or script error, 130 interrupted.  See ehalab(1) and ehalab-lua(7).\n";
+
+static void on_sigint(int sig)
+{
+	(void)sig;
+	g_abort = 1;
+	if (g_L != NULL)
+		eha_lua_interrupt(g_L);
+}
+
+/* ehalab's Lua library: next to the binary (build tree or installed prefix), else the compiled-in path */
+static void find_lib_dir(char *out, size_t n)
+{
+	char exe[PATH_MAX];
+	ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	if (len > 0) {
+		exe[len] = '\0';
+		char *slash = strrchr(exe, '/');
+		if (slash) {
+			*slash = '\0';
+			static const char *const rel[] = { "../lua", "../share/ehalab/lua" };
+			for (int i = 0; i < 2; i++) {
+				char probe[PATH_MAX + 64];
+				snprintf(probe, sizeof probe, "%s/%s/ehalab/init.lua", exe, rel[i]);
+				if (access(probe, R_OK) == 0) {
+					snprintf(probe, sizeof probe, "%s/%s", exe, rel[i]);
+					char full[PATH_MAX];
+					const char *best = realpath(probe, full) ? full : probe;
+					size_t len2 = strlen(best);
+					if (len2 < n) {
+						memcpy(out, best, len2 + 1);
+						return;
+					}
+				}
+			}
+		}
+	}
+	snprintf(out, n, "%s", EHALAB_LUADIR);
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+	fprintf(stderr, "ehalab: ");
+	fprintf(stderr, fmt, arg);
+	fprintf(stderr, "\n(ehalab --help lists the commands and options)\n");
+	return 2;
+}
+
+static int parse_number(const char *opt, const char *val, double lo, double hi, double *out)
+{
+	char *end;
+	errno = 0;
+	double v = val ? strtod(val, &end) : 0;
+	if (val == NULL || end == val || *end || errno || !(v >= lo && v <= hi)) {
+		fprintf(stderr, "ehalab: %s needs a number between %g and %g, got '%s'\n", opt, lo, hi, val ? val : "");
+		return -1;
+	}
+	*out = v;
+	return 0;
+}
+
+typedef struct cli {
+	eha_lua_opts lua;
+	const char *junit;
+	char lib_dir[PATH_MAX];
+} cli;
+
+/* one option at argv[*i]; returns 1 if consumed, 0 if not an option, -1 on error */
+static int parse_option(cli *c, int argc, char **argv, int *i)
+{
+	const char *a = argv[*i], *val = *i + 1 < argc ? argv[*i + 1] : NULL;
+	double v;
+	if (strcmp(a, "--trust") == 0)
+		c->lua.trust = 1;
+	else if (strcmp(a, "--plot-dump") == 0)
+		c->lua.plot_dump = 1;
+	else if (strcmp(a, "--out") == 0) {
+		if (!val)
+			return usage_error("%s needs a folder", a), -1;
+		c->lua.out_dir = val;
+		(*i)++;
+	} else if (strcmp(a, "--junit") == 0) {
+		if (!val)
+			return usage_error("%s needs a file name", a), -1;
+		c->junit = val;
+		(*i)++;
+	} else if (strcmp(a, "--time-limit") == 0) {
+		if (parse_number(a, val, 0, 1e7, &v) < 0)
+			return -1;
+		c->lua.time_limit = v;
+		(*i)++;
+	} else if (strcmp(a, "--memory-limit") == 0) {
+		if (parse_number(a, val, 0, 1 << 20, &v) < 0)
+			return -1;
+		c->lua.memory_limit = (size_t)(v * 1048576.0);
+		(*i)++;
+	} else if (a[0] == '-' && a[1] != '\0')
+		return usage_error("unknown option '%s'", a), -1;
+	else
+		return 0;
+	return 1;
+}
+
+/* the folder of a script, for require */
+static void script_dir(const char *path, char *out, size_t n)
+{
+	char full[PATH_MAX];
+	if (realpath(path, full) == NULL)
+		snprintf(full, sizeof full, "%s", path);
+	char *slash = strrchr(full, '/');
+	if (slash == full)
+		snprintf(out, n, "/");
+	else if (slash) {
+		*slash = '\0';
+		snprintf(out, n, "%s", full);
+	} else
+		snprintf(out, n, ".");
+}
+
+static void report_error(const char *msg)
+{
+	fprintf(stderr, "ehalab: %s\n", msg);
+}
+
+/* run one script file in a fresh state; returns the exit status it implies */
+static int run_file(cli *c, const char *path, int argc, char **argv, int *checks, int *failed)
+{
+	char dir[PATH_MAX], err[8192];
+	script_dir(path, dir, sizeof dir);
+	c->lua.script_dir = dir;
+	int sim_failures = 0;
+	c->lua.sim_failures = &sim_failures;
+	lua_State *L = eha_lua_new(&c->lua, &g_abort, err, sizeof err);
+	if (L == NULL) {
+		report_error(err);
+		return 2;
+	}
+	g_L = L;
+	int status = 0;
+	if (eha_lua_dofile(L, path, argc, argv, err, sizeof err) != LUA_OK) {
+		if (c->lua.tap) {
+			c->lua.tap->count++;
+			c->lua.tap->errors++;
+			printf("not ok %d - %s: the script failed\n", c->lua.tap->count, path);
+			for (char *line = strtok(err, "\n"); line; line = strtok(NULL, "\n"))
+				printf("#   %s\n", line);
+		} else
+			report_error(err);
+		status = g_abort ? 130 : 2;
+	} else {
+		/* the procedures the script registered */
+		lua_getglobal(L, "require");
+		lua_pushliteral(L, "ehalab.test");
+		if (eha_lua_pcall(L, 1, 1, err, sizeof err) != LUA_OK) {
+			report_error(err);
+			status = 2;
+		} else {
+			lua_getfield(L, -1, "_run_registered");
+			if (eha_lua_pcall(L, 0, 3, err, sizeof err) != LUA_OK) {
+				report_error(err);
+				status = g_abort ? 130 : 2;
+			} else {
+				*checks += (int)lua_tointeger(L, -3);
+				*failed += (int)lua_tointeger(L, -2);
+				if (lua_tointeger(L, -1) > 0)
+					status = 2;
+				else if (lua_tointeger(L, -2) > 0)
+					status = 1;
+			}
+		}
+	}
+	g_L = NULL;
+	eha_lua_close(L);
+	if (sim_failures > 0) {
+		fprintf(stderr, "ehalab: %s: %d simulation%s could not be finished (see the messages above)\n",
+		        path, sim_failures, sim_failures > 1 ? "s" : "");
+		if (status == 0)
+			status = 1;
+	}
+	return status;
+}
+
+static int write_junit(const char *path, eha_tap *tap)
+{
+	eha_outfile o;
+	eha_err err;
+	if (eha_outfile_open(&o, path, &err) < 0) {
+		report_error(err.msg);
+		return -1;
+	}
+	fprintf(o.fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+	        "<testsuites tests=\"%d\" failures=\"%d\" errors=\"%d\">\n"
+	        "  <testsuite name=\"ehalab\" tests=\"%d\" failures=\"%d\" errors=\"%d\">\n",
+	        tap->count, tap->failed, tap->errors, tap->count, tap->failed, tap->errors);
+	rewind(tap->junit);
+	char buf[4096];
+	size_t n;
+	while ((n = fread(buf, 1, sizeof buf, tap->junit)) > 0)
+		fwrite(buf, 1, n, o.fp);
+	fputs("  </testsuite>\n</testsuites>\n", o.fp);
+	if (eha_outfile_commit(&o, &err) < 0) {
+		eha_outfile_abort(&o);
+		report_error(err.msg);
+		return -1;
+	}
+	return 0;
+}
+
+static int cmd_test(cli *c, int nfiles, char **files)
+{
+	eha_tap tap = { 0 };
+	int worst = 0, checks = 0, failed = 0;
+	if (c->junit) {
+		tap.junit = tmpfile();
+		if (tap.junit == NULL) {
+			fprintf(stderr, "ehalab: cannot create a temporary file for the JUnit report: %s\n", strerror(errno));
+			return 2;
+		}
+	}
+	c->lua.tap = &tap;
+	for (int i = 0; i < nfiles && !g_abort; i++) {
+		tap.file = files[i];
+		printf("# %s\n", files[i]);
+		fflush(stdout);
+		int st = run_file(c, files[i], 0, NULL, &checks, &failed);
+		if (st == 130 || (st == 2 && worst != 130) || (st == 1 && worst == 0))
+			worst = st;
+	}
+	printf("1..%d\n", tap.count);
+	if (tap.failed || tap.errors)
+		printf("# %d of %d checks failed, %d errors\n", tap.failed, tap.count, tap.errors);
+	fflush(stdout);
+	if (c->junit && write_junit(c->junit, &tap) < 0 && worst == 0)
+		worst = 2;
+	if (tap.junit)
+		fclose(tap.junit);
+	return worst;
+}
+
+int main(int argc, char **argv)
+{
+	cli c = { 0 };
+	c.lua.time_limit = 600.0;
+	c.lua.memory_limit = (size_t)2048 << 20;
+	c.lua.out_dir = ".";
+	find_lib_dir(c.lib_dir, sizeof c.lib_dir);
+	c.lua.lib_dir = c.lib_dir;
+
+	int i = 1;
+	for (; i < argc; i++) {
+		if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+			fputs(usage_text, stdout);
+			return 0;
+		}
+		if (strcmp(argv[i], "-V") == 0 || strcmp(argv[i], "--version") == 0) {
+			printf("ehalab %s (Lua %s.%s, SUNDIALS CVODE 6)\n", EHALAB_VERSION, LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
+			return 0;
+		}
+		int r = parse_option(&c, argc, argv, &i);
+		if (r < 0)
+			return 2;
+		if (r == 0)
+			break;
+	}
+	if (i >= argc) {
+		fputs(usage_text, stderr);
+		return 2;
+	}
+	const char *cmd = argv[i++];
+
+	struct sigaction sa = { 0 };
+	sa.sa_handler = on_sigint;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+
+	eha_err err;
+	if (strcmp(cmd, "run") == 0) {
+		if (i >= argc)
+			return usage_error("%s needs a script: ehalab run FILE.lua [ARGS...]", cmd);
+		if (eha_mkdir_p(c.lua.out_dir, &err) < 0)
+			return report_error(err.msg), 2;
+		int checks = 0, failed = 0;
+		int st = run_file(&c, argv[i], argc - i - 1, argv + i + 1, &checks, &failed);
+		if (checks > 0)
+			printf("%d of %d checks passed\n", checks - failed, checks);
+		return g_abort ? 130 : st;
+	}
+	if (strcmp(cmd, "test") == 0) {
+		char *files[argc];
+		int nfiles = 0;
+		for (; i < argc; i++) {
+			int r = parse_option(&c, argc, argv, &i);
+			if (r < 0)
+				return 2;
+			if (r == 0)
+				files[nfiles++] = argv[i];
+		}
+		if (nfiles == 0)
+			return usage_error("%s needs at least one file: ehalab test FILE.lua...", cmd);
+		if (eha_mkdir_p(c.lua.out_dir, &err) < 0)
+			return report_error(err.msg), 2;
+		int st = cmd_test(&c, nfiles, files);
+		return g_abort ? 130 : st;
+	}
+	return usage_error("unknown command '%s' (commands: run, test)", cmd);
+}

@@ -1,0 +1,69 @@
+/*
+** param.h -- parameter descriptors shared by every component family.
+**
+** Each component struct has a static table of eha_param rows: the name the
+** engineer writes, its physical dimension, where it lives in the struct, its
+** default and its accepted range.  One table serves four purposes: reading
+** parameters from Lua (units, unknown names), validating them with a message
+** that names component, parameter, value and range, documenting them, and
+** letting the workbench browse and edit them.
+*/
+#ifndef EHA_PARAM_H
+#define EHA_PARAM_H
+
+#include <stddef.h>
+
+#include "core/err.h"
+#include "core/units.h"
+
+enum {
+	EHA_P_REQUIRED = 1 << 0,   /* no default: must be given */
+	EHA_P_LO_OPEN  = 1 << 1,   /* value > lo  (else value >= lo) */
+	EHA_P_HI_OPEN  = 1 << 2,   /* value < hi  (else value <= hi) */
+	EHA_P_ANGULAR  = 1 << 3,   /* an angular rate: "Hz" is refused as ambiguous */
+	EHA_P_OPTIONAL = 1 << 4    /* NAN default means "not given"; range checked only when given */
+};
+
+typedef struct eha_param {
+	const char *name;
+	const eha_dim *dim;
+	size_t offset;        /* offsetof(struct, field): a double */
+	double def;           /* default (ignored when EHA_P_REQUIRED) */
+	double lo, hi;        /* accepted range; -INFINITY / INFINITY when open-ended */
+	unsigned flags;
+	const char *unit;     /* SI unit shown to the engineer, e.g. "m^2" */
+	const char *doc;      /* one line for the man page and the workbench */
+} eha_param;
+
+typedef struct eha_component_desc {
+	const char *name;              /* "cylinder", "pump.map", ... */
+	const eha_param *params;
+	int nparams;
+	size_t size;                   /* sizeof the struct */
+	/* cross-parameter checks after every value passed its range; may be NULL */
+	int (*check)(void *obj, eha_err *err);
+} eha_component_desc;
+
+#define EHA_NPARAMS(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+static inline double *eha_param_ptr(void *obj, const eha_param *p)
+{
+	return (double *)((char *)obj + p->offset);
+}
+
+/* fill every parameter with its default (NAN for required/optional ones) */
+void eha_params_defaults(const eha_component_desc *d, void *obj);
+/* find a parameter by name, or NULL */
+const eha_param *eha_param_find(const eha_component_desc *d, const char *name);
+/* the nearest parameter name by edit distance (for "did you mean"), or NULL if none is close */
+const char *eha_param_suggest(const eha_component_desc *d, const char *name);
+/* range check of one value: "cylinder: parameter 'area' = -1 m^2 is out of range (must be > 0 m^2)" */
+int eha_param_check_value(const eha_component_desc *d, const eha_param *p, double v, eha_err *err);
+/* every parameter set, finite and in range, then the component's own check */
+int eha_params_check(const eha_component_desc *d, void *obj, eha_err *err);
+/* "> 0 m^2", "0 .. 1", ">= 0 Pa" */
+void eha_param_range_text(const eha_param *p, char *buf, size_t n);
+/* Levenshtein distance, capped: shared by the parameter and option suggestions */
+int eha_edit_distance(const char *a, const char *b);
+
+#endif

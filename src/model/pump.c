@@ -1,0 +1,144 @@
+/*
+** pump.c -- the map-based fixed-displacement pump (see pump.h).
+*/
+#include "model/pump.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static const eha_param map_params[] = {
+	{ "displacement", &EHA_DIM_DISPLACEMENT, offsetof(eha_pump_map, displacement), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/rad", "geometric displacement (\"9.94 cm3/rev\")" },
+	{ "drain", &EHA_DIM_LEAK, offsetof(eha_pump_map, drain), 0.0, 0, INFINITY,
+	  0, "m^3/(Pa s)", "case drain coefficient, each port to the case at reservoir pressure" },
+};
+
+const eha_component_desc eha_pump_map_desc = {
+	"pump.map", map_params, EHA_NPARAMS(map_params), sizeof(eha_pump_map), NULL
+};
+
+static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+
+static int check_axis_start(const char *what, const double *x, double *floor_out, eha_err *err)
+{
+	if (x[0] < 0.0)
+		return eha_err_set(err, "pump.map: %s axis starts at %g: the maps cover the first quadrant only (>= 0)", what, x[0]);
+	if (floor_out)
+		*floor_out = x[0] > 0.0 ? x[0] : x[1];
+	return 0;
+}
+
+int eha_pump_map_check_tables(eha_pump_map *p, eha_err *err)
+{
+	const eha_table2 *f = &p->flow, *t = &p->torque;
+	if (f->z == NULL || t->z == NULL)
+		return eha_err_set(err, "pump.map: 'flow_map' and 'torque_map' are required");
+	if (eha_table_check_axis("pump.map flow_map speed", f->x, f->nx, err) < 0 ||
+	    eha_table_check_axis("pump.map flow_map pressure", f->y, f->ny, err) < 0 ||
+	    eha_table_check_axis("pump.map torque_map speed", t->x, t->nx, err) < 0 ||
+	    eha_table_check_axis("pump.map torque_map pressure", t->y, t->ny, err) < 0)
+		return -1;
+	if (check_axis_start("flow_map speed", f->x, NULL, err) < 0 ||
+	    check_axis_start("flow_map pressure", f->y, &p->dp_floor, err) < 0 ||
+	    check_axis_start("torque_map speed", t->x, NULL, err) < 0 ||
+	    check_axis_start("torque_map pressure", t->y, NULL, err) < 0)
+		return -1;
+	double D = p->displacement;
+	for (int i = 0; i < f->nx; i++)
+		for (int j = 0; j < f->ny; j++) {
+			double q = f->z[i * f->ny + j], ideal = D * f->x[i];
+			if (!isfinite(q))
+				return eha_err_set(err, "pump.map: flow_map[%d][%d] is not a finite number", i + 1, j + 1);
+			/* a pump cannot deliver more than it displaces under pressure */
+			if (f->y[j] > 0 && q > ideal * (1 + 1e-9) + 1e-15)
+				return eha_err_set(err, "pump.map: flow_map at %g rad/s, %g Pa is %g m^3/s, more than D*w = %g m^3/s",
+				                   f->x[i], f->y[j], q, ideal);
+			if (i > 0 && !(q > f->z[(i - 1) * f->ny + j]))
+				return eha_err_set(err, "pump.map: flow_map must increase with speed (at %g rad/s, %g Pa)", f->x[i], f->y[j]);
+		}
+	for (int i = 0; i < t->nx; i++)
+		for (int j = 0; j < t->ny; j++) {
+			double T = t->z[i * t->ny + j];
+			if (!isfinite(T))
+				return eha_err_set(err, "pump.map: torque_map[%d][%d] is not a finite number", i + 1, j + 1);
+			if (T < D * t->y[j] * (1 - 1e-9))
+				return eha_err_set(err, "pump.map: torque_map at %g rad/s, %g Pa is %g N m, less than the ideal D*dp = %g N m",
+				                   t->x[i], t->y[j], T, D * t->y[j]);
+		}
+	if (p->speed.z != NULL) {
+		const eha_table2 *s = &p->speed;
+		if (eha_table_check_axis("pump.map speed_map flow", s->x, s->nx, err) < 0 ||
+		    eha_table_check_axis("pump.map speed_map pressure", s->y, s->ny, err) < 0 ||
+		    check_axis_start("speed_map flow", s->x, NULL, err) < 0 ||
+		    check_axis_start("speed_map pressure", s->y, NULL, err) < 0)
+			return -1;
+		for (int k = 0; k < s->nx * s->ny; k++)
+			if (!isfinite(s->z[k]))
+				return eha_err_set(err, "pump.map: speed_map value %d is not a finite number", k + 1);
+	}
+	return 0;
+}
+
+int eha_pump_map_speed_rows(const eha_pump_map *p)
+{
+	return p->flow.nx < 8 ? 8 : p->flow.nx;
+}
+
+/*
+** The speed map the controller needs, inverted from the flow map column by
+** column (flow increases with speed at every pressure, checked above).  The
+** flow axis runs from 0 to the largest flow of the map at zero pressure.
+*/
+void eha_pump_map_derive_speed(eha_pump_map *p, double *q_axis, double *z)
+{
+	const eha_table2 *f = &p->flow;
+	int rows = eha_pump_map_speed_rows(p), ny = f->ny;
+	double qmax = f->z[(f->nx - 1) * ny + 0];
+	double col[512];
+	int nx = f->nx > 512 ? 512 : f->nx;
+	for (int r = 0; r < rows; r++)
+		q_axis[r] = qmax * r / (rows - 1);
+	for (int j = 0; j < ny; j++) {
+		for (int i = 0; i < nx; i++)
+			col[i] = f->z[i * ny + j];
+		eha_table1 t = { nx, f->x, col };
+		for (int r = 0; r < rows; r++) {
+			int ok = 1;
+			z[r * ny + j] = eha_table1_inverse(&t, q_axis[r], &ok);
+		}
+	}
+	p->speed = (eha_table2){ rows, ny, q_axis, f->y, z };
+}
+
+double eha_pump_map_leak_coeff(const eha_pump_map *p, double aw, double adp)
+{
+	double dp = adp > p->dp_floor ? adp : p->dp_floor;
+	double k = (p->displacement * aw - eha_table2_eval(&p->flow, aw, dp)) / dp;
+	return k > 0.0 ? k : 0.0;
+}
+
+double eha_pump_map_flow(const eha_pump_map *p, double w, double dp, double *q_leak)
+{
+	double ql = eha_pump_map_leak_coeff(p, fabs(w), fabs(dp)) * dp;
+	if (q_leak)
+		*q_leak = ql;
+	return p->displacement * w - ql;
+}
+
+double eha_pump_map_torque(const eha_pump_map *p, double w, double dp, double *t_loss)
+{
+	double adp = fabs(dp);
+	double loss = eha_table2_eval(&p->torque, fabs(w), adp) - p->displacement * adp;
+	if (loss < 0.0)
+		loss = 0.0;
+	if (t_loss)
+		*t_loss = loss;
+	return p->displacement * dp + sgn(w) * loss;
+}
+
+double eha_pump_map_speed_for(const eha_pump_map *p, double q, double dp)
+{
+	double adp = fabs(dp);
+	double w0 = eha_table2_eval(&p->speed, 0.0, adp);   /* speed that only covers leakage */
+	return sgn(q) * (eha_table2_eval(&p->speed, fabs(q), adp) - w0) + sgn(dp) * w0;
+}

@@ -1,0 +1,527 @@
+/*
+** gnuplot.c -- building the gnuplot command stream and running gnuplot.
+** The stream is made in memory first: a plot that cannot be expressed
+** safely fails before gnuplot starts, and nothing half-written reaches it.
+*/
+#include "plot/gnuplot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <locale.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "plot/outfile.h"
+
+/* room for a quoted output path (eha_outfile.tmp, every char a ') */
+#define GP_QUOTE_MAX (2 * 4200 + 8)
+
+int eha_gp_quote(const char *s, char *out, size_t n, eha_err *err)
+{
+	size_t i, j = 0;
+
+	if (n > 0)
+		out[0] = '\0';
+	if (s == NULL)
+		s = "";
+	for (i = 0; s[i]; i++) {
+		unsigned char ch = (unsigned char)s[i];
+		if (ch < 0x20 || ch == 0x7f)
+			return eha_err_set(err, "plot text \"%.*s\" contains a control character "
+				"(0x%02x): newline, tab and other control characters are not "
+				"allowed in titles, labels and file names",
+				(int)(i < 60 ? i : 60), s, ch);
+	}
+	if (n < 3)
+		goto too_long;
+	out[j++] = '\'';
+	for (i = 0; s[i]; i++) {
+		if (j + (s[i] == '\'' ? 2 : 1) + 2 > n)
+			goto too_long;
+		if (s[i] == '\'')
+			out[j++] = '\'';
+		out[j++] = s[i];
+	}
+	out[j++] = '\'';
+	out[j] = '\0';
+	return 0;
+too_long:
+	if (n > 0)
+		out[0] = '\0';
+	return eha_err_set(err, "plot text \"%.60s%s\" is too long (%zu bytes, quoted text must fit in %zu)",
+		s, strlen(s) > 60 ? "..." : "", strlen(s), n);
+}
+
+/* fputs the quoted s: the only way text enters the stream */
+static int gp_text(FILE *f, const char *s, eha_err *err)
+{
+	char q[GP_QUOTE_MAX];
+
+	if (eha_gp_quote(s, q, sizeof q, err) != 0)
+		return -1;
+	fputs(q, f);
+	return 0;
+}
+
+/* "set xlabel '...' noenhanced", or "unset xlabel" for NULL */
+static int gp_set_text(FILE *f, const char *what, const char *s, eha_err *err)
+{
+	if (s == NULL) {
+		fprintf(f, "unset %s\n", what);
+		return 0;
+	}
+	fprintf(f, "set %s ", what);
+	if (gp_text(f, s, err) != 0)
+		return -1;
+	fputs(" noenhanced\n", f);
+	return 0;
+}
+
+static void gp_number(FILE *f, double v)
+{
+	if (isfinite(v))
+		fprintf(f, "%.17g", v);
+	else
+		fputs("NaN", f);	/* gnuplot skips it and breaks the line there */
+}
+
+static int has_ext(const char *path, const char *ext)
+{
+	size_t lp = strlen(path), le = strlen(ext);
+	return lp > le && strcasecmp(path + lp - le, ext) == 0;
+}
+
+/*
+** Terminal and output.  The file name gets "./" when it is relative:
+** gnuplot opens a pipe for a name starting with '|' and expands a leading
+** '~', and neither may happen to a file we named.
+*/
+static int gp_terminal(FILE *f, const eha_plot *p, const char *out, eha_err *err)
+{
+	const char *kind = p->output ? p->output : out;
+	char path[4200 + 3];
+	int w = p->width > 0 ? p->width : 900;
+	int h = p->height > 0 ? p->height : 600 * p->npanels;
+
+	if (kind == NULL) {
+		/* a window: gnuplot-nox or no DISPLAY leaves "unknown", which
+		** would silently plot nothing */
+		fputs("if (GPVAL_TERM eq 'unknown') { print 'gnuplot has no plot window here "
+			"(no DISPLAY, or gnuplot-nox): name an output file (.png, .svg or .txt)'; "
+			"exit status 3 }\n", f);
+		return 0;
+	}
+	if (has_ext(kind, ".png"))
+		fprintf(f, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) "
+			"{ set terminal pngcairo size %d,%d } else { set terminal png size %d,%d }\n",
+			w, h, w, h);
+	else if (has_ext(kind, ".svg"))
+		fprintf(f, "set terminal svg size %d,%d\n", w, h);
+	else if (has_ext(kind, ".txt"))
+		fprintf(f, "set terminal dumb size 100,%d\n", 40 * p->npanels);
+	else
+		return eha_err_set(err, "plot output '%s': unknown file type (use .png, .svg or .txt)", kind);
+	if (strlen(out) >= sizeof path - 2)
+		return eha_err_set(err, "plot output '%.200s...': path too long", out);
+	snprintf(path, sizeof path, "%s%s", out[0] == '/' ? "" : "./", out);
+	fputs("set output ", f);
+	if (gp_text(f, path, err) != 0)
+		return -1;
+	fputc('\n', f);
+	return 0;
+}
+
+static int gp_check(const eha_plot *p, eha_err *err)
+{
+	int i, k;
+
+	if (p == NULL || p->npanels < 1 || p->panels == NULL)
+		return eha_err_set(err, "plot: no panels");
+	if (p->width < 0 || p->height < 0)
+		return eha_err_set(err, "plot: size %dx%d (need >= 0; 0 = default)", p->width, p->height);
+	for (i = 0; i < p->npanels; i++) {
+		const eha_plot_panel *pa = &p->panels[i];
+		if (pa->nseries < 1 || pa->series == NULL)
+			return eha_err_set(err, "plot panel %d: no series", i + 1);
+		for (k = 0; k < pa->nseries; k++) {
+			const eha_plot_series *s = &pa->series[k];
+			if (s->n < 0 || (s->n > 0 && (s->x == NULL || s->y == NULL)))
+				return eha_err_set(err, "plot panel %d, series %d: %d points, x or y missing",
+					i + 1, k + 1, s->n);
+		}
+	}
+	return 0;
+}
+
+/*
+** The stream: encoding, terminal, data as $EHA_n datablocks (numbers only),
+** then the panels.  Numbers are printed in the C locale: a curses front end
+** calls setlocale(LC_ALL, ""), and "0,5" would be two columns to gnuplot.
+*/
+static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
+{
+	int i, k, j, block = 0;
+
+	if (gp_check(p, err) != 0)
+		return -1;
+	fputs("set encoding utf8\n", f);
+	if (gp_terminal(f, p, out, err) != 0)
+		return -1;
+	fputs("set termoption noenhanced\n", f);
+	for (i = 0; i < p->npanels; i++)
+		for (k = 0; k < p->panels[i].nseries; k++) {
+			const eha_plot_series *s = &p->panels[i].series[k];
+			fprintf(f, "$EHA_%d << EOD\n", ++block);
+			for (j = 0; j < s->n; j++) {
+				gp_number(f, s->x[j]);
+				fputc(' ', f);
+				gp_number(f, s->y[j]);
+				fputc('\n', f);
+			}
+			fputs("EOD\n", f);
+		}
+	fputs("set grid\n", f);
+	if (p->npanels > 1) {
+		fprintf(f, "set multiplot layout %d,1", p->npanels);
+		if (p->title != NULL) {
+			fputs(" title ", f);
+			if (gp_text(f, p->title, err) != 0)
+				return -1;
+			fputs(" noenhanced", f);
+		}
+		fputc('\n', f);
+	} else if (gp_set_text(f, "title", p->title, err) != 0) {
+		return -1;
+	}
+	block = 0;
+	for (i = 0; i < p->npanels; i++) {
+		const eha_plot_panel *pa = &p->panels[i];
+		/* stacked panels share x: label only the bottom one */
+		if (gp_set_text(f, "xlabel", i == p->npanels - 1 ? p->xlabel : NULL, err) != 0 ||
+		    gp_set_text(f, "ylabel", pa->ylabel, err) != 0)
+			return -1;
+		fputs("plot ", f);
+		for (k = 0; k < pa->nseries; k++) {
+			fprintf(f, "%s$EHA_%d using 1:2 with lines ", k ? ", " : "", ++block);
+			if (pa->series[k].label == NULL) {
+				fputs("notitle", f);
+				continue;
+			}
+			fputs("title ", f);
+			if (gp_text(f, pa->series[k].label, err) != 0)
+				return -1;
+			fputs(" noenhanced", f);
+		}
+		fputc('\n', f);
+	}
+	if (p->npanels > 1)
+		fputs("unset multiplot\n", f);
+	fputs("unset output\n", f);
+	return 0;
+}
+
+/* the whole stream in a malloc'ed buffer (*buf, *len); nothing on error */
+static int gp_build(const eha_plot *p, const char *out, char **buf, size_t *len, eha_err *err)
+{
+	locale_t cloc, old;
+	FILE *f;
+	int rc;
+
+	*buf = NULL;
+	*len = 0;
+	cloc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+	if (cloc == (locale_t)0)
+		return eha_err_set(err, "plot: %s", strerror(errno));
+	f = open_memstream(buf, len);
+	if (f == NULL) {
+		freelocale(cloc);
+		return eha_err_set(err, "plot: %s", strerror(errno));
+	}
+	old = uselocale(cloc);
+	rc = gp_stream(f, p, out, err);
+	uselocale(old);
+	freelocale(cloc);
+	if (ferror(f) && rc == 0)
+		rc = eha_err_set(err, "plot: out of memory building the gnuplot commands");
+	if (fclose(f) != 0 && rc == 0)
+		rc = eha_err_set(err, "plot: out of memory building the gnuplot commands");
+	if (rc != 0) {
+		free(*buf);
+		*buf = NULL;
+		*len = 0;
+	}
+	return rc;
+}
+
+int eha_plot_write(FILE *f, const eha_plot *p, const char *output_path, eha_err *err)
+{
+	char *buf;
+	size_t len;
+	int rc = 0;
+
+	if (gp_build(p, output_path ? output_path : (p ? p->output : NULL), &buf, &len, err) != 0)
+		return -1;
+	if (fwrite(buf, 1, len, f) != len || fflush(f) != 0)
+		rc = eha_err_set(err, "plot: cannot write the gnuplot commands: %s", strerror(errno));
+	free(buf);
+	return rc;
+}
+
+/*
+** The most useful line of what gnuplot said on stderr: it echoes the failing
+** command ("gnuplot> ...") and a caret line before "line 0: message", and
+** may warn first.  Prefer a "line N:" message that is not a warning, else
+** the first other non-blank line.  Control characters become spaces.
+*/
+static void gp_first_line(const char *cap, char *out, size_t n)
+{
+	const char *s, *e, *pick = NULL, *pick_end = NULL;
+	size_t len;
+
+	out[0] = '\0';
+	for (s = cap; *s; s = *e ? e + 1 : e) {
+		e = strchr(s, '\n');
+		if (e == NULL)
+			e = s + strlen(s);
+		while (s < e && (*s == ' ' || *s == '\t' || *s == '\r'))
+			s++;
+		if (s == e || strncmp(s, "gnuplot>", 8) == 0 || strspn(s, "^ \t\r") == (size_t)(e - s))
+			continue;
+		if (pick == NULL || (strncmp(s, "line ", 5) == 0 && !strstr(s, "warning:"))) {
+			pick = s;
+			pick_end = e;
+			if (strncmp(s, "line ", 5) == 0 && !strstr(s, "warning:"))
+				break;
+		}
+	}
+	if (pick == NULL)
+		return;
+	len = (size_t)(pick_end - pick);
+	if (len > n - 1)
+		len = n - 1;
+	for (size_t i = 0; i < len; i++)
+		out[i] = (unsigned char)pick[i] < 0x20 ? ' ' : pick[i];
+	out[len] = '\0';
+	while (len > 0 && out[len - 1] == ' ')
+		out[--len] = '\0';
+}
+
+/* a pipe whose ends vanish at exec: only the dup2'ed copies reach gnuplot */
+static int cloexec_pipe(int fd[2])
+{
+	if (pipe(fd) != 0)
+		return -1;
+	fcntl(fd[0], F_SETFD, FD_CLOEXEC);
+	fcntl(fd[1], F_SETFD, FD_CLOEXEC);
+	return 0;
+}
+
+/* child side: put from at to (clearing close-on-exec if already there) */
+static void child_fd(int from, int to)
+{
+	if (from == to)
+		fcntl(to, F_SETFD, 0);
+	else
+		dup2(from, to);
+}
+
+/*
+** After fork only async-signal-safe calls.  An exec failure is reported
+** through a close-on-exec pipe as the errno, so "not found" is told apart
+** from gnuplot exiting with 127.
+*/
+static void gp_child(const char *prog, int persist, int in, int errw, int exw, int to_null)
+{
+	char *argv[3] = { (char *)prog, persist ? "-persist" : NULL, NULL };
+	struct sigaction sa;
+	int e;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = SIG_DFL;
+	sigaction(SIGPIPE, &sa, NULL);
+	child_fd(in, 0);
+	child_fd(errw, 2);
+	if (to_null) {
+		int dn = open("/dev/null", O_WRONLY);
+		if (dn >= 0)
+			child_fd(dn, 1);
+	}
+	execvp(prog, argv);
+	e = errno;
+	if (write(exw, &e, sizeof e) < 0)
+		e = 0;
+	_exit(127);
+}
+
+/* read what the non-blocking fd has into cap (first capn-1 bytes kept) */
+static int gp_drain(int fd, char *cap, size_t capn, size_t *used)
+{
+	char tmp[1024];
+	ssize_t got;
+
+	while ((got = read(fd, tmp, sizeof tmp)) > 0 || (got < 0 && errno == EINTR)) {
+		size_t c = got < 0 ? 0 : (size_t)got;
+		if (c > capn - 1 - *used)
+			c = capn - 1 - *used;	/* keep the start, discard the rest */
+		memcpy(cap + *used, tmp, c);
+		*used += c;
+	}
+	return (got == 0 || errno != EAGAIN) ? -1 : 0;	/* -1: EOF or error */
+}
+
+/*
+** Feed buf to gnuplot's stdin while draining its stderr into cap, so that a
+** chatty gnuplot cannot block us on a full pipe (nor we it).  Once the
+** stream is sent, stderr is read until EOF -- or until gnuplot itself has
+** exited, because a -persist window process keeps stderr open for as long as
+** the window stays up.  Returns bytes sent; *status is gnuplot's.
+*/
+static size_t gp_talk(pid_t pid, int in, int errfd, const char *buf, size_t len,
+	char *cap, size_t capn, int *status)
+{
+	size_t off = 0, used = 0;
+	int reaped = 0;
+
+	fcntl(in, F_SETFL, fcntl(in, F_GETFL) | O_NONBLOCK);
+	fcntl(errfd, F_SETFL, fcntl(errfd, F_GETFL) | O_NONBLOCK);
+	while ((in >= 0 || errfd >= 0) && !reaped) {
+		struct pollfd pf[2];
+		int np = 0, ie = -1, r;
+
+		if (in >= 0)
+			pf[np++] = (struct pollfd){ .fd = in, .events = POLLOUT };
+		if (errfd >= 0) {
+			ie = np;
+			pf[np++] = (struct pollfd){ .fd = errfd, .events = POLLIN };
+		}
+		r = poll(pf, np, in >= 0 ? -1 : 50);
+		if (r < 0 && errno != EINTR)
+			break;
+		if (in >= 0 && r > 0 && pf[0].revents) {
+			ssize_t w = write(in, buf + off, len - off);
+			if (w > 0)
+				off += (size_t)w;
+			else if (w < 0 && errno != EAGAIN && errno != EINTR)
+				len = off;	/* EPIPE: gnuplot stopped reading */
+			if (off == len) {
+				close(in);
+				in = -1;
+			}
+		}
+		if (ie >= 0 && r > 0 && pf[ie].revents && gp_drain(errfd, cap, capn, &used) != 0) {
+			close(errfd);
+			errfd = -1;
+		}
+		if (r == 0 && in < 0 && waitpid(pid, status, WNOHANG) == pid)
+			reaped = 1;
+	}
+	if (in >= 0)
+		close(in);
+	if (errfd >= 0) {
+		gp_drain(errfd, cap, capn, &used);	/* what came just before the exit */
+		close(errfd);
+	}
+	cap[used] = '\0';
+	while (!reaped && waitpid(pid, status, 0) < 0 && errno == EINTR)
+		;
+	return off;
+}
+
+/*
+** Output file: its temporary is created (exclusively) before gnuplot starts,
+** gnuplot writes into it, and it is renamed only after gnuplot exited 0 and
+** wrote something.  Every failure path ends in eha_outfile_abort.
+*/
+int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err)
+{
+	eha_outfile o;
+	const char *prog = getenv("EHALAB_GNUPLOT");
+	char *buf = NULL, cap[4096], line[300];
+	int in[2] = { -1, -1 }, ep[2] = { -1, -1 }, ex[2] = { -1, -1 };
+	int status = -1, e = 0, rc = -1;	/* -1: never waited for (ECHILD) is a failure */
+	size_t len, sent;
+	ssize_t n;
+	struct sigaction ign, old;
+	struct stat st;
+	pid_t pid;
+
+	if (dump != NULL)
+		return eha_plot_write(dump, p, NULL, err);
+	memset(&o, 0, sizeof o);
+	if (prog == NULL || prog[0] == '\0')
+		prog = "gnuplot";
+	if (gp_check(p, err) != 0)
+		return -1;
+	if (p->output != NULL && eha_outfile_open(&o, p->output, err) != 0)
+		return -1;
+	if (gp_build(p, p->output ? o.tmp : NULL, &buf, &len, err) != 0)
+		goto done;
+	if (cloexec_pipe(in) != 0 || cloexec_pipe(ep) != 0 || cloexec_pipe(ex) != 0) {
+		eha_err_set(err, "plot: cannot create a pipe: %s", strerror(errno));
+		goto done;
+	}
+	pid = fork();
+	if (pid < 0) {
+		eha_err_set(err, "plot: cannot start gnuplot: %s", strerror(errno));
+		goto done;
+	}
+	if (pid == 0)
+		gp_child(prog, p->output == NULL, in[0], ep[1], ex[1], p->output != NULL);
+	close(in[0]);
+	close(ep[1]);
+	close(ex[1]);
+	in[0] = ep[1] = ex[1] = -1;
+	while ((n = read(ex[0], &e, sizeof e)) < 0 && errno == EINTR)
+		;
+	if (n == (ssize_t)sizeof e) {	/* exec failed */
+		while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+			;
+		if (e == ENOENT && strcmp(prog, "gnuplot") == 0)
+			eha_err_set(err, "gnuplot not found: install gnuplot-nox (Debian)");
+		else if (e == ENOENT)
+			eha_err_set(err, "gnuplot not found: install gnuplot-nox (Debian), "
+				"or fix EHALAB_GNUPLOT ('%s')", prog);
+		else
+			eha_err_set(err, "cannot start gnuplot '%s': %s", prog, strerror(e));
+		goto done;
+	}
+
+	memset(&ign, 0, sizeof ign);
+	ign.sa_handler = SIG_IGN;
+	sigaction(SIGPIPE, &ign, &old);
+	sent = gp_talk(pid, in[1], ep[0], buf, len, cap, sizeof cap, &status);
+	sigaction(SIGPIPE, &old, NULL);
+	in[1] = ep[0] = -1;	/* closed by gp_talk */
+
+	gp_first_line(cap, line, sizeof line);
+	if (WIFSIGNALED(status))
+		eha_err_set(err, "gnuplot killed by signal %d%s%s", WTERMSIG(status), line[0] ? ": " : "", line);
+	else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+		eha_err_set(err, "gnuplot failed (exit status %d)%s%s",
+			WIFEXITED(status) ? WEXITSTATUS(status) : -1, line[0] ? ": " : "", line);
+	else if (sent < len)
+		eha_err_set(err, "gnuplot stopped reading its commands%s%s", line[0] ? ": " : "", line);
+	else if (p->output != NULL && (stat(o.tmp, &st) != 0 || st.st_size == 0))
+		eha_err_set(err, "gnuplot wrote nothing to '%s'%s%s", p->output, line[0] ? ": " : "", line);
+	else
+		rc = p->output != NULL ? eha_outfile_commit(&o, err) : 0;
+done:
+	for (int i = 0; i < 2; i++) {
+		if (in[i] >= 0)
+			close(in[i]);
+		if (ep[i] >= 0)
+			close(ep[i]);
+		if (ex[i] >= 0)
+			close(ex[i]);
+	}
+	free(buf);
+	eha_outfile_abort(&o);
+	return rc;
+}

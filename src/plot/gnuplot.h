@@ -1,0 +1,67 @@
+/*
+** gnuplot.h -- plots through an external gnuplot.  The command stream is
+** built in memory from a plain description (panels of x/y series), data go
+** inline as numeric datablocks, and every piece of text (titles, labels,
+** legend entries, the output file name) goes through eha_gp_quote: gnuplot
+** runs backquotes, system() and "|cmd" output names, so user text is never
+** emitted anywhere but inside single quotes.
+*/
+#ifndef EHA_GNUPLOT_H
+#define EHA_GNUPLOT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "core/err.h"
+
+typedef struct eha_plot_series {
+	const char *label;		/* legend entry; NULL: none */
+	const double *x, *y;		/* n points; non-finite values leave a gap */
+	int n;
+} eha_plot_series;
+
+typedef struct eha_plot_panel {
+	const char *ylabel;		/* NULL: none */
+	int nseries;			/* >= 1 */
+	const eha_plot_series *series;
+} eha_plot_panel;
+
+typedef struct eha_plot {
+	const char *title, *xlabel;	/* NULL: none */
+	int npanels;			/* >= 1; > 1: stacked, `set multiplot layout N,1` */
+	const eha_plot_panel *panels;
+	/* NULL: an interactive window (gnuplot picks qt/wxt/x11; an error if it
+	** has none).  Else a file; the extension picks the terminal:
+	** .png -> pngcairo (png if gnuplot lacks cairo), .svg -> svg,
+	** .txt -> dumb, 100 columns x 40 lines per panel. */
+	const char *output;
+	int width, height;		/* pixels; 0: 900 wide, 600 high per panel */
+} eha_plot;
+
+/*
+** s as a gnuplot single-quoted string into out[n]: '...' with every '
+** doubled.  Inside single quotes gnuplot substitutes nothing (no backquotes,
+** no @macros, no escapes), so this is safe for any text without control
+** characters; those (newline, CR, tab, ESC, DEL...) are refused, since a
+** newline would end the command.  Too small a buffer is an error too.
+** NULL is quoted as ''.  On error out is "".
+*/
+int eha_gp_quote(const char *s, char *out, size_t n, eha_err *err);
+
+/*
+** The complete command stream for p, written to f only once it is complete
+** and valid (a bad label writes nothing).  output_path is the file gnuplot
+** writes (eha_plot_run passes a temporary name); NULL: p->output.
+*/
+int eha_plot_write(FILE *f, const eha_plot *p, const char *output_path, eha_err *err);
+
+/*
+** dump != NULL: write the stream there and start nothing (--plot-dump).
+** Otherwise run gnuplot ($EHALAB_GNUPLOT, or "gnuplot" from PATH), feed it
+** the stream, wait for it; a named output file appears atomically, and only
+** if gnuplot succeeded.  gnuplot's stderr never reaches the terminal: its
+** first error line goes into err when it fails.
+*/
+int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err);
+
+#endif

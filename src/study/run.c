@@ -1,0 +1,213 @@
+/*
+** run.c -- one simulation run (see run.h).
+*/
+#include "study/run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct run_ctx {
+	eha_system *sys;
+	eha_result *r;
+	const eha_run_opts *o;
+	double ydot[EHA_MAX_STATES];
+	double out[EHA_MAX_OUTPUTS];
+	double pw[EHA_MAX_POWER];
+} run_ctx;
+
+int eha_run_samples(const eha_run_opts *o)
+{
+	return (int)floor(o->duration / o->dt_out + 1e-9) + 1;
+}
+
+int eha_result_channels(const eha_system_class *cls)
+{
+	return 1 + cls->noutputs + 2 * cls->npower;
+}
+
+const char *eha_result_channel(const eha_system_class *cls, int c, char *buf, size_t n, const char **unit)
+{
+	const char *u = "";
+	if (c == 0) {
+		snprintf(buf, n, "t");
+		u = "s";
+	} else if (c <= cls->noutputs) {
+		snprintf(buf, n, "%s", cls->outputs[c - 1].name);
+		u = cls->outputs[c - 1].unit;
+	} else if (c <= cls->noutputs + cls->npower) {
+		snprintf(buf, n, "P_%s", cls->power[c - 1 - cls->noutputs].name);
+		u = "W";
+	} else {
+		snprintf(buf, n, "E_%s", cls->power[c - 1 - cls->noutputs - cls->npower].name);
+		u = "J";
+	}
+	if (unit)
+		*unit = u;
+	return buf;
+}
+
+int eha_result_find(const eha_system_class *cls, const char *name)
+{
+	char buf[64];
+	int nch = eha_result_channels(cls);
+	for (int c = 0; c < nch; c++)
+		if (strcmp(eha_result_channel(cls, c, buf, sizeof buf, NULL), name) == 0)
+			return c;
+	return -1;
+}
+
+int eha_run_check_opts(const eha_run_opts *o, eha_err *err)
+{
+	if (!(o->duration > 0.0) || !isfinite(o->duration))
+		return eha_err_set(err, "run: 'duration' = %g s must be > 0 s and finite", o->duration);
+	if (!(o->dt_out > 0.0) || !(o->dt_out <= o->duration))
+		return eha_err_set(err, "run: output interval 'dt' = %g s must be > 0 s and <= the duration %g s",
+		                   o->dt_out, o->duration);
+	if (o->duration / o->dt_out > 2e7)
+		return eha_err_set(err, "run: %g samples are too many (duration / dt must be <= 2e7)", o->duration / o->dt_out);
+	if (!(o->rtol >= 1e-12 && o->rtol <= 1e-2))
+		return eha_err_set(err, "run: 'rtol' = %g is out of range (accepted: 1e-12 .. 1e-2)", o->rtol);
+	return 0;
+}
+
+static int cb_rhs(double t, const double *y, double *ydot, void *user)
+{
+	run_ctx *c = user;
+	return c->sys->cls->eval(c->sys, t, y, ydot, NULL, NULL);
+}
+
+static int cb_roots(double t, const double *y, double *g, void *user)
+{
+	run_ctx *c = user;
+	return c->sys->cls->roots(c->sys, t, y, g);
+}
+
+static int cb_event(double t, double *y, const int *dir, void *user)
+{
+	run_ctx *c = user;
+	return c->sys->cls->event ? c->sys->cls->event(c->sys, t, y, dir) : 0;
+}
+
+static int cb_quad(double t, const double *y, double *q, void *user)
+{
+	run_ctx *c = user;
+	return c->sys->cls->eval(c->sys, t, y, c->ydot, NULL, q) < 0 ? -1 : 0;
+}
+
+static int cb_sample(double t, const double *y, const double *qint, void *user)
+{
+	run_ctx *c = user;
+	eha_result *r = c->r;
+	const eha_system_class *cls = c->sys->cls;
+	if (r->n >= r->cap)
+		return -1;
+	if (cls->eval(c->sys, t, y, c->ydot, c->out, c->pw) < 0)
+		return -1;
+	int k = r->n++;
+	size_t cap = (size_t)r->cap;
+	r->data[k] = t;
+	for (int i = 0; i < cls->noutputs; i++)
+		r->data[(size_t)(1 + i) * cap + (size_t)k] = c->out[i];
+	for (int i = 0; i < cls->npower; i++) {
+		r->data[(size_t)(1 + cls->noutputs + i) * cap + (size_t)k] = c->pw[i];
+		r->data[(size_t)(1 + cls->noutputs + cls->npower + i) * cap + (size_t)k] = qint[i];
+	}
+	return 0;
+}
+
+static int cb_should_stop(void *user)
+{
+	run_ctx *c = user;
+	return c->o->should_stop ? c->o->should_stop(c->o->stop_user) : 0;
+}
+
+/* close the ledger: sum the integrals by kind; stored terms use their closed form */
+static void close_ledger(const eha_system *s, const double *e0, const double *y1, eha_result *r)
+{
+	const eha_system_class *cls = s->cls;
+	double e1[EHA_MAX_POWER];
+	eha_balance *b = &r->balance;
+	memset(b, 0, sizeof *b);
+	cls->stored_energy(s, y1, e1);
+	for (int i = 0; i < cls->npower; i++) {
+		double e = r->energy[i];
+		switch (cls->power[i].kind) {
+		case EHA_PW_INPUT: b->input += e; break;
+		case EHA_PW_OUTPUT: b->output += e; break;
+		case EHA_PW_LOSS: b->loss += e; break;
+		case EHA_PW_STORED:
+			r->stored_delta[i] = isnan(e1[i]) ? e : e1[i] - e0[i];
+			b->stored += r->stored_delta[i];
+			break;
+		}
+	}
+	b->residual = b->input - b->output - b->loss - b->stored;
+	b->relative = fabs(b->input) > 0.0 ? b->residual / fabs(b->input) : 0.0;
+}
+
+int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
+{
+	const eha_system_class *cls = s->cls;
+	run_ctx c = { .sys = s, .r = r, .o = o };
+	double y0[EHA_MAX_STATES], y[EHA_MAX_STATES], atol[EHA_MAX_STATES];
+	double tstops[64];
+	eha_err e = { "" };
+
+	r->cls = cls;
+	r->nch = eha_result_channels(cls);
+	r->n = 0;
+	r->status = EHA_ODE_BADINPUT;
+	r->message[0] = '\0';
+	r->t_reached = 0.0;
+	memset(r->energy, 0, sizeof r->energy);
+	memset(r->stored_delta, 0, sizeof r->stored_delta);
+	memset(&r->balance, 0, sizeof r->balance);
+	memset(&r->stats, 0, sizeof r->stats);
+	if (eha_run_check_opts(o, err) < 0)
+		return -1;
+	int nout = eha_run_samples(o);
+	if (cls->nstates > EHA_MAX_STATES || cls->noutputs > EHA_MAX_OUTPUTS || cls->npower > EHA_MAX_POWER)
+		return eha_err_set(err, "%s: too many states or channels for this build", cls->architecture);
+	if (r->data == NULL || r->cap < nout)
+		return eha_err_set(err, "run: result buffer too small (%d samples, %d needed)", r->cap, nout);
+	if (cls->initial(s, y0, err) < 0)
+		return -1;
+	memcpy(y, y0, sizeof(double) * (size_t)cls->nstates);
+	cls->tolerances(s, atol);
+	/* stored energy at the start, in the initial modes */
+	double e0[EHA_MAX_POWER];
+	cls->stored_energy(s, y0, e0);
+
+	double *tout = malloc(sizeof(double) * (size_t)nout);
+	if (tout == NULL)
+		return eha_err_set(err, "run: out of memory for %d output times", nout);
+	for (int k = 0; k < nout; k++)
+		tout[k] = k * o->dt_out;
+	tout[nout - 1] = fmin(tout[nout - 1], o->duration);
+	int nstops = eha_signal_breaks(&s->command, 0.0, o->duration, tstops, 64);
+	if (nstops < 0)
+		nstops = 0;
+
+	eha_ode_problem p = {
+		.n = cls->nstates, .nroots = cls->nroots, .nquad = cls->npower,
+		.rhs = cb_rhs, .roots = cls->nroots ? cb_roots : NULL, .event = cb_event,
+		.quad = cb_quad, .sample = cb_sample, .should_stop = cb_should_stop, .user = &c,
+		.rtol = o->rtol, .atol = atol, .hmax = o->hmax, .abort_flag = o->abort_flag,
+	};
+	struct timespec t0, t1;
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	r->status = eha_ode_solve(&p, 0.0, y, tout, nout, tstops, nstops, r->energy, &r->stats, &r->t_reached, &e);
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	r->wall_time = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+	free(tout);
+	close_ledger(s, e0, y, r);
+	if (r->status != EHA_ODE_OK) {
+		snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);
+		eha_err_set(err, "%s", r->message);
+		return -1;
+	}
+	return 0;
+}
