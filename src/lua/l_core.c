@@ -13,6 +13,7 @@ int luaopen_ehalab_core(lua_State *L)
 	lx_open_result(L);
 	lx_open_signal(L);
 	lx_open_test(L);
+	lx_open_output(L);
 	lua_pushstring(L, EHALAB_VERSION);
 	lua_setfield(L, -2, "version");
 	lua_pushboolean(L, lx_ctx(L)->opts.trust);

@@ -44,6 +44,7 @@ typedef struct eha_lua_ctx {
 	size_t mem_used, mem_peak;
 	double deadline;           /* monotonic seconds, 0 = none */
 	int killed;                /* a limit tripped: keep raising until the script is out */
+	int mem_refused;           /* the last growth request was refused (see count_alloc) */
 	const char *kill_reason;
 	volatile sig_atomic_t *abort_flag;
 } eha_lua_ctx;
@@ -53,7 +54,7 @@ static inline eha_lua_ctx *lx_ctx(lua_State *L)
 	return *(eha_lua_ctx **)lua_getextraspace(L);
 }
 
-/* raise an error located at the calling script line (level 2: the Lua caller of this C function) */
+/* raise an error located at the calling script line (level 1: the Lua caller of the running C function) */
 int lx_error(lua_State *L, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* raise err->msg at the script line */
 int lx_raise(lua_State *L, const eha_err *err);
@@ -89,7 +90,8 @@ void lx_open_units(lua_State *L);        /* core.units */
 void lx_open_model(lua_State *L);        /* core.motor, core.pump, ..., core.actuator */
 void lx_open_result(lua_State *L);       /* the Result metatable */
 void lx_open_signal(lua_State *L);       /* core.signal */
-void lx_open_test(lua_State *L);         /* core._report, core._note */
+void lx_open_test(lua_State *L);         /* core._report, core._error, core._traceback */
+void lx_open_output(lua_State *L);       /* core.write_text */
 
 int luaopen_ehalab_core(lua_State *L);
 

@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static inline int tap_count, tap_failed;
+static int tap_count, tap_failed;
 
 static inline int tap_ok(int cond, const char *fmt, ...)
 {

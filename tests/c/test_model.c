@@ -1,0 +1,163 @@
+/*
+** test_model.c -- component laws against hand-derived values, and the FPVS
+** actuator's power ledger, end stops and holding equilibrium.
+*/
+#include <math.h>
+#include <stdlib.h>
+
+#include "core/metrics.h"
+#include "study/run.h"
+#include "system/fpvs.h"
+#include "tap.h"
+
+#define PI 3.14159265358979323846
+
+static const double D = 9.94e-6 / (2 * PI);          /* m^3/rad */
+static const double K_IN = 7.08e-13;                  /* m^3/(s Pa) */
+static double ws[5] = { 0, 50, 100, 150, 200 }, ps[6] = { 0, 5e6, 10e6, 15e6, 20e6, 25e6 };
+static double Q[30], T[30], qaxis[16], wz[96];
+
+static void make_pump(eha_pump_map *p)
+{
+	for (int i = 0; i < 5; i++)
+		for (int j = 0; j < 6; j++) {
+			Q[i * 6 + j] = D * ws[i] - K_IN * ps[j];
+			T[i * 6 + j] = D * ps[j] * 1.06 + 0.3 + 2e-3 * ws[i];
+		}
+	*p = (eha_pump_map){ .displacement = D, .drain = 2.5e-12 };
+	p->flow = (eha_table2){ 5, 6, ws, ps, Q };
+	p->torque = (eha_table2){ 5, 6, ws, ps, T };
+	eha_err err;
+	if (eha_pump_map_check_tables(p, &err) < 0)
+		printf("# %s\n", err.msg);
+	eha_pump_map_derive_speed(p, qaxis, wz);
+}
+
+/* the EHA study actuator (same parameters as examples/eha_study_20kN.lua) */
+static void make_eha(eha_fpvs *a)
+{
+	*a = (eha_fpvs){ 0 };
+	a->base.cls = &eha_fpvs_class;
+	a->fluid = (eha_fluid){ 1.3e9, 850 };
+	a->motor = (eha_motor_lag2){ 20, 1, 188 };
+	make_pump(&a->pump);
+	a->cyl = (eha_cylinder){ 2.372e-3, 0.1, -0.05, 0.05, 3e-5, 1e-3, 1e-14, 1e8, 1e5 };
+	a->fric.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
+	a->fric.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
+	a->has_friction = 1;
+	a->load = (eha_load){ 100, 4e5, 0, 0 };
+	a->relief = (eha_relief){ 25e6, 1.667e-3, 2.5e6 };
+	a->has_relief = 1;
+	a->check = (eha_check){ 7.5e-7, 1e5, 1e4 };
+	a->has_check = 1;
+	a->res.pressure = 1e6;
+	a->ctrl = (eha_pi){ 2.2, 0.3, 5.33e-3, 1 };
+}
+
+static int run_step(eha_fpvs *a, double from, double to, double duration, eha_result *r, eha_err *err)
+{
+	a->base.command = (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.0, .y0 = from, .y1 = to };
+	eha_run_opts o = { .duration = duration, .dt_out = 1e-3, .rtol = 1e-6 };
+	r->cap = eha_run_samples(&o);
+	r->data = malloc(sizeof(double) * (size_t)r->cap * (size_t)eha_result_channels(&eha_fpvs_class));
+	return eha_run(&a->base, &o, r, err);
+}
+
+static double last(const eha_result *r, const char *name)
+{
+	return eha_result_series(r, eha_result_find(r->cls, name))[r->n - 1];
+}
+
+int main(void)
+{
+	eha_err err;
+	eha_pump_map pump;
+	make_pump(&pump);
+
+	/* pump: steady flow = D w - k_in dp (EHA study eqs 1-3), in every quadrant */
+	double ql;
+	tap_rel(eha_pump_map_flow(&pump, 120.0, 12e6, &ql), D * 120.0 - K_IN * 12e6, 1e-12, "pump: q = D w - k_in dp at 120 rad/s, 12 MPa");
+	tap_rel(ql, K_IN * 12e6, 1e-12, "pump: leakage = k_in dp");
+	tap_rel(eha_pump_map_flow(&pump, -80.0, 12e6, NULL), -D * 80.0 - K_IN * 12e6, 1e-12, "pump: reversed speed, leakage still A to B");
+	tap_rel(eha_pump_map_flow(&pump, 80.0, -7e6, NULL), D * 80.0 + K_IN * 7e6, 1e-12, "pump: aiding load, leakage B to A");
+	/* inverse speed map: speed_for(flow(w, dp), dp) = w */
+	static const double wq[4][2] = { { 150, 18e6 }, { -60, 9e6 }, { 40, -3e6 }, { -170, -21e6 } };
+	for (int k = 0; k < 4; k++) {
+		double q = eha_pump_map_flow(&pump, wq[k][0], wq[k][1], NULL);
+		tap_near(eha_pump_map_speed_for(&pump, q, wq[k][1]), wq[k][0], 1e-6 * 200, "pump: inverse speed map recovers the speed");
+	}
+	double tl;
+	tap_rel(eha_pump_map_torque(&pump, 100.0, 10e6, &tl), D * 10e6 * 1.06 + 0.3 + 0.2, 1e-12, "pump: torque map");
+	tap_rel(eha_pump_map_torque(&pump, -100.0, 10e6, NULL), D * 10e6 - (D * 10e6 * 0.06 + 0.5), 1e-12,
+	        "pump: friction opposes a reversed rotation");
+	/* a map that delivers more than it displaces is refused */
+	double Qbad[30];
+	for (int k = 0; k < 30; k++)
+		Qbad[k] = Q[k];
+	Qbad[2 * 6 + 3] = D * ws[2] * 1.1;
+	eha_pump_map bad = pump;
+	bad.flow.z = Qbad;
+	tap_ok(eha_pump_map_check_tables(&bad, &err) < 0, "pump: flow above D*w refused");
+	tap_contains(err.msg, "more than D*w", "pump: the message says why");
+
+	/* valves */
+	eha_check cv = { 7.5e-7, 1e5, 1e4 };
+	tap_ok(eha_check_flow(&cv, 0.99e5) == 0.0, "check valve: closed below cracking");
+	tap_rel(eha_check_flow(&cv, 1e5 + 1e6), 7.5e-7 * sqrt(1e6), 1e-4, "check valve: k sqrt(dp) far above cracking");
+	eha_relief rv = { 25e6, 1.667e-3, 2.5e6 };
+	tap_ok(eha_relief_flow(&rv, 24.9e6) == 0.0, "relief: closed below opening");
+	tap_rel(eha_relief_flow(&rv, 27.5e6), 1.667e-3, 1e-12, "relief: nominal flow at opening + override");
+
+	/* LuGre: in steady sliding dz/dt = 0 and F = g(v) + sigma2 v */
+	eha_lugre f;
+	f.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
+	f.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
+	double v = 0.02, g = 271.65 + (1364.15 - 271.65) * exp(-pow(v / 0.006968, 0.48));
+	double zd, F = eha_lugre_eval(&f, v, g / 5e6, &zd);
+	tap_near(zd, 0.0, 1e-12, "lugre: steady state dz/dt = 0 at z = g(v)/sigma0");
+	tap_rel(F, g + 1712.65 * v, 1e-9, "lugre: steady force g(v) + sigma2 v (positive set)");
+	double vn = -0.01, gn = 235.29 + (1124.50 - 235.29) * exp(-pow(0.01 / 0.008257, 0.67));
+	F = eha_lugre_eval(&f, vn, -gn / 2.5e6, &zd);
+	tap_rel(F, -(gn + 1183.28 * 0.01), 1e-9, "lugre: steady force, negative set");
+
+	/* the actuator: the three steps of the study, ledger closed within 0.5 % */
+	static const double steps[3] = { 0.01, 0.025, 0.05 };
+	for (int k = 0; k < 3; k++) {
+		eha_fpvs a;
+		eha_result r = { 0 };
+		make_eha(&a);
+		int rc = run_step(&a, 0.0, steps[k], 10.0, &r, &err);
+		tap_ok(rc == 0 && r.n == 10001, "fpvs: %.0f mm step over 10 s (%d samples)", steps[k] * 1e3, r.n);
+		tap_ok(fabs(r.balance.relative) < 0.005, "fpvs: %.0f mm step, energy balance residual %.3g of %.1f J input",
+		       steps[k] * 1e3, r.balance.relative, r.balance.input);
+		/* the step has settled: position near the command, velocity ~ 0 */
+		tap_near(last(&r, "x"), steps[k], 0.02 * steps[k], "fpvs: final position within 2 % of the command");
+		/* holding: the pump delivers what leaks, so D w = leakage + drain + cylinder leakage */
+		double w = last(&r, "w"), dp = last(&r, "dp"), pa = last(&r, "p_A");
+		double leak = K_IN * dp + 2.5e-12 * (pa - 1e6) + 1e-14 * dp;
+		tap_rel(D * w, leak, 0.05, "fpvs: holding speed covers the leakage");
+		/* the load pressure carries the spring: dp A = k x (+ friction within its static force) */
+		tap_near(dp * 2.372e-3, 4e5 * last(&r, "x"), 1364.15, "fpvs: load pressure carries the spring force");
+		free(r.data);
+	}
+
+	/* into the end stop: start at -40 mm and command the upper stop's 50 mm through a spring-free load */
+	{
+		eha_fpvs a;
+		eha_result r = { 0 };
+		make_eha(&a);
+		a.load.spring = 0.0;
+		a.cyl.x_max = 0.03;       /* a stop below the command: the rod must land on it */
+		a.cyl.x_min = -0.07;
+		int rc = run_step(&a, -0.04, 0.03, 3.0, &r, &err);
+		tap_ok(rc == 0, "end stop: run completed%s%s", rc ? ": " : "", rc ? err.msg : "");
+		tap_ok(r.stats.events >= 1, "end stop: contact found by a root (%ld events)", r.stats.events);
+		double xmax = eha_result_series(&r, eha_result_find(r.cls, "x"))[0];
+		for (int k = 0; k < r.n; k++)
+			xmax = fmax(xmax, eha_result_series(&r, eha_result_find(r.cls, "x"))[k]);
+		tap_ok(xmax > 0.03 && xmax < 0.03 + 5e-4, "end stop: penetration %.3g mm under 0.5 mm", (xmax - 0.03) * 1e3);
+		tap_ok(fabs(r.balance.relative) < 0.005, "end stop: energy balance residual %.3g", r.balance.relative);
+		free(r.data);
+	}
+	return tap_done();
+}
