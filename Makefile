@@ -42,14 +42,15 @@ CPPFLAGS += -D_POSIX_C_SOURCE=200809L -DEHALAB_VERSION='"$(VERSION)"' \
             -DEHALAB_LUADIR='"$(DATADIR)/lua"' -Isrc
 CFLAGS   += -std=c11 $(WARN) $(OPT)
 ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(CURSES_CFLAGS)
-LDLIBS_ALL = $(LUA_LIBS) $(CURSES_LIBS) $(SUNDIALS_LIBS) -lm
+# ncursesw is linked even before the workbench uses it (no --as-needed drop),
+# so a machine that cannot build the screens fails at the first build
+LDLIBS_ALL = $(LUA_LIBS) -Wl,--no-as-needed $(CURSES_LIBS) -Wl,--as-needed $(SUNDIALS_LIBS) -lm
 
 LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/study/*.c \
                                src/plot/*.c src/lua/*.c src/tui/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/c/%.c=$(BUILD)/tests/%)
-BENCH_BIN := $(BUILD)/tests/bench_core
 
 .PHONY: all demo check check-only bench install uninstall clean deps tests
 
@@ -88,7 +89,7 @@ check-only: tests
 	  prove --exec '' $(TEST_BIN) tests/*.t
 
 bench: deps
-	@$(MAKE) --no-print-directory all $(BENCH_BIN)
+	@$(MAKE) --no-print-directory all
 	@scripts/bench $(BUILD)
 
 install: $(BUILD)/ehalab

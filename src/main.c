@@ -169,6 +169,26 @@ static void report_error(const char *msg)
 	fprintf(stderr, "ehalab: %s\n", msg);
 }
 
+/*
+** A script that failed outside any check: on stderr, or under `ehalab test`
+** as a "not ok" line and a JUnit error, so that TAP and XML readers see the
+** failure too (not only the exit status).
+*/
+static void file_failed(cli *c, const char *path, char *err)
+{
+	if (c->lua.tap == NULL) {
+		report_error(err);
+		return;
+	}
+	c->lua.tap->count++;
+	c->lua.tap->errors++;
+	printf("not ok %d - %s: the script failed\n", c->lua.tap->count, path);
+	lx_junit_error(c->lua.tap, path, "the script failed", err);   /* before strtok cuts err up */
+	for (char *line = strtok(err, "\n"); line; line = strtok(NULL, "\n"))
+		printf("#   %s\n", line);
+	fflush(stdout);
+}
+
 /* run one script file in a fresh state; returns the exit status it implies */
 static int run_file(cli *c, const char *path, int argc, char **argv, int *checks, int *failed)
 {
@@ -185,26 +205,20 @@ static int run_file(cli *c, const char *path, int argc, char **argv, int *checks
 	g_L = L;
 	int status = 0;
 	if (eha_lua_dofile(L, path, argc, argv, err, sizeof err) != LUA_OK) {
-		if (c->lua.tap) {
-			c->lua.tap->count++;
-			c->lua.tap->errors++;
-			printf("not ok %d - %s: the script failed\n", c->lua.tap->count, path);
-			for (char *line = strtok(err, "\n"); line; line = strtok(NULL, "\n"))
-				printf("#   %s\n", line);
-		} else
-			report_error(err);
+		file_failed(c, path, err);
 		status = g_abort ? 130 : 2;
 	} else {
-		/* the procedures the script registered */
+		/* the procedures the script registered; a limit that stops one of
+		   them also stops this call */
 		lua_getglobal(L, "require");
 		lua_pushliteral(L, "ehalab.test");
 		if (eha_lua_pcall(L, 1, 1, err, sizeof err) != LUA_OK) {
-			report_error(err);
-			status = 2;
+			file_failed(c, path, err);
+			status = g_abort ? 130 : 2;
 		} else {
 			lua_getfield(L, -1, "_run_registered");
 			if (eha_lua_pcall(L, 0, 3, err, sizeof err) != LUA_OK) {
-				report_error(err);
+				file_failed(c, path, err);
 				status = g_abort ? 130 : 2;
 			} else {
 				*checks += (int)lua_tointeger(L, -3);

@@ -407,7 +407,13 @@ static void pump_nested(lua_State *L, int src, int dst)
 
 lx_actuator *lx_check_actuator(lua_State *L, int idx)
 {
-	return luaL_checkudata(L, idx, LX_ACTUATOR);
+	lx_actuator *a = luaL_checkudata(L, idx, LX_ACTUATOR);
+	/* the arena is freed only by __gc, which scripts cannot reach (the
+	   metatable is protected); this keeps a finalised actuator from ever
+	   running on freed tables */
+	if (a->arena == NULL)
+		luaL_error(L, "actuator: this actuator has been finalised and cannot be used");
+	return a;
 }
 
 static int actuator_gc(lua_State *L)
@@ -642,6 +648,10 @@ void lx_open_model(lua_State *L)
 		{ "__gc", actuator_gc }, { "__tostring", actuator_tostring }, { "__index", actuator_index }, { NULL, NULL }
 	};
 	luaL_setfuncs(L, meta, 0);
+	/* getmetatable(act) must not hand out __gc: calling it frees the tables
+	   the actuator still points at */
+	lua_pushliteral(L, LX_ACTUATOR);
+	lua_setfield(L, -2, "__metatable");
 	lua_newtable(L);
 	luaL_setfuncs(L, lx_actuator_study_methods, 0);
 	lua_pushcfunction(L, actuator_spec);

@@ -123,16 +123,23 @@ static int t_error(lua_State *L)
 	}
 	putchar('\n');
 	fflush(stdout);
-	if (tap->junit) {
-		fputs("    <testcase classname=\"", tap->junit);
-		xml_text(tap->junit, tap->file);
-		fputs("\" name=\"", tap->junit);
-		xml_text(tap->junit, proc);
-		fputs("\"><error message=\"the procedure raised an error\">", tap->junit);
-		xml_text(tap->junit, msg);
-		fputs("</error></testcase>\n", tap->junit);
-	}
+	lx_junit_error(tap, proc, "the procedure raised an error", msg);
 	return 0;
+}
+
+void lx_junit_error(eha_tap *tap, const char *name, const char *what, const char *msg)
+{
+	if (tap == NULL || tap->junit == NULL)
+		return;
+	fputs("    <testcase classname=\"", tap->junit);
+	xml_text(tap->junit, tap->file);
+	fputs("\" name=\"", tap->junit);
+	xml_text(tap->junit, name);
+	fputs("\"><error message=\"", tap->junit);
+	xml_text(tap->junit, what);
+	fputs("\">", tap->junit);
+	xml_text(tap->junit, msg);
+	fputs("</error></testcase>\n", tap->junit);
 }
 
 /* core._testing() -> true under `ehalab test` */

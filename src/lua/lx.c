@@ -5,17 +5,26 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "plot/outfile.h"
 
+/*
+** Level 1 of luaL_where is the Lua function that called the running C
+** function, i.e. the script line (level 2 would be that line's caller, and
+** nothing at all for the main chunk).  The text is formatted by vsnprintf:
+** lua_pushvfstring knows no %g and would raise "invalid option" instead.
+*/
 int lx_error(lua_State *L, const char *fmt, ...)
 {
+	char msg[2048];
 	va_list ap;
-	luaL_where(L, 2);
 	va_start(ap, fmt);
-	lua_pushvfstring(L, fmt, ap);
+	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
+	luaL_where(L, 1);
+	lua_pushstring(L, msg);
 	lua_concat(L, 2);
 	return lua_error(L);
 }
@@ -124,6 +133,10 @@ void lx_read_params(lua_State *L, int idx, const eha_component_desc *desc, void 
 			char what[128];
 			snprintf(what, sizeof what, "%s: parameter '%s'", desc->name, name);
 			if (lx_quantity(L, -1, p->dim, (p->flags & EHA_P_ANGULAR) != 0, what, eha_param_ptr(obj, p), &err) < 0)
+				lx_raise(L, &err);
+			/* NaN marks an absent parameter in the struct: a NaN given here
+			   (0/0) would read as "required" or silently as "not given" */
+			if (isnan(*eha_param_ptr(obj, p)) && eha_param_check_value(desc, p, NAN, &err) < 0)
 				lx_raise(L, &err);
 		} else if (!is_extra(extra, name)) {
 			const char *s = suggest(desc, extra, name);

@@ -85,6 +85,11 @@ void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *ob
    leave it (no absolute paths, no ".."). Creates the folders. Raises on error. */
 const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n);
 
+/* a JUnit <testcase> with an <error> in tap->junit (nothing without a JUnit
+   report): a procedure that raised, or a test file that failed outside any
+   procedure -- so that the XML has one testcase for every TAP line */
+void lx_junit_error(eha_tap *tap, const char *name, const char *what, const char *msg);
+
 /* the module pieces, registered by luaopen_ehalab_core */
 void lx_open_units(lua_State *L);        /* core.units */
 void lx_open_model(lua_State *L);        /* core.motor, core.pump, ..., core.actuator */

@@ -43,7 +43,14 @@ int lx_should_stop(void *p)
 	return c->deadline > 0.0 && lx_now() > c->deadline;
 }
 
-/* the allocator: counts bytes, refuses growth past the budget */
+/*
+** The allocator: counts bytes, refuses growth past the budget.  Lua answers
+** a refusal with an emergency collection and asks once more; a second
+** refusal of that request means a "not enough memory" error is on its way.
+** That error is catchable by the script's pcall, so the state is marked
+** killed here and limit_hook turns it into a stop the script cannot swallow,
+** as for the time limit.
+*/
 static void *count_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 {
 	eha_lua_ctx *c = ud;
@@ -55,10 +62,17 @@ static void *count_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 		return NULL;
 	}
 	if (c->opts.memory_limit > 0 && nsize > osize &&
-	    c->mem_used - osize + nsize > c->opts.memory_limit)
+	    c->mem_used - osize + nsize > c->opts.memory_limit) {
+		if (c->mem_refused && !c->killed) {
+			c->killed = 1;
+			c->kill_reason = "memory limit exceeded";
+		}
+		c->mem_refused = 1;
 		return NULL;
+	}
 	void *np = realloc(ptr, nsize);
 	if (np != NULL) {
+		c->mem_refused = 0;
 		c->mem_used = c->mem_used - osize + nsize;
 		if (c->mem_used > c->mem_peak)
 			c->mem_peak = c->mem_used;
@@ -69,6 +83,7 @@ static void *count_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 static void limit_hook(lua_State *L, lua_Debug *ar)
 {
 	eha_lua_ctx *c = lx_ctx(L);
+	char msg[160];
 	(void)ar;
 	if (!c->killed) {
 		if (c->abort_flag && *c->abort_flag)
@@ -78,12 +93,20 @@ static void limit_hook(lua_State *L, lua_Debug *ar)
 		else
 			return;
 		c->killed = 1;
-		/* from now on every instruction raises: no pcall can carry on */
-		lua_sethook(L, limit_hook, LUA_MASKCOUNT | LUA_MASKLINE, 1);
 	}
+	/* from now on every instruction raises: no pcall can carry on (also
+	   when the kill came from the allocator or a simulation) */
+	if (lua_gethookcount(L) != 1)
+		lua_sethook(L, limit_hook, LUA_MASKCOUNT | LUA_MASKLINE, 1);
+	/* snprintf: luaL_error's format knows no %g */
 	if (c->kill_reason[0] == 't')
-		luaL_error(L, "script stopped: time limit of %g s exceeded (--time-limit)", c->opts.time_limit);
-	luaL_error(L, "script stopped: %s", c->kill_reason);
+		snprintf(msg, sizeof msg, "script stopped: time limit of %g s exceeded (--time-limit)", c->opts.time_limit);
+	else if (c->kill_reason[0] == 'm')
+		snprintf(msg, sizeof msg, "script stopped: memory limit of %zu MiB exceeded (--memory-limit)",
+		         c->opts.memory_limit >> 20);
+	else
+		snprintf(msg, sizeof msg, "script stopped: %s", c->kill_reason);
+	luaL_error(L, "%s", msg);
 }
 
 /* print() in test mode: every line becomes a TAP comment */
