@@ -59,4 +59,32 @@ function M.ledger_table(r)
   return M.text_table{ header = { "term", "kind", "energy [J]", "% of input" }, rows = rows }
 end
 
+-- eha.<unknown>: an error that names it and suggests the nearest known name
+-- (a typo such as eha.cylindr{...} was "attempt to call a nil value")
+local function distance(a, b)
+  local prev = {}
+  for j = 0, #b do prev[j] = j end
+  for i = 1, #a do
+    local cur = { [0] = i }
+    for j = 1, #b do
+      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a:byte(i) == b:byte(j) and 0 or 1))
+    end
+    prev = cur
+  end
+  return prev[#b]
+end
+
+setmetatable(M, { __index = function(_, key)
+  if type(key) ~= "string" then return nil end
+  local best, bestd = nil, math.huge
+  for name in pairs(M) do
+    local d = distance(key, name)
+    if d < bestd then best, bestd = name, d end
+  end
+  if best and bestd <= (#key < 6 and 2 or #key // 3 + 1) then
+    error(string.format("ehalab has no '%s' (did you mean '%s'?)", key, best), 2)
+  end
+  error(string.format("ehalab has no '%s' (see ehalab-lua(7))", key), 2)
+end })
+
 return M

@@ -198,6 +198,7 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 
 	double tend = tout[nout - 1];
 	int kout = 0, kstop = 0;
+	long polls = 0;     /* solver steps taken: the stop request is polled every 16 */
 	while (kstop < nstops && !(tstops[kstop] > t0))
 		kstop++;
 	if (tout[0] == t0 && p->sample) {
@@ -257,7 +258,7 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 			eha_err_set(err, "interrupted at t = %.9g s", t);
 			break;
 		}
-		if (p->should_stop && (stats->steps + kout) % 16 == 0 && p->should_stop(p->user)) {
+		if (p->should_stop && ++polls % 16 == 0 && p->should_stop(p->user)) {
 			status = EHA_ODE_INTERRUPTED;
 			eha_err_set(err, "stopped at t = %.9g s (time limit or stop request)", t);
 			break;
@@ -269,6 +270,14 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 				CVodeGetRootInfo(mem, rootsfound);
 				if (p->event)
 					rc = p->event(tcur, yy, rootsfound, p->user);
+				/* a root exactly at a stop time: the stop is reached too (its
+				   event must run, and it must not be asked for again) */
+				if (rc >= 0 && kstop < nstops && !(tstops[kstop] > tcur)) {
+					while (kstop < nstops && !(tstops[kstop] > tcur))
+						kstop++;
+					if (p->event)
+						rc = p->event(tcur, yy, NULL, p->user);
+				}
 			} else {
 				kstop++;
 				while (kstop < nstops && !(tstops[kstop] > tcur))

@@ -104,6 +104,38 @@ double eha_signal_eval(const eha_signal *s, double t)
 	return NAN;
 }
 
+/* the time derivative; at a break the right-hand one (the value after it) */
+double eha_signal_rate(const eha_signal *s, double t)
+{
+	switch (s->kind) {
+	case EHA_SIG_CONST:
+	case EHA_SIG_STEP:
+		return 0.0;
+	case EHA_SIG_RAMP:
+		return t >= s->t0 && t < s->t1 ? (s->y1 - s->y0) / (s->t1 - s->t0) : 0.0;
+	case EHA_SIG_SINE:
+		if (t < s->t0)
+			return 0.0;
+		return 2.0 * EHA_PI * s->freq * s->amplitude * cos(2.0 * EHA_PI * s->freq * (t - s->t0) + s->phase);
+	case EHA_SIG_CHIRP: {
+		double tau = t - s->t0;
+		if (t < s->t0 || t >= s->t1)
+			return 0.0;
+		double f = s->freq + (s->freq1 - s->freq) * tau / (s->t1 - s->t0);
+		double th = 2.0 * EHA_PI * (s->freq * tau + 0.5 * (s->freq1 - s->freq) * tau * tau / (s->t1 - s->t0));
+		return s->amplitude * 2.0 * EHA_PI * f * cos(th + s->phase);
+	}
+	case EHA_SIG_PWL:
+		if (t < s->pt[0] || t >= s->pt[s->n - 1])
+			return 0.0;
+		for (int i = 1; i < s->n; i++)
+			if (t < s->pt[i])
+				return (s->py[i] - s->py[i - 1]) / (s->pt[i] - s->pt[i - 1]);
+		return 0.0;
+	}
+	return NAN;
+}
+
 /* record one break time if it is in (ta, tb] */
 static void add_break(double tk, double ta, double tb, double *out, int max, int *count)
 {

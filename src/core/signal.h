@@ -39,6 +39,9 @@ int eha_signal_check(const eha_signal *s, eha_err *err);
 /* the value at t; no checks (call eha_signal_check once first) */
 double eha_signal_eval(const eha_signal *s, double t);
 
+/* the time derivative at t (right-hand at a break); no checks */
+double eha_signal_rate(const eha_signal *s, double t);
+
 /*
 ** The times in (ta, tb] where the signal or its slope jumps (step time,
 ** ramp start/end, PWL breakpoints, sine/chirp start, chirp end), ascending.

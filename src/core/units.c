@@ -65,7 +65,7 @@ typedef struct eha_unit {
 	const char *sym;	/* ASCII spelling (see normalise_symbol) */
 	double factor;		/* SI value of one unit */
 	eha_dim dim;
-	int hz;
+	int hz;			/* 1: a cycles-per-second unit (Hz), 2: an angle (rad, rev, deg, rpm) */
 	const char *refuse;	/* non-NULL: known but refused, with this reason */
 } eha_unit;
 
@@ -101,8 +101,8 @@ static const eha_unit eha_units[] = {
 	{ "MJ", 1e6, D_ENERGY, 0, NULL }, { "Wh", 3600.0, D_ENERGY, 0, NULL },
 	{ "kWh", 3.6e6, D_ENERGY, 0, NULL }, { "Nm", 1.0, D_ENERGY, 0, NULL },
 	/* angle (dimensionless), speed, frequency */
-	{ "rad", 1.0, D_NONE, 0, NULL }, { "deg", EHA_PI / 180.0, D_NONE, 0, NULL },
-	{ "rev", 2.0 * EHA_PI, D_NONE, 0, NULL }, { "rpm", 2.0 * EHA_PI / 60.0, D_FREQ, 0, NULL },
+	{ "rad", 1.0, D_NONE, 2, NULL }, { "deg", EHA_PI / 180.0, D_NONE, 2, NULL },
+	{ "rev", 2.0 * EHA_PI, D_NONE, 2, NULL }, { "rpm", 2.0 * EHA_PI / 60.0, D_FREQ, 2, NULL },
 	{ "Hz", 1.0, D_FREQ, 1, NULL }, { "kHz", 1e3, D_FREQ, 1, NULL },
 	{ "%", 0.01, D_NONE, 0, NULL },
 	/* electric, magnetic */
@@ -611,7 +611,8 @@ int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 		r.dim.s = (signed char)ps.e[2];
 		r.dim.A = (signed char)ps.e[3];
 		r.dim.K = (signed char)ps.e[4];
-		r.has_hz = ps.hz;
+		r.has_hz = (ps.hz & 1) != 0;
+		r.has_angle = (ps.hz & 2) != 0;
 	}
 	if (!isfinite(r.value))
 		return eha_err_set(err, "'%.*s' is out of range in SI units", EHA_TEXT_SHOW, text);

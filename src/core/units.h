@@ -48,6 +48,7 @@ typedef struct eha_quantity {
 	double value;	/* in SI */
 	eha_dim dim;
 	int has_hz;	/* the unit contained Hz (callers may refuse it for rad/s) */
+	int has_angle;	/* the unit contained an angle: rad, rev, deg or rpm */
 } eha_quantity;
 
 /* Parse text into q.  0 on success, -1 with a message in err. */

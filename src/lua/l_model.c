@@ -635,6 +635,39 @@ static int component_tostring(lua_State *L)
 	return 1;
 }
 
+/*
+** __index of a family table (eha.pump, eha.motor, ...): eha.pump.mapp{...}
+** was "attempt to call a nil value (field 'mapp')"; now it names the kind
+** and suggests the nearest one.  The upvalue is the family name.
+*/
+static int family_index(lua_State *L)
+{
+	const char *family = lua_tostring(L, lua_upvalueindex(1));
+	if (lua_type(L, 2) != LUA_TSTRING)
+		return 0;
+	const char *key = lua_tostring(L, 2);
+	size_t flen = strlen(family);
+	const char *best = NULL;
+	int bestd = 1 << 20;
+	luaL_Buffer b;
+	luaL_buffinit(L, &b);
+	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+		const char *name = kinds[i].name;
+		if (strncmp(name, family, flen) != 0 || name[flen] != '.')
+			continue;
+		int d = eha_edit_distance(key, name + flen + 1);
+		if (d < bestd) { bestd = d; best = name; }
+		luaL_addstring(&b, luaL_bufflen(&b) ? ", " : "");
+		luaL_addstring(&b, name);
+	}
+	luaL_pushresult(&b);
+	int len = (int)strlen(key);
+	if (best && bestd <= (len < 6 ? 2 : len / 3 + 1))
+		return lx_error(L, "unknown component kind '%s.%s' (did you mean '%s'? known: %s)",
+		                family, key, best, lua_tostring(L, -1));
+	return lx_error(L, "unknown component kind '%s.%s' (known: %s)", family, key, lua_tostring(L, -1));
+}
+
 void lx_open_model(lua_State *L)
 {
 	/* metatables */
@@ -669,6 +702,12 @@ void lx_open_model(lua_State *L)
 				lua_newtable(L);
 				lua_pushvalue(L, -1);
 				lua_setfield(L, -4, lua_tostring(L, -3));
+				/* unknown kinds of the family raise with a suggestion */
+				lua_createtable(L, 0, 1);                   /* ... name family meta */
+				lua_pushvalue(L, -3);
+				lua_pushcclosure(L, family_index, 1);
+				lua_setfield(L, -2, "__index");
+				lua_setmetatable(L, -2);
 			}
 			lua_pushlightuserdata(L, (void *)&kinds[i]);
 			lua_pushcclosure(L, l_component, 1);

@@ -128,8 +128,14 @@ static int l_signal(lua_State *L)
 			double v;
 			if (f->is_time == 1)
 				v = sig_time(L, -1, what, &EHA_DIM_TIME);
-			else if (f->is_time == 2)
+			else if (f->is_time == 2) {
+				/* cycles per second: Hz as written, an angular rate (rad/s,
+				   rpm) divided by 2 pi */
 				v = sig_time(L, -1, what, &EHA_DIM_FREQ);
+				eha_quantity q;
+				if (lua_type(L, -1) == LUA_TSTRING && eha_units_parse(lua_tostring(L, -1), &q, NULL) == 0 && q.has_angle)
+					v /= 2.0 * 3.14159265358979323846;
+			}
 			else if (f->is_time == 3)
 				v = sig_time(L, -1, what, &EHA_DIM_NONE);
 			else

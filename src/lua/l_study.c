@@ -84,8 +84,9 @@ static int run_actuator(lua_State *L, lx_actuator *a, const eha_signal *cmd, eha
 	if (res->r.status == EHA_ODE_INTERRUPTED) {
 		if (c->abort_flag && *c->abort_flag)
 			lx_error(L, "script stopped: interrupted during a simulation at t = %g s", res->r.t_reached);
-		c->killed = 1;
-		c->kill_reason = "time limit exceeded";
+		/* lx_kill, not only the flag: a pcall around the run must not let the
+		   script carry on (the hook would wait HOOK_COUNT instructions) */
+		lx_kill(L, "time limit exceeded");
 		lx_error(L, "script stopped: time limit of %g s exceeded (--time-limit) during a simulation at t = %g s",
 		         c->opts.time_limit, res->r.t_reached);
 	}

@@ -51,12 +51,17 @@ int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const ch
 	eha_err e;
 	if (eha_units_convert(text, *dim, out, &e) < 0)
 		return eha_err_set(err, "%s: %s", what, e.msg);
-	if (angular) {
-		eha_quantity q;
-		if (eha_units_parse(text, &q, NULL) == 0 && q.has_hz)
-			return eha_err_set(err, "%s: '%s' is a frequency in cycles per second; give an angular rate "
-			                   "(rad/s or rpm): %s = %.6g rad/s", what, text, text, q.value * 2.0 * 3.14159265358979323846);
-	}
+	eha_quantity q;
+	if (eha_units_parse(text, &q, NULL) < 0)
+		return 0;
+	if (angular && q.has_hz)
+		return eha_err_set(err, "%s: '%s' is a frequency in cycles per second; give an angular rate "
+		                   "(rad/s or rpm): %s = %.6g rad/s", what, text, text, q.value * 2.0 * 3.14159265358979323846);
+	/* rad is 1 in SI, so "9.94 cm3" parses as a displacement per radian:
+	   2 pi times too large if the engineer meant per revolution */
+	if (dim == &EHA_DIM_DISPLACEMENT && !q.has_angle)   /* not volumes: same dimension */
+		return eha_err_set(err, "%s: '%s' gives no angle; a displacement is per revolution or per radian "
+		                   "(e.g. '%s/rev')", what, text, text);
 	return 0;
 }
 

@@ -45,8 +45,11 @@ typedef struct eha_lua_ctx {
 	double deadline;           /* monotonic seconds, 0 = none */
 	int killed;                /* a limit tripped: keep raising until the script is out */
 	int mem_refused;           /* the last growth request was refused (see count_alloc) */
+	void *refused_ptr;         /* ... that request, to tell Lua's retry of it from a new one */
+	size_t refused_size;
 	const char *kill_reason;
 	volatile sig_atomic_t *abort_flag;
+	lua_State *main;           /* the state's main thread, for lx_kill from the allocator */
 } eha_lua_ctx;
 
 static inline eha_lua_ctx *lx_ctx(lua_State *L)
@@ -63,6 +66,10 @@ int lx_raise(lua_State *L, const eha_err *err);
 double lx_now(void);
 /* deadline or abort reached (also polled by long simulations) */
 int lx_should_stop(void *ctx);
+/* mark the state killed (a limit tripped; reason "time limit exceeded",
+   "memory limit exceeded" or "interrupted") and make the next instruction of
+   L and of the main thread raise; async-safe like lua_sethook */
+void lx_kill(lua_State *L, const char *reason);
 
 /* value at idx (number in SI, or a string with units) converted to the dimension;
    `what` names it in the message ("cylinder: parameter 'area'") */

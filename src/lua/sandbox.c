@@ -43,6 +43,46 @@ int lx_should_stop(void *p)
 	return c->deadline > 0.0 && lx_now() > c->deadline;
 }
 
+static void limit_hook(lua_State *L, lua_Debug *ar);
+
+/* the hook of L at every instruction and line (lua_sethook is async-safe) */
+static void arm_hook(lua_State *L)
+{
+	if (L != NULL && lua_gethookcount(L) != 1)
+		lua_sethook(L, limit_hook, LUA_MASKCOUNT | LUA_MASKLINE, 1);
+}
+
+/*
+** A limit tripped: the state stays killed and both the running thread and
+** the main thread raise at their next instruction.  Before, a kill noted by
+** a simulation (time limit) or by the allocator took effect only at the next
+** count hook, HOOK_COUNT instructions later: a script that caught the error
+** with pcall and ended before that finished with exit status 0.
+*/
+static void kill_ctx(eha_lua_ctx *c, lua_State *L, const char *reason)
+{
+	if (!c->killed) {
+		c->killed = 1;
+		c->kill_reason = reason;
+	}
+	arm_hook(L);
+	if (c->main != L)
+		arm_hook(c->main);
+}
+
+/* the message of a killed state */
+static void kill_message(const eha_lua_ctx *c, char *msg, size_t n)
+{
+	/* snprintf: luaL_error's format knows no %g */
+	if (c->kill_reason[0] == 't')
+		snprintf(msg, n, "script stopped: time limit of %g s exceeded (--time-limit)", c->opts.time_limit);
+	else if (c->kill_reason[0] == 'm')
+		snprintf(msg, n, "script stopped: memory limit of %zu MiB exceeded (--memory-limit)",
+		         c->opts.memory_limit >> 20);
+	else
+		snprintf(msg, n, "script stopped: %s", c->kill_reason);
+}
+
 /*
 ** The allocator: counts bytes, refuses growth past the budget.  Lua answers
 ** a refusal with an emergency collection and asks once more; a second
@@ -63,15 +103,22 @@ static void *count_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 	}
 	if (c->opts.memory_limit > 0 && nsize > osize &&
 	    c->mem_used - osize + nsize > c->opts.memory_limit) {
-		if (c->mem_refused && !c->killed) {
-			c->killed = 1;
-			c->kill_reason = "memory limit exceeded";
-		}
+		/* arm the hook now: a script that catches the error and ends
+		   within HOOK_COUNT instructions must not get away with it */
+		if (c->mem_refused)
+			kill_ctx(c, c->main, "memory limit exceeded");
 		c->mem_refused = 1;
+		c->refused_ptr = ptr;
+		c->refused_size = nsize;
 		return NULL;
 	}
 	void *np = realloc(ptr, nsize);
 	if (np != NULL) {
+		/* Lua retries only some requests (not those of luaL_Buffer, nor
+		   during a collection): another growth after a refusal means the
+		   refused one was final and "not enough memory" is on its way */
+		if (c->mem_refused && nsize > osize && !(ptr == c->refused_ptr && nsize == c->refused_size))
+			kill_ctx(c, c->main, "memory limit exceeded");
 		c->mem_refused = 0;
 		c->mem_used = c->mem_used - osize + nsize;
 		if (c->mem_used > c->mem_peak)
@@ -86,27 +133,25 @@ static void limit_hook(lua_State *L, lua_Debug *ar)
 	char msg[160];
 	(void)ar;
 	if (!c->killed) {
-		if (c->abort_flag && *c->abort_flag)
-			c->kill_reason = "interrupted";
+		if (c->mem_refused)           /* a refusal not retried (see count_alloc) */
+			kill_ctx(c, L, "memory limit exceeded");
+		else if (c->abort_flag && *c->abort_flag)
+			kill_ctx(c, L, "interrupted");
 		else if (c->deadline > 0.0 && lx_now() > c->deadline)
-			c->kill_reason = "time limit exceeded";
+			kill_ctx(c, L, "time limit exceeded");
 		else
 			return;
-		c->killed = 1;
 	}
 	/* from now on every instruction raises: no pcall can carry on (also
 	   when the kill came from the allocator or a simulation) */
-	if (lua_gethookcount(L) != 1)
-		lua_sethook(L, limit_hook, LUA_MASKCOUNT | LUA_MASKLINE, 1);
-	/* snprintf: luaL_error's format knows no %g */
-	if (c->kill_reason[0] == 't')
-		snprintf(msg, sizeof msg, "script stopped: time limit of %g s exceeded (--time-limit)", c->opts.time_limit);
-	else if (c->kill_reason[0] == 'm')
-		snprintf(msg, sizeof msg, "script stopped: memory limit of %zu MiB exceeded (--memory-limit)",
-		         c->opts.memory_limit >> 20);
-	else
-		snprintf(msg, sizeof msg, "script stopped: %s", c->kill_reason);
+	kill_ctx(c, L, c->kill_reason);
+	kill_message(c, msg, sizeof msg);
 	luaL_error(L, "%s", msg);
+}
+
+void lx_kill(lua_State *L, const char *reason)
+{
+	kill_ctx(lx_ctx(L), L, reason);
 }
 
 /* print() in test mode: every line becomes a TAP comment */
@@ -223,6 +268,38 @@ static void set_searchers(lua_State *L)
 	lua_pop(L, 2);
 }
 
+/*
+** __index of _G, os and package in the sandbox: a name the sandbox removed
+** raises "os.execute is not available in the sandbox" instead of the puzzling
+** "attempt to call a nil value (field 'execute')"; other absent names are nil
+** as usual.  Upvalue 1: name -> message.
+*/
+static int denied_index(lua_State *L)
+{
+	lua_settop(L, 2);
+	if (lua_rawget(L, lua_upvalueindex(1)) == LUA_TSTRING)
+		return luaL_error(L, "%s", lua_tostring(L, -1));
+	lua_pushnil(L);
+	return 1;
+}
+
+/* the table at idx (a library, or _G when prefix is "") explains its removed names */
+static void explain_denied(lua_State *L, int idx, const char *prefix, const char *const *names)
+{
+	idx = lua_absindex(L, idx);
+	lua_newtable(L);                                            /* messages */
+	for (const char *const *d = names; *d; d++) {
+		lua_pushfstring(L, "%s%s%s is not available in ehalab's sandbox (ehalab --trust lifts it)",
+		                prefix, prefix[0] ? "." : "", *d);
+		lua_setfield(L, -2, *d);
+	}
+	lua_createtable(L, 0, 1);                                   /* messages meta */
+	lua_insert(L, -2);                                          /* meta messages */
+	lua_pushcclosure(L, denied_index, 1);
+	lua_setfield(L, -2, "__index");
+	lua_setmetatable(L, idx);
+}
+
 static void open_sandbox(lua_State *L)
 {
 	static const luaL_Reg libs[] = {
@@ -261,6 +338,15 @@ static void open_sandbox(lua_State *L)
 	lua_setfield(L, -2, "cpath");
 	lua_pushnil(L);
 	lua_setfield(L, -2, "searchpath");
+	static const char *const pkg_deny[] = { "loadlib", "searchpath", NULL };
+	explain_denied(L, -1, "package", pkg_deny);
+	lua_pop(L, 1);
+	lua_getglobal(L, "os");
+	explain_denied(L, -1, "os", os_deny);
+	lua_pop(L, 1);
+	static const char *const g_deny[] = { "io", "debug", "dofile", "loadfile", NULL };
+	lua_pushglobaltable(L);
+	explain_denied(L, -1, "", g_deny);
 	lua_pop(L, 1);
 	set_searchers(L);
 }
@@ -295,6 +381,7 @@ lua_State *eha_lua_new(const eha_lua_opts *o, volatile sig_atomic_t *abort_flag,
 		return NULL;
 	}
 	*(eha_lua_ctx **)lua_getextraspace(L) = c;
+	c->main = L;
 	if (o->trust)
 		open_trusted(L, o);
 	else
@@ -349,9 +436,23 @@ int eha_lua_pcall(lua_State *L, int nargs, int nres, char *errbuf, size_t errn)
 	lua_insert(L, base);
 	int status = lua_pcall(L, nargs, nres, base);
 	lua_remove(L, base);
+	eha_lua_ctx *c = lx_ctx(L);
+	if (c->mem_refused)                   /* the last refusal was final (see count_alloc) */
+		kill_ctx(c, L, "memory limit exceeded");
+	if (status == LUA_OK && c->killed) {
+		/* a stop the script swallowed (pcall) and then ended: still a stop */
+		lua_settop(L, base - 1);
+		kill_message(c, errbuf, errn);
+		return LUA_ERRRUN;
+	}
 	if (status != LUA_OK) {
-		eha_lua_ctx *c = lx_ctx(L);
-		if (status == LUA_ERRMEM)
+		const char *msg = lua_tostring(L, -1);
+		if (c->killed && (msg == NULL || strstr(msg, "script stopped") == NULL)) {
+			/* e.g. luaL_Buffer's "not enough memory": say which limit */
+			kill_message(c, errbuf, errn);
+			if (msg != NULL && status != LUA_ERRMEM)
+				snprintf(errbuf + strlen(errbuf), errn - strlen(errbuf), "\n%s", msg);
+		} else if (status == LUA_ERRMEM)
 			snprintf(errbuf, errn, "script stopped: memory limit of %zu MiB exceeded (--memory-limit)",
 			         c->opts.memory_limit >> 20);
 		else

@@ -1,25 +1,52 @@
 /*
-** controller.h -- position controllers.
+** controller.h -- position controllers: P, PI and PID with an output stage.
 **
-** pi: the EHA study's controller (Fig. 4): the position error e = x_ref - x
-** goes through a PI law u = kp e + ki * integral(e), and the flow gain turns
-** u into a flow demand q = flow_gain * u (5.33e-3 m^2/s in the paper).  The
-** actuator then asks the pump's inverse speed map for the speed that delivers
-** q at the present pressure.  Anti-windup by conditional integration: the
-** integral holds while the motor command is at its limit and the error would
-** drive it further.
+** The law works on the position error e = x_ref - x (m):
+**     u = kp e + ki integral(e) + kd de/dt + k_ff dx_ref/dt,   |u| <= output_max
+** with de/dt = dx_ref/dt - v taken from the measured rod velocity, so the
+** derivative needs no filter state.  u is in metres; the output stage turns
+** it into what the actuator's drive takes, through exactly one gain:
+**     flow_gain          m^2/s      a flow demand q = flow_gain u, which the
+**                                   actuator turns into a speed (inverse pump
+**                                   map, EHA study Fig. 4) or a displacement
+**     speed_gain         1/s        a motor speed command (rad/s per m)
+**     voltage_gain       V/m        a motor voltage (Frischemeier 5.3:
+**                                   U = K_DC (w - x))
+**     displacement_gain  m^3/(rad m) a servopump displacement (Frischemeier
+**                                   5.2: V_g,soll = K_Vg (w - x))
+** Anti-windup by conditional integration: the integral holds while the
+** output (or the drive's command behind it) is at its limit and the error
+** would drive it further.
 */
 #ifndef EHA_CONTROLLER_H
 #define EHA_CONTROLLER_H
 
 #include "model/param.h"
 
-typedef struct eha_pi {
-	double kp, ki;        /* proportional (1) and integral (1/s) gains */
-	double flow_gain;     /* m^2/s: flow demand per metre of controller output */
-	double anti_windup;   /* 1: conditional integration, 0: none */
-} eha_pi;
+typedef struct eha_pid {
+	double kp, ki, kd;        /* 1, 1/s, s */
+	double feedforward;       /* k_ff, s: command-velocity feedforward */
+	double output_max;        /* m; NAN: no limit of its own */
+	double anti_windup;       /* 1: conditional integration, 0: none */
+	double flow_gain;         /* m^2/s   } exactly one of these */
+	double speed_gain;        /* 1/s     } is given (NAN otherwise) */
+	double voltage_gain;      /* V/m     } */
+	double displacement_gain; /* m^2/rad } */
+	double sample_rate;       /* Hz, discrete (Lua) controllers only */
+} eha_pid;
 
-extern const eha_component_desc eha_pi_desc;
+typedef enum eha_ctrl_output {
+	EHA_CTRL_FLOW, EHA_CTRL_SPEED, EHA_CTRL_VOLTAGE, EHA_CTRL_DISPLACEMENT
+} eha_ctrl_output;
+
+/* the foundation's name, until the FPVS system moves to hydrostatic.c */
+typedef eha_pid eha_pi;
+
+extern const eha_component_desc eha_p_desc, eha_pi_desc, eha_pid_desc, eha_ctrl_lua_desc;
+
+/* which output gain is given, and its value */
+eha_ctrl_output eha_pid_output(const eha_pid *c, double *gain);
+/* the output gain's name, "flow_gain", ... */
+const char *eha_ctrl_output_name(eha_ctrl_output o);
 
 #endif

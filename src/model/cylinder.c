@@ -30,6 +30,8 @@ static int cylinder_check(void *obj, eha_err *err)
 		c->x_min = -0.5 * c->stroke;
 		c->x_max = 0.5 * c->stroke;
 	}
+	if (isnan(c->area_b))
+		c->area_b = c->area;
 	if (c->dead_volume + c->line_volume <= 0.0)
 		return eha_err_set(err, "cylinder: dead_volume + line_volume must be > 0 m^3 (a chamber at the end of stroke needs fluid)");
 	return 0;
@@ -37,7 +39,9 @@ static int cylinder_check(void *obj, eha_err *err)
 
 static const eha_param cylinder_params[] = {
 	{ "area", &EHA_DIM_AREA, offsetof(eha_cylinder, area), 0, 0, INFINITY,
-	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^2", "piston area (each side)" },
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^2", "piston area of side A (each side when area_b is not given)" },
+	{ "area_b", &EHA_DIM_AREA, offsetof(eha_cylinder, area_b), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "m^2", "piston area of side B: the annulus of a single-rod cylinder (default: area)" },
 	{ "stroke", &EHA_DIM_LENGTH, offsetof(eha_cylinder, stroke), 0, 0, INFINITY,
 	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "m", "stop-to-stop stroke; x runs from -stroke/2 to +stroke/2" },
 	{ "x_min", &EHA_DIM_LENGTH, offsetof(eha_cylinder, x_min), 0, -INFINITY, INFINITY,
@@ -50,6 +54,8 @@ static const eha_param cylinder_params[] = {
 	  0, "m^3", "volume of the lines and pump port on each side" },
 	{ "leakage", &EHA_DIM_LEAK, offsetof(eha_cylinder, leakage), 0.0, 0, INFINITY,
 	  0, "m^3/(Pa s)", "internal (piston) leakage coefficient" },
+	{ "external_leakage", &EHA_DIM_LEAK, offsetof(eha_cylinder, external_leakage), 0.0, 0, INFINITY,
+	  0, "m^3/(Pa s)", "external (rod seal) leakage of each chamber to ambient" },
 	{ "stop_stiffness", &EHA_DIM_STIFFNESS, offsetof(eha_cylinder, stop_stiffness), 1e8, 0, INFINITY,
 	  EHA_P_LO_OPEN, "N/m", "end stop contact stiffness" },
 	{ "stop_damping", &EHA_DIM_DAMPING, offsetof(eha_cylinder, stop_damping), 1e5, 0, INFINITY,
@@ -58,4 +64,15 @@ static const eha_param cylinder_params[] = {
 
 const eha_component_desc eha_cylinder_desc = {
 	"cylinder", cylinder_params, EHA_NPARAMS(cylinder_params), sizeof(eha_cylinder), cylinder_check
+};
+
+static const eha_dim DIM_QUADRATIC_DAMPING = { -1, 1, 0, 0, 0 };   /* N s^2/m^2 = kg/m */
+
+static const eha_param damper_params[] = {
+	{ "coefficient", &DIM_QUADRATIC_DAMPING, offsetof(eha_damper, coefficient), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "N s^2/m^2", "k_by of F = k_by v^2 (Frischemeier, damping mode)" },
+};
+
+const eha_component_desc eha_damper_desc = {
+	"damper", damper_params, EHA_NPARAMS(damper_params), sizeof(eha_damper), NULL
 };

@@ -52,4 +52,35 @@ static inline double eha_lugre_energy(const eha_lugre *f, double z)
 	return 0.5 * f->set[z >= 0.0 ? 0 : 1].sigma0 * z * z;
 }
 
+
+/*
+** coulomb, stribeck: dry friction with stiction (Frischemeier 5.1).  While
+** the rod sticks (v = 0) it stays stuck as long as the net force stays within
+** the break-away force Fs; once it slides in direction dir the friction is
+**     F = dir * g(v) + d v,   g(v) = Fc                          (coulomb)
+**                             g(v) = Fc + (Fs - Fc) exp(-(v/vs)^2) (stribeck)
+** The stick and slip phases are separate modes switched by root functions
+** (the system's), so each mode's law is smooth and no regularisation of
+** sign(v) is needed.
+*/
+typedef struct eha_dry_friction {
+	double coulomb;             /* Fc, N */
+	double breakaway;           /* Fs, N (>= Fc) */
+	double viscous;             /* d, N s/m */
+	double stribeck_velocity;   /* vs, m/s; 0 for pure Coulomb */
+} eha_dry_friction;
+
+extern const eha_component_desc eha_coulomb_desc, eha_stribeck_desc;
+
+/* friction force while sliding in direction dir (+1, -1) at velocity v */
+static inline double eha_dry_slip_force(const eha_dry_friction *f, double v, double dir)
+{
+	double g = f->coulomb;
+	if (f->stribeck_velocity > 0.0) {
+		double r = v / f->stribeck_velocity;
+		g += (f->breakaway - f->coulomb) * exp(-r * r);
+	}
+	return dir * g + f->viscous * v;
+}
+
 #endif

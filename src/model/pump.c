@@ -142,3 +142,51 @@ double eha_pump_map_speed_for(const eha_pump_map *p, double q, double dp)
 	double w0 = eha_table2_eval(&p->speed, 0.0, adp);   /* speed that only covers leakage */
 	return sgn(q) * (eha_table2_eval(&p->speed, fabs(q), adp) - w0) + sgn(dp) * w0;
 }
+
+/* ------------------------------------------------------------ linear, servo */
+
+#define LINEAR_COMMON \
+	{ "leak_speed", &EHA_DIM_NONE, offsetof(eha_pump_linear, leak_speed), 0.0, 0, 1, \
+	  EHA_P_HI_OPEN, "", "speed-related leakage K_Lin as a fraction of D w (Frischemeier eq. 10)" }, \
+	{ "leak_pressure", &EHA_DIM_LEAK, offsetof(eha_pump_linear, leak_pressure), 0.0, 0, INFINITY, \
+	  0, "m^3/(Pa s)", "pressure-related leakage K_Lp (Frischemeier eq. 10)" }, \
+	{ "drain", &EHA_DIM_LEAK, offsetof(eha_pump_linear, drain), 0.0, 0, INFINITY, \
+	  0, "m^3/(Pa s)", "case drain coefficient, each port to the case at reservoir pressure" }, \
+	{ "inertia", &EHA_DIM_INERTIA, offsetof(eha_pump_linear, inertia), 0.0, 0, INFINITY, \
+	  0, "kg m^2", "rotor inertia J_P, added to the motor's" }, \
+	{ "viscous", &EHA_DIM_ROT_DAMPING, offsetof(eha_pump_linear, viscous), 0.0, 0, INFINITY, \
+	  0, "N m s", "viscous friction torque coefficient d_P" }, \
+	{ "friction", &EHA_DIM_TORQUE, offsetof(eha_pump_linear, friction), 0.0, 0, INFINITY, \
+	  0, "N m", "Coulomb friction torque M_P,fric" }, \
+	/* 1 bar: small against working pressures (100-300 bar), large against \
+	   the solver's pressure tolerance, so the reversal is resolved smoothly */ \
+	{ "dp_smooth", &EHA_DIM_PRESSURE, offsetof(eha_pump_linear, dp_smooth), 1e5, 0, INFINITY, \
+	  EHA_P_LO_OPEN, "Pa", "pressure over which the speed-related leakage reverses (numerical)" }
+
+static const eha_param linear_params[] = {
+	{ "displacement", &EHA_DIM_DISPLACEMENT, offsetof(eha_pump_linear, displacement), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/rad", "geometric displacement (\"2.1 cm3/rev\")" },
+	LINEAR_COMMON,
+};
+
+const eha_component_desc eha_pump_linear_desc = {
+	"pump.linear", linear_params, EHA_NPARAMS(linear_params), sizeof(eha_pump_linear), NULL
+};
+
+static const eha_param servo_params[] = {
+	{ "displacement", &EHA_DIM_DISPLACEMENT, offsetof(eha_pump_linear, displacement), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/rad", "largest displacement D_max (the limit +-D_max)" },
+	{ "stroke_time", &EHA_DIM_TIME, offsetof(eha_pump_linear, stroke_time), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "s", "rate limit: time from zero to full displacement" },
+	{ "wn", &EHA_DIM_FREQ, offsetof(eha_pump_linear, wn), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN | EHA_P_ANGULAR, "rad/s", "natural frequency of the displacement PT2 (w_stell)" },
+	/* Frischemeier gives no value; 0.7 is the usual tuning of a P-controlled
+	   position loop with a lag (4.6 % overshoot) */
+	{ "zeta", &EHA_DIM_NONE, offsetof(eha_pump_linear, zeta), 0.7, 0, INFINITY,
+	  EHA_P_LO_OPEN, "", "damping ratio of the displacement PT2 (zeta_stell)" },
+	LINEAR_COMMON,
+};
+
+const eha_component_desc eha_pump_servo_desc = {
+	"pump.servo", servo_params, EHA_NPARAMS(servo_params), sizeof(eha_pump_linear), NULL
+};

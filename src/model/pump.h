@@ -17,6 +17,8 @@
 #ifndef EHA_PUMP_H
 #define EHA_PUMP_H
 
+#include <math.h>
+
 #include "core/table.h"
 #include "model/param.h"
 
@@ -46,5 +48,68 @@ double eha_pump_map_flow(const eha_pump_map *p, double w, double dp, double *q_l
 double eha_pump_map_torque(const eha_pump_map *p, double w, double dp, double *t_loss);
 /* speed for a wanted net flow q at dp = pA - pB, extended to four quadrants */
 double eha_pump_map_speed_for(const eha_pump_map *p, double q, double dp);
+
+
+/*
+** linear: a fixed-displacement pump with the linearised leakage of
+** Frischemeier eqs (9)-(11):
+**     Q      = D w - q_leak                                   (9)
+**     q_leak = K_Lin |D w| s(dp) + K_Lp dp                     (10)
+**     T      = D dp + d_P w + M_P,fric sign(w)                 (11, plus the
+**              friction that Frischemeier awards to the motor shaft)
+** K_Lin is the speed-related leakage as a fraction of the displaced flow and
+** K_Lp the pressure-related (laminar) leakage.  Eq. (10) is written for a
+** pump delivering against pressure; s(dp) = dp / sqrt(dp^2 + dp_smooth^2)
+** turns the speed-related part so that it always flows from the high- to the
+** low-pressure port (q_leak dp >= 0: leakage never generates power when the
+** load drives the pump), and is 1 for |dp| >> dp_smooth, as in eq. (10).
+**
+** servo: the same pump with a variable displacement (the EHA-SP servopump,
+** Frischemeier 5.2): D = eps D_max with eps in [-1, 1] following a PT2 from
+** its command, with its rate limited to 1/stroke_time (full displacement from
+** zero in stroke_time) and its value to +-1.
+*/
+typedef struct eha_pump_linear {
+	double displacement;   /* D, or D_max of a servopump, m^3/rad */
+	double leak_speed;     /* K_Lin, 1 (fraction of D w) */
+	double leak_pressure;  /* K_Lp, m^3/(s Pa) */
+	double drain;          /* case drain each port to the case, m^3/(s Pa) */
+	double inertia;        /* J_P, kg m^2, added to the motor's */
+	double viscous;        /* d_P, N m s/rad */
+	double friction;       /* M_P,fric, N m, Coulomb, opposing rotation */
+	double dp_smooth;      /* Pa, see s(dp) above */
+	double wn, zeta;       /* servo: displacement PT2, rad/s and 1 */
+	double stroke_time;    /* servo: rate limit, s from 0 to D_max */
+} eha_pump_linear;
+
+extern const eha_component_desc eha_pump_linear_desc, eha_pump_servo_desc;
+
+/* delivered flow B to A of displacement D at speed w and dp = pA - pB; *q_leak from A to B */
+static inline double eha_pump_linear_flow(const eha_pump_linear *p, double D, double w, double dp, double *q_leak)
+{
+	double s = dp / sqrt(dp * dp + p->dp_smooth * p->dp_smooth);
+	double ql = p->leak_speed * fabs(D * w) * s + p->leak_pressure * dp;
+	*q_leak = ql;
+	return D * w - ql;
+}
+
+/* ideal torque D dp; *t_fric = d_P w + M_P,fric dir (dir: sign of w, or of the
+   tendency to move when w = 0) */
+static inline double eha_pump_linear_torque(const eha_pump_linear *p, double D, double w, double dp,
+                                            double dir, double *t_fric)
+{
+	*t_fric = p->viscous * w + p->friction * dir;
+	return D * dp;
+}
+
+/* speed needed for a net flow q at dp with displacement D (inverse of eq. 9) */
+static inline double eha_pump_linear_speed_for(const eha_pump_linear *p, double D, double q, double dp)
+{
+	double s = dp / sqrt(dp * dp + p->dp_smooth * p->dp_smooth);
+	double need = q + p->leak_pressure * dp;
+	/* D w (1 - K_Lin s sign(w)) = need, with sign(w) = sign(need) */
+	double k = 1.0 - p->leak_speed * s * (need >= 0.0 ? 1.0 : -1.0);
+	return need / (D * k);
+}
 
 #endif

@@ -39,3 +39,15 @@ static const eha_param check_params[] = {
 const eha_component_desc eha_check_desc = {
 	"valve.check", check_params, EHA_NPARAMS(check_params), sizeof(eha_check), NULL
 };
+
+static const eha_param shuttle_params[] = {
+	{ "conductance", &EHA_DIM_LEAK, offsetof(eha_shuttle, conductance), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/(Pa s)", "laminar conductance of the open side to the reservoir" },
+	/* 5 bar: a few times the reservoir pressure, well below working pressure */
+	{ "dp_switch", &EHA_DIM_PRESSURE, offsetof(eha_shuttle, dp_switch), 5e5, 0, INFINITY,
+	  EHA_P_LO_OPEN, "Pa", "pressure difference over which the shuttle shifts" },
+};
+
+const eha_component_desc eha_shuttle_desc = {
+	"valve.shuttle", shuttle_params, EHA_NPARAMS(shuttle_params), sizeof(eha_shuttle), NULL
+};

@@ -48,4 +48,28 @@ static inline double eha_check_flow(const eha_check *c, double dp)
 	return c->k * d / sqrt(sqrt(d * d + c->dp_transition * c->dp_transition));
 }
 
+/*
+** shuttle: the flow-balancing valve of a single-rod EHA.  A differential
+** cylinder takes (A_A - A_B) v more or less from one side than the pump moves;
+** a pilot-operated shuttle connects the low-pressure side to the reservoir.
+** Modelled as a laminar conductance from each side to the reservoir, weighted
+** by how far the other side's pressure is above it: w_B = (1 + tanh(dp/dp_switch))/2
+** for side B (low when dp = p_A - p_B > 0), w_A = 1 - w_B.  Every flow runs
+** down its own pressure difference, so the valve only dissipates.
+*/
+typedef struct eha_shuttle {
+	double conductance;    /* m^3/(s Pa) of the open side */
+	double dp_switch;      /* Pa: pressure difference that shifts the spool */
+} eha_shuttle;
+
+extern const eha_component_desc eha_shuttle_desc;
+
+/* flows from the reservoir into sides A and B */
+static inline void eha_shuttle_flows(const eha_shuttle *v, double pa, double pb, double pr, double *qa, double *qb)
+{
+	double wb = 0.5 * (1.0 + tanh((pa - pb) / v->dp_switch));
+	*qa = (1.0 - wb) * v->conductance * (pr - pa);
+	*qb = wb * v->conductance * (pr - pb);
+}
+
 #endif

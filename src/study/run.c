@@ -148,12 +148,48 @@ static void close_ledger(const eha_system *s, const double *e0, const double *y1
 	b->relative = fabs(b->input) > 0.0 ? b->residual / fabs(b->input) : 0.0;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/*
+** The solver stops (and restarts) at every break of the command and of the
+** load signal, however many there are (a piecewise-linear table may have
+** thousands of points), and at every sample of a discrete controller.
+** Returns the count, sorted and without duplicates, in *out (malloc'd).
+*/
+static int stop_times(const eha_system *s, double duration, double **out)
+{
+	int nc = s->command_fn ? 0 : eha_signal_breaks(&s->command, 0.0, duration, NULL, 0);
+	int nl = s->has_load && !s->load_fn ? eha_signal_breaks(&s->load, 0.0, duration, NULL, 0) : 0;
+	long ns = s->sample_fn && s->sample_period > 0.0 ? (long)floor(duration / s->sample_period + 1e-9) : 0;
+	size_t n = (size_t)nc + (size_t)nl + (size_t)ns;
+	double *t = malloc(sizeof(double) * (n > 0 ? n : 1));
+	if (t == NULL)
+		return -1;
+	int k = 0;
+	if (nc)
+		k += eha_signal_breaks(&s->command, 0.0, duration, t, nc);
+	if (nl)
+		k += eha_signal_breaks(&s->load, 0.0, duration, t + k, nl);
+	for (long j = 1; j <= ns; j++)
+		t[k++] = (double)j * s->sample_period;
+	qsort(t, (size_t)k, sizeof(double), cmp_double);
+	int m = 0;
+	for (int j = 0; j < k; j++)
+		if (m == 0 || t[j] > t[m - 1] * (1 + 1e-12))
+			t[m++] = t[j];
+	*out = t;
+	return m;
+}
+
 int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 {
 	const eha_system_class *cls = s->cls;
 	run_ctx c = { .sys = s, .r = r, .o = o };
 	double y0[EHA_MAX_STATES], y[EHA_MAX_STATES], atol[EHA_MAX_STATES];
-	double tstops[64];
 	eha_err e = { "" };
 
 	r->cls = cls;
@@ -187,9 +223,12 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	for (int k = 0; k < nout; k++)
 		tout[k] = k * o->dt_out;
 	tout[nout - 1] = fmin(tout[nout - 1], o->duration);
-	int nstops = eha_signal_breaks(&s->command, 0.0, o->duration, tstops, 64);
-	if (nstops < 0)
-		nstops = 0;
+	double *tstops = NULL;
+	int nstops = stop_times(s, o->duration, &tstops);
+	if (nstops < 0) {
+		free(tout);
+		return eha_err_set(err, "run: out of memory for the stop times");
+	}
 
 	eha_ode_problem p = {
 		.n = cls->nstates, .nroots = cls->nroots, .nquad = cls->npower,
@@ -203,6 +242,7 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	clock_gettime(CLOCK_MONOTONIC, &t1);
 	r->wall_time = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
 	free(tout);
+	free(tstops);
 	close_ledger(s, e0, y, r);
 	if (r->status != EHA_ODE_OK) {
 		snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);

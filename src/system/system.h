@@ -62,11 +62,60 @@ typedef struct eha_system_class {
 	void (*stored_energy)(const eha_system *s, const double *y, double *E);
 } eha_system_class;
 
-/* every architecture struct starts with this */
+/* a function of time supplied by the caller (a Lua function); sets *fail on error */
+typedef double (*eha_time_fn)(void *user, double t, int *fail);
+/* an external load force of time, position and velocity; sets *fail on error */
+typedef double (*eha_force_fn)(void *user, double t, double x, double v, int *fail);
+/* a discrete controller: from the outputs at a sample time, the controller
+   output u (m, before the output gain); < 0 on error */
+typedef int (*eha_sample_fn)(void *user, double t, const double *out, double *u);
+
+/*
+** Every architecture struct starts with this.  The study sets the command
+** (a signal, or a function when command_fn is set), whether it is a position
+** (closed loop) or the drive's own input (open loop), the external load and
+** a discrete controller's hook; the architecture reads them in eval().
+*/
 struct eha_system {
 	const eha_system_class *cls;
-	eha_signal command;     /* the position command (set by the study) */
+	eha_signal command;     /* the command signal */
+	eha_time_fn command_fn; /* or a function of time (NULL: use the signal) */
+	int open_loop;          /* 1: the command drives the motor or valve directly */
+	eha_signal load;        /* external load force signal (N, opposing extension) */
+	int has_load;
+	eha_force_fn load_fn;   /* or a function of t, x, v */
+	void *fn_user;          /* passed to command_fn, load_fn and sample_fn */
+	eha_sample_fn sample_fn;/* a discrete controller, NULL for the built-in laws */
+	double sample_period;   /* s */
+	double u_hold;          /* the discrete controller's output, held between samples */
+	int fn_failed;          /* a callback failed: the run stops (its message is the caller's) */
 };
+
+/* the command and the external load at t (0 N without a load); a failed
+   callback sets s->fn_failed */
+double eha_system_command(eha_system *s, double t);
+double eha_system_load(eha_system *s, double t, double x, double v);
+
+/*
+** Layout of an architecture whose states, outputs and ledger terms depend on
+** its components: the architecture computes a full, fixed list and the
+** layout keeps the ones this instance has (a DC motor has a current, a
+** speed-source motor has none), so that the solver, the result channels and
+** the ledger see only what exists.
+*/
+typedef struct eha_layout {
+	int nstates, noutputs, npower;                 /* kept */
+	int state[EHA_MAX_STATES];                     /* kept index -> full index */
+	int out[EHA_MAX_OUTPUTS], pw[EHA_MAX_POWER];
+	eha_channel outputs[EHA_MAX_OUTPUTS];
+	eha_power_term power[EHA_MAX_POWER];
+} eha_layout;
+
+/* keep the full entries whose flag is set; fill cls's counts and arrays */
+void eha_layout_build(eha_layout *l, eha_system_class *cls,
+                      int nfs, const int *keep_state,
+                      int nfo, const eha_channel *outs, const int *keep_out,
+                      int nfp, const eha_power_term *pws, const int *keep_pw);
 
 const char *eha_pw_kind_name(eha_pw_kind k);
 

@@ -7,7 +7,7 @@
 
 #include "core/metrics.h"
 #include "study/run.h"
-#include "system/fpvs.h"
+#include "system/hydrostatic.h"
 #include "tap.h"
 
 #define PI 3.14159265358979323846
@@ -34,32 +34,40 @@ static void make_pump(eha_pump_map *p)
 }
 
 /* the EHA study actuator (same parameters as examples/eha_study_20kN.lua) */
-static void make_eha(eha_fpvs *a)
+static void make_eha(eha_hydrostatic *a)
 {
-	*a = (eha_fpvs){ 0 };
-	a->base.cls = &eha_fpvs_class;
+	*a = (eha_hydrostatic){ 0 };
+	a->arch = EHA_ARCH_FPVS;
 	a->fluid = (eha_fluid){ 1.3e9, 850 };
-	a->motor = (eha_motor_lag2){ 20, 1, 188 };
-	make_pump(&a->pump);
-	a->cyl = (eha_cylinder){ 2.372e-3, 0.1, -0.05, 0.05, 3e-5, 1e-3, 1e-14, 1e8, 1e5 };
-	a->fric.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
-	a->fric.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
-	a->has_friction = 1;
+	a->motor_type = EHA_MOTOR_LAG2;
+	a->lag2 = (eha_motor_lag2){ 20, 1, 188 };
+	a->pump_type = EHA_PUMP_MAP;
+	make_pump(&a->pmap);
+	a->cyl = (eha_cylinder){ .area = 2.372e-3, .area_b = 2.372e-3, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
+	                         .dead_volume = 3e-5, .line_volume = 1e-3, .leakage = 1e-14,
+	                         .stop_stiffness = 1e8, .stop_damping = 1e5 };
+	a->friction_type = EHA_FRICTION_LUGRE;
+	a->lugre.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
+	a->lugre.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
 	a->load = (eha_load){ 100, 4e5, 0, 0 };
 	a->relief = (eha_relief){ 25e6, 1.667e-3, 2.5e6 };
 	a->has_relief = 1;
 	a->check = (eha_check){ 7.5e-7, 1e5, 1e4 };
 	a->has_check = 1;
 	a->res.pressure = 1e6;
-	a->ctrl = (eha_pi){ 2.2, 0.3, 5.33e-3, 1 };
+	a->ctrl = (eha_pid){ .kp = 2.2, .ki = 0.3, .flow_gain = 5.33e-3, .anti_windup = 1, .output_max = NAN,
+	                    .speed_gain = NAN, .voltage_gain = NAN, .displacement_gain = NAN };
+	eha_err err;
+	if (eha_hydrostatic_init(a, &err) < 0)
+		printf("# %s\n", err.msg);
 }
 
-static int run_step(eha_fpvs *a, double from, double to, double duration, eha_result *r, eha_err *err)
+static int run_step(eha_hydrostatic *a, double from, double to, double duration, eha_result *r, eha_err *err)
 {
 	a->base.command = (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.0, .y0 = from, .y1 = to };
 	eha_run_opts o = { .duration = duration, .dt_out = 1e-3, .rtol = 1e-6 };
 	r->cap = eha_run_samples(&o);
-	r->data = malloc(sizeof(double) * (size_t)r->cap * (size_t)eha_result_channels(&eha_fpvs_class));
+	r->data = malloc(sizeof(double) * (size_t)r->cap * (size_t)eha_result_channels(a->base.cls));
 	return eha_run(&a->base, &o, r, err);
 }
 
@@ -123,7 +131,7 @@ int main(void)
 	/* the actuator: the three steps of the study, ledger closed within 0.5 % */
 	static const double steps[3] = { 0.01, 0.025, 0.05 };
 	for (int k = 0; k < 3; k++) {
-		eha_fpvs a;
+		eha_hydrostatic a;
 		eha_result r = { 0 };
 		make_eha(&a);
 		int rc = run_step(&a, 0.0, steps[k], 10.0, &r, &err);
@@ -143,7 +151,7 @@ int main(void)
 
 	/* into the end stop: start at -40 mm and command the upper stop's 50 mm through a spring-free load */
 	{
-		eha_fpvs a;
+		eha_hydrostatic a;
 		eha_result r = { 0 };
 		make_eha(&a);
 		a.load.spring = 0.0;

@@ -108,6 +108,11 @@ int main(void)
 	/* has_hz */
 	tap_ok(eha_units_parse("2 kHz", &q, &e) == 0 && q.has_hz == 1 && q.value == 2000.0, "has_hz set for kHz");
 	tap_ok(eha_units_parse("2 rad/s", &q, &e) == 0 && q.has_hz == 0, "has_hz clear for rad/s");
+	/* has_angle: a displacement without an angle is ambiguous (per rev or per rad?) */
+	tap_ok(eha_units_parse("9.94 cm3/rev", &q, &e) == 0 && q.has_angle == 1, "has_angle set for cm3/rev");
+	tap_ok(eha_units_parse("1800 rpm", &q, &e) == 0 && q.has_angle == 1 && q.has_hz == 0, "has_angle set for rpm");
+	tap_ok(eha_units_parse("9.94 cm3", &q, &e) == 0 && q.has_angle == 0, "has_angle clear for cm3");
+	tap_ok(eha_units_parse("50 Hz", &q, &e) == 0 && q.has_angle == 0, "has_angle clear for Hz");
 	tap_ok(eha_units_parse("28e6", &q, &e) == 0 && eha_dim_eq(q.dim, EHA_DIM_NONE) && q.value == 28e6,
 	       "bare number is SI and dimensionless");
 

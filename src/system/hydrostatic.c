@@ -1,0 +1,763 @@
+/*
+** hydrostatic.c -- the EHA architectures as one ODE (see hydrostatic.h).
+**
+** The full state vector is
+**   x, v          rod position and velocity
+**   p_A, p_B      pressures of each side (chamber + dead volume + line)
+**   z             LuGre bristle deflection
+**   w, wd         motor speed and, for the speed lag, its rate
+**   i, u          DC motor current and PWM output voltage
+**   eps, eps_r    servopump displacement (fraction of D_max) and its rate state
+**   xi            integral of the position error
+** and each actuator keeps the states its components have (eha_layout).
+** eval() works on the full vectors; the layout maps them to the solver's.
+**
+** Modes switched by roots: the end stops (as in the foundation), and, where
+** a break-away force or torque is given, stick and slip of the rod and of the
+** motor shaft: while stuck the velocity is held at exactly zero and the roots
+** watch the driving force against the break-away force; while sliding the
+** root watches the velocity, and at its zero the driving force decides
+** whether the part sticks or reverses.
+*/
+#include "system/hydrostatic.h"
+
+#include <math.h>
+#include <string.h>
+
+enum { X, V, PA, PB, Z, W, WD, I, U, EPS, EPSR, XI, NFULL };
+
+enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
+       O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, NOUT };
+
+static const eha_channel outputs[NOUT] = {
+	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
+	[O_X] = { "x", "m", "rod position (0 at mid-stroke)" },
+	[O_V] = { "v", "m/s", "rod velocity" },
+	[O_PA] = { "p_A", "Pa", "pressure of side A (extends the rod)" },
+	[O_PB] = { "p_B", "Pa", "pressure of side B" },
+	[O_DP] = { "dp", "Pa", "load pressure p_A - p_B" },
+	[O_W] = { "w", "rad/s", "motor and pump speed" },
+	[O_WCMD] = { "w_cmd", "rad/s", "motor speed command after the limit" },
+	[O_UCTRL] = { "u_ctrl", "m", "controller output before the output gain" },
+	[O_QDEM] = { "q_demand", "m^3/s", "flow demanded by the controller" },
+	[O_UMOT] = { "u_motor", "V", "motor terminal voltage (PWM output)" },
+	[O_IMOT] = { "i_motor", "A", "motor current" },
+	[O_TMOT] = { "T_motor", "N m", "electromagnetic torque of the motor" },
+	[O_DISP] = { "displacement", "m^3/rad", "servopump displacement" },
+	[O_DISPCMD] = { "displacement_cmd", "m^3/rad", "servopump displacement command after the limit" },
+	[O_QPUMP] = { "q_pump", "m^3/s", "pump flow B to A after internal leakage" },
+	[O_QLEAK] = { "q_leak", "m^3/s", "pump internal leakage A to B" },
+	[O_QDRAIN] = { "q_drain", "m^3/s", "case drain flow, both ports" },
+	[O_QCHECK] = { "q_check", "m^3/s", "make-up flow through the check valves" },
+	[O_QRELIEF] = { "q_relief", "m^3/s", "flow through the relief valves (A to B positive)" },
+	[O_QSHUTTLE] = { "q_shuttle", "m^3/s", "flow from the reservoir through the shuttle valve" },
+	[O_QEXT] = { "q_external", "m^3/s", "external leakage of the cylinder, both chambers" },
+	[O_FFRIC] = { "F_friction", "N", "cylinder friction force" },
+	[O_FLOAD] = { "F_load", "N", "load force (spring, damper, constant, external)" },
+	[O_FEXT] = { "F_external", "N", "external load force (signal or function)" },
+	[O_FDAMP] = { "F_damper", "N", "force of the parallel damping cylinder" },
+	[O_FSTOP] = { "F_stop", "N", "end stop force" },
+	[O_TSHAFT] = { "T_shaft", "N m", "pump shaft torque (ideal and friction)" },
+	[O_PHYD] = { "P_pump_hydraulic", "W", "pump hydraulic power dp * q_pump (EHA study eq. 9)" },
+	[O_Z] = { "z", "m", "LuGre bristle deflection" },
+	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+};
+
+enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_COPPER, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
+       P_CLEAK, P_CEXT, P_CHECK, P_RELIEF, P_SHUTTLE, P_FRIC, P_DAMP, P_STOPD,
+       P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_BRISTLE, P_STOPK, NPOWER };
+
+static const eha_power_term terms[NPOWER] = {
+	[P_ELEC] = { "electrical", EHA_PW_INPUT, "electrical power drawn by the motor drive" },
+	[P_SHAFT] = { "shaft", EHA_PW_INPUT, "pump shaft power T w of a speed-source motor (EHA study eq. 8)" },
+	[P_RES] = { "reservoir", EHA_PW_INPUT, "reservoir pressure times net flow into the circuit" },
+	[P_LOAD] = { "load", EHA_PW_OUTPUT, "rod output power F_load v (EHA study eq. 10)" },
+	[P_STAGE] = { "power_stage", EHA_PW_LOSS, "PWM power stage loss (1 - eta_pwm)" },
+	[P_COPPER] = { "motor_copper", EHA_PW_LOSS, "winding (copper) loss R i^2" },
+	[P_MFRIC] = { "motor_friction", EHA_PW_LOSS, "motor viscous and Coulomb friction" },
+	[P_PFRIC] = { "pump_friction", EHA_PW_LOSS, "pump torque loss (friction)" },
+	[P_PLEAK] = { "pump_leakage", EHA_PW_LOSS, "pump internal leakage: q_leak dp" },
+	[P_DRAIN] = { "pump_drain", EHA_PW_LOSS, "case drain throttling to reservoir pressure" },
+	[P_CLEAK] = { "cylinder_leakage", EHA_PW_LOSS, "cylinder internal leakage" },
+	[P_CEXT] = { "cylinder_external_leakage", EHA_PW_LOSS, "cylinder external leakage to ambient" },
+	[P_CHECK] = { "check_valves", EHA_PW_LOSS, "throttling in the make-up check valves" },
+	[P_RELIEF] = { "relief_valves", EHA_PW_LOSS, "throttling in the relief valves" },
+	[P_SHUTTLE] = { "shuttle_valve", EHA_PW_LOSS, "throttling in the shuttle valve" },
+	[P_FRIC] = { "friction", EHA_PW_LOSS, "cylinder friction dissipation" },
+	[P_DAMP] = { "damper", EHA_PW_LOSS, "parallel damping cylinder k_by |v|^3" },
+	[P_STOPD] = { "end_stop", EHA_PW_LOSS, "end stop damping" },
+	[P_INDUCT] = { "inductance", EHA_PW_STORED, "magnetic energy of the winding L i^2 / 2" },
+	[P_ROTOR] = { "rotor_kinetic", EHA_PW_STORED, "kinetic energy of motor and pump rotors" },
+	[P_KIN] = { "kinetic", EHA_PW_STORED, "kinetic energy of the moved mass" },
+	[P_HYD] = { "hydraulic", EHA_PW_STORED, "compression energy of the fluid" },
+	[P_BRISTLE] = { "bristle", EHA_PW_STORED, "LuGre bristle spring energy" },
+	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, "end stop contact spring energy" },
+};
+
+const char *eha_hyd_arch_name(eha_hyd_arch arch)
+{
+	static const char *const names[] = { "fpvs", "vpfs", "vpvs" };
+	return names[arch];
+}
+
+static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+static double clamp(double v, double lim) { return v > lim ? lim : v < -lim ? -lim : v; }
+
+static int is_servo(const eha_hydrostatic *a) { return a->pump_type == EHA_PUMP_SERVO; }
+
+/* rotor inertia on the motor shaft (motor and pump, Frischemeier 5.3) */
+static double shaft_inertia(const eha_hydrostatic *a)
+{
+	double jp = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->plin.inertia;
+	return a->motor_type == EHA_MOTOR_DC ? a->dc.inertia + jp : jp;
+}
+
+/* static torque that holds the shaft (motor and pump break-away) */
+static double shaft_breakaway(const eha_hydrostatic *a)
+{
+	double pump = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->plin.friction;
+	return a->motor_type == EHA_MOTOR_DC ? a->dc.breakaway + pump : 0.0;
+}
+
+/* full-vector helpers */
+static void expand(const eha_hydrostatic *a, const double *y, double *full)
+{
+	for (int i = 0; i < NFULL; i++)
+		full[i] = 0.0;
+	for (int k = 0; k < a->layout.nstates; k++)
+		full[a->layout.state[k]] = y[k];
+}
+
+static void compress(const eha_hydrostatic *a, const double *full, double *y)
+{
+	for (int k = 0; k < a->layout.nstates; k++)
+		y[k] = full[a->layout.state[k]];
+}
+
+/* ------------------------------------------------------------ the pump */
+
+typedef struct pump_state {
+	double D;          /* displacement now, m^3/rad */
+	double q;          /* delivered B to A */
+	double q_leak;     /* internal A to B */
+	double t_ideal;    /* D dp */
+	double t_fric;     /* friction torque, in the direction of rotation */
+} pump_state;
+
+static void pump_eval(const eha_hydrostatic *a, double w, double dp, double eps, double dir, pump_state *p)
+{
+	switch (a->pump_type) {
+	case EHA_PUMP_MAP: {
+		double t_loss;
+		p->D = a->pmap.displacement;
+		p->q = eha_pump_map_flow(&a->pmap, w, dp, &p->q_leak);
+		double t = eha_pump_map_torque(&a->pmap, w, dp, &t_loss);
+		p->t_ideal = p->D * dp;
+		p->t_fric = t - p->t_ideal;
+		return;
+	}
+	case EHA_PUMP_LINEAR:
+	case EHA_PUMP_SERVO:
+		p->D = a->pump_type == EHA_PUMP_SERVO ? eps * a->plin.displacement : a->plin.displacement;
+		p->q = eha_pump_linear_flow(&a->plin, p->D, w, dp, &p->q_leak);
+		p->t_ideal = eha_pump_linear_torque(&a->plin, p->D, w, dp, dir, &p->t_fric);
+		return;
+	}
+}
+
+/* speed at full (or fixed) displacement that delivers the net flow q at dp */
+static double pump_speed_for(const eha_hydrostatic *a, double q, double dp)
+{
+	if (a->pump_type == EHA_PUMP_MAP)
+		return eha_pump_map_speed_for(&a->pmap, q, dp);
+	return eha_pump_linear_speed_for(&a->plin, a->plin.displacement, q, dp);
+}
+
+/* ------------------------------------------------------------ output stage */
+
+typedef struct drive_cmd {
+	double w_cmd;      /* speed command of a speed-controlled motor, rad/s */
+	double u_cmd;      /* voltage command of a DC motor, V */
+	double eps_cmd;    /* servopump displacement command, fraction of D_max */
+	double q_dem;      /* flow demand (flow gain), m^3/s */
+	int limited;       /* a limit is active */
+} drive_cmd;
+
+/* the motor's speed limit for a speed command */
+static double speed_limit(const eha_hydrostatic *a)
+{
+	return a->motor_type == EHA_MOTOR_LAG2 ? a->lag2.speed_max : INFINITY;
+}
+
+/* a speed request as the motor's command; sets limited */
+static void request_speed(const eha_hydrostatic *a, double w_req, drive_cmd *c)
+{
+	if (a->motor_type == EHA_MOTOR_DC) {
+		/* the DC motor takes a voltage: the back-EMF of the wanted speed */
+		double u = a->dc.k_m * w_req;
+		c->u_cmd = eha_motor_dc_limit(&a->dc, u);
+		c->limited |= c->u_cmd != u;
+		return;
+	}
+	c->w_cmd = clamp(w_req, speed_limit(a));
+	c->limited |= c->w_cmd != w_req;
+}
+
+/* a displacement request (fraction of D_max); sets limited */
+static void request_displacement(drive_cmd *c, double eps)
+{
+	c->eps_cmd = clamp(eps, 1.0);
+	c->limited |= c->eps_cmd != eps;
+}
+
+/* controller output u (m) -> drive commands, at speed w and dp */
+static void output_stage(const eha_hydrostatic *a, double u, double w, double dp, drive_cmd *c)
+{
+	double g = a->out_gain;
+	if (!is_servo(a)) {
+		switch (a->out_kind) {
+		case EHA_CTRL_FLOW:
+			c->q_dem = g * u;
+			request_speed(a, pump_speed_for(a, c->q_dem, dp), c);
+			break;
+		case EHA_CTRL_SPEED:
+			request_speed(a, g * u, c);
+			break;
+		case EHA_CTRL_VOLTAGE:
+			c->u_cmd = eha_motor_dc_limit(&a->dc, g * u);
+			c->limited |= c->u_cmd != g * u;
+			break;
+		case EHA_CTRL_DISPLACEMENT:
+			break;   /* refused by init */
+		}
+		return;
+	}
+	/* servopump: vpfs runs the motor at its constant speed; vpvs asks for the
+	   speed the demand needs at full displacement, never below motor_speed */
+	double w_floor = fmax(fabs(w), 1e-3 * a->motor_speed);
+	if (a->out_kind == EHA_CTRL_DISPLACEMENT) {
+		request_displacement(c, g * u / a->plin.displacement);
+		if (a->arch == EHA_ARCH_VPVS)
+			request_speed(a, a->motor_speed, c);
+		else
+			c->w_cmd = a->motor_speed;
+		return;
+	}
+	c->q_dem = g * u;
+	double w_full = pump_speed_for(a, c->q_dem, dp);      /* speed needed at D_max */
+	if (a->arch == EHA_ARCH_VPVS) {
+		request_speed(a, fmax(fabs(w_full), a->motor_speed), c);
+	} else
+		c->w_cmd = a->motor_speed;
+	request_displacement(c, w_full / w_floor);
+}
+
+/* ------------------------------------------------------------ the ODE */
+
+static void hyd_tolerances(const eha_system *s, double *atol)
+{
+	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
+	double full[NFULL];
+	double stroke = a->cyl.stroke;
+	full[X] = 1e-7 * stroke;        /* 10 nm on a 0.1 m stroke */
+	full[V] = 1e-6;                 /* m/s */
+	full[PA] = full[PB] = 10.0;     /* Pa: 1e-6 of the working pressure */
+	full[Z] = 1e-10;                /* m: bristles deflect ~1e-4 m */
+	full[W] = 1e-4;                 /* rad/s */
+	full[WD] = 1e-2;                /* rad/s^2 */
+	full[I] = 1e-5;                 /* A */
+	full[U] = 1e-5;                 /* V */
+	full[EPS] = 1e-8;               /* of D_max */
+	full[EPSR] = 1e-6;              /* 1/s */
+	full[XI] = 1e-9 * stroke;       /* m s */
+	compress(a, full, atol);
+}
+
+/* load force at rest and the pressures that carry it, mean at reservoir pressure */
+static void rest_pressures(const eha_hydrostatic *a, double x0, double f, double *pa, double *pb)
+{
+	double pr = a->res.pressure, AA = a->cyl.area, AB = a->cyl.area_b;
+	double r = f + eha_load_force(&a->load, x0, 0.0) - (AA - AB) * pr;
+	*pa = pr + 0.5 * r / AA;
+	*pb = pr - 0.5 * r / AB;
+}
+
+static int hyd_initial(eha_system *s, double *y, eha_err *err)
+{
+	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	double full[NFULL] = { 0 };
+	double x0 = s->open_loop ? 0.0 : eha_system_command(s, -INFINITY);
+	if (s->open_loop && !(x0 >= a->cyl.x_min && x0 <= a->cyl.x_max))
+		x0 = 0.5 * (a->cyl.x_min + a->cyl.x_max);
+	if (!(x0 >= a->cyl.x_min && x0 <= a->cyl.x_max))
+		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m",
+		                   a->cls.architecture, x0, a->cyl.x_min, a->cyl.x_max);
+	double f_ext = eha_system_load(s, 0.0, x0, 0.0);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the load function failed at t = 0 s", a->cls.architecture);
+	full[X] = x0;
+	rest_pressures(a, x0, f_ext, &full[PA], &full[PB]);
+	double dp = full[PA] - full[PB];
+	if (is_servo(a)) {
+		/* running at its constant speed before the test, displacement at zero */
+		full[W] = a->motor_speed;
+	}
+	if (a->motor_type == EHA_MOTOR_DC) {
+		/* the current that holds the pump against the load pressure */
+		double D = a->pump_type == EHA_PUMP_MAP ? a->pmap.displacement : a->plin.displacement;
+		full[I] = D * dp / a->dc.k_m;
+		full[U] = a->dc.resistance * full[I];
+	}
+	a->stop = 0;
+	a->rod = 0;
+	a->shaft = 0;
+	if (a->shaft_hybrid && fabs(full[W]) > 0.0)
+		a->shaft = full[W] > 0 ? 1 : -1;
+	s->u_hold = 0.0;
+	s->fn_failed = 0;
+	compress(a, full, y);
+	if (s->sample_fn) {
+		double out[EHA_MAX_OUTPUTS];
+		double ydot[EHA_MAX_STATES];
+		s->cls->eval(s, 0.0, y, ydot, out, NULL);
+		if (s->sample_fn(s->fn_user, 0.0, out, &s->u_hold) < 0)
+			return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);
+	}
+	return 0;
+}
+
+static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, double *out, double *pw)
+{
+	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	double Y[NFULL], D_[NFULL] = { 0 };
+	expand(a, y, Y);
+	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], w = Y[W];
+	const double AA = a->cyl.area, AB = a->cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
+	const double dp = pa - pb;
+
+	/* controller and output stage */
+	drive_cmd dc = { .w_cmd = 0.0, .u_cmd = 0.0, .eps_cmd = 0.0, .q_dem = NAN, .limited = 0 };
+	double cmd = eha_system_command(s, t);
+	double xref = NAN, e = 0.0, u = NAN;
+	if (s->open_loop) {
+		/* the command is the drive's own input */
+		if (is_servo(a)) {
+			request_displacement(&dc, cmd / a->plin.displacement);
+			if (a->arch == EHA_ARCH_VPVS)
+				request_speed(a, a->motor_speed, &dc);
+			else
+				dc.w_cmd = a->motor_speed;
+		} else if (a->motor_type == EHA_MOTOR_DC)
+			dc.u_cmd = eha_motor_dc_limit(&a->dc, cmd);
+		else
+			dc.w_cmd = clamp(cmd, speed_limit(a));
+	} else {
+		xref = cmd;
+		e = xref - x;
+		if (s->sample_fn)
+			u = s->u_hold;
+		else {
+			double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
+			u = a->ctrl.kp * e + a->ctrl.ki * Y[XI] + a->ctrl.kd * (rate - v) + a->ctrl.feedforward * rate;
+		}
+		double u_lim = isnan(a->ctrl.output_max) ? u : clamp(u, a->ctrl.output_max);
+		dc.limited = u_lim != u;
+		output_stage(a, u_lim, w, dp, &dc);
+	}
+	int windup = a->ctrl.anti_windup > 0.5 && dc.limited && e * u > 0.0;
+
+	/* the servopump's displacement: rate-limited PT2 with stops at +-1 */
+	double eps = is_servo(a) ? Y[EPS] : 1.0;
+	if (is_servo(a)) {
+		double wn = a->plin.wn, rate_max = 1.0 / a->plin.stroke_time;
+		double epsd = clamp(Y[EPSR], rate_max);
+		if ((eps >= 1.0 && epsd > 0.0) || (eps <= -1.0 && epsd < 0.0))
+			epsd = 0.0;
+		D_[EPS] = epsd;
+		D_[EPSR] = wn * wn * (dc.eps_cmd - eps) - 2.0 * a->plin.zeta * wn * Y[EPSR];
+	}
+
+	/* the pump at this speed and pressure */
+	double dir = a->shaft_hybrid ? (double)a->shaft : sgn(w);
+	pump_state ps;
+	pump_eval(a, w, dp, eps, dir, &ps);
+	double t_pump = ps.t_ideal + ps.t_fric;
+
+	/* the motor */
+	double t_motor = 0.0, p_elec = 0.0, p_stage = 0.0, p_copper = 0.0, p_mfric = 0.0, p_induct = 0.0;
+	double wdot = 0.0;
+	switch (a->motor_type) {
+	case EHA_MOTOR_LAG2:
+		wdot = Y[WD];
+		D_[WD] = eha_motor_lag2_accel(&a->lag2, w, Y[WD], dc.w_cmd);
+		break;
+	case EHA_MOTOR_DC: {
+		const eha_motor_dc *m = &a->dc;
+		double i = Y[I], uv = Y[U];
+		D_[U] = (dc.u_cmd - uv) / m->t_pwm;
+		D_[I] = eha_motor_dc_current_rate(m, uv, i, w);
+		t_motor = m->k_m * i;
+		double t_mfric = m->viscous * w + m->friction * dir;
+		if (a->shaft_hybrid && a->shaft == 0) {
+			wdot = 0.0;             /* stuck: w is exactly 0 */
+			t_mfric = 0.0;
+		} else
+			wdot = (t_motor - t_pump - t_mfric) / shaft_inertia(a);
+		p_elec = eha_motor_dc_input(m, uv * i);
+		p_stage = p_elec - uv * i;
+		p_copper = m->resistance * i * i;
+		p_induct = m->inductance * i * D_[I];
+		p_mfric = t_mfric * w;
+		break;
+	}
+	}
+	D_[W] = wdot;
+
+	/* flows (m^3/s) */
+	double drain = a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->plin.drain;
+	double qd_a = drain * (pa - pr), qd_b = drain * (pb - pr);
+	double qc_a = a->has_check ? eha_check_flow(&a->check, pr - pa) : 0.0;
+	double qc_b = a->has_check ? eha_check_flow(&a->check, pr - pb) : 0.0;
+	double qr_ab = a->has_relief ? eha_relief_flow(&a->relief, dp) : 0.0;
+	double qr_ba = a->has_relief ? eha_relief_flow(&a->relief, -dp) : 0.0;
+	double qs_a = 0.0, qs_b = 0.0;
+	if (a->has_shuttle)
+		eha_shuttle_flows(&a->shuttle, pa, pb, pr, &qs_a, &qs_b);
+	double qe_a = a->cyl.external_leakage * pa, qe_b = a->cyl.external_leakage * pb;
+	double q_cl = a->cyl.leakage * dp;
+	double q_a = ps.q - qd_a + qc_a + qs_a - qr_ab + qr_ba - q_cl - qe_a;
+	double q_b = -ps.q - qd_b + qc_b + qs_b + qr_ab - qr_ba + q_cl - qe_b;
+
+	double va, vb;
+	eha_cylinder_volumes(&a->cyl, x, &va, &vb);
+	if (!(va > 0.0 && vb > 0.0))
+		return 1;   /* a trial step far through an end stop: let CVODE retry smaller */
+
+	/* forces (N) */
+	double f_ext = eha_system_load(s, t, x, v);
+	if (s->fn_failed)
+		return -1;
+	double f_load = eha_load_force(&a->load, x, v) + f_ext;
+	double f_stop = eha_cylinder_stop_force(&a->cyl, a->stop, x, v);
+	double f_damp = a->has_damper ? eha_damper_force(&a->damper, v) : 0.0;
+	double f_fric = 0.0, zd = 0.0, acc;
+	double f_drive = AA * pa - AB * pb - f_load - f_stop - f_damp;
+	switch (a->friction_type) {
+	case EHA_FRICTION_LUGRE:
+		f_fric = eha_lugre_eval(&a->lugre, v, Y[Z], &zd);
+		break;
+	case EHA_FRICTION_DRY:
+		if (a->rod_hybrid && a->rod == 0)
+			f_fric = f_drive;       /* stuck: friction takes whatever drives */
+		else
+			f_fric = eha_dry_slip_force(&a->dry, v, a->rod_hybrid ? (double)a->rod : sgn(v));
+		break;
+	case EHA_FRICTION_NONE:
+		break;
+	}
+	acc = (f_drive - f_fric) / a->load.mass;
+	double xdot = v;
+	if (a->friction_type == EHA_FRICTION_DRY && a->rod_hybrid && a->rod == 0)
+		acc = xdot = 0.0;
+
+	D_[X] = xdot;
+	D_[V] = acc;
+	D_[PA] = beta / va * (q_a - AA * v);
+	D_[PB] = beta / vb * (q_b + AB * v);
+	D_[Z] = zd;
+	D_[XI] = windup ? 0.0 : e;
+	compress(a, D_, ydot);
+	if (out == NULL && pw == NULL)
+		return 0;
+
+	if (pw != NULL) {
+		double full[NPOWER] = { 0 };
+		double s0z = a->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_sigma0(&a->lugre, Y[Z]) * Y[Z] : 0.0;
+		full[P_ELEC] = p_elec;
+		full[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2 ? t_pump * w : 0.0;
+		full[P_RES] = pr * (qc_a + qc_b + qs_a + qs_b - qd_a - qd_b);
+		full[P_LOAD] = f_load * v;
+		full[P_STAGE] = p_stage;
+		full[P_COPPER] = p_copper;
+		full[P_MFRIC] = p_mfric;
+		full[P_PFRIC] = ps.t_fric * w;
+		full[P_PLEAK] = ps.q_leak * dp;
+		full[P_DRAIN] = qd_a * (pa - pr) + qd_b * (pb - pr);
+		full[P_CLEAK] = q_cl * dp;
+		full[P_CEXT] = qe_a * pa + qe_b * pb;
+		full[P_CHECK] = qc_a * (pr - pa) + qc_b * (pr - pb);
+		full[P_RELIEF] = (qr_ab - qr_ba) * dp;
+		full[P_SHUTTLE] = qs_a * (pr - pa) + qs_b * (pr - pb);
+		full[P_FRIC] = f_fric * v - s0z * zd;
+		full[P_DAMP] = f_damp * v;
+		full[P_STOPD] = a->stop ? a->cyl.stop_damping * v * v : 0.0;
+		full[P_INDUCT] = p_induct;
+		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
+		full[P_KIN] = a->load.mass * v * acc;
+		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
+		full[P_BRISTLE] = s0z * zd;
+		full[P_STOPK] = a->stop ? (f_stop - a->cyl.stop_damping * v) * v : 0.0;
+		for (int k = 0; k < a->layout.npower; k++)
+			pw[k] = full[a->layout.pw[k]];
+	}
+	if (out != NULL) {
+		double full[NOUT];
+		full[O_XREF] = xref;
+		full[O_X] = x;
+		full[O_V] = v;
+		full[O_PA] = pa;
+		full[O_PB] = pb;
+		full[O_DP] = dp;
+		full[O_W] = w;
+		full[O_WCMD] = dc.w_cmd;
+		full[O_UCTRL] = u;
+		full[O_QDEM] = dc.q_dem;
+		full[O_UMOT] = Y[U];
+		full[O_IMOT] = Y[I];
+		full[O_TMOT] = t_motor;
+		full[O_DISP] = ps.D;
+		full[O_DISPCMD] = dc.eps_cmd * a->plin.displacement;
+		full[O_QPUMP] = ps.q;
+		full[O_QLEAK] = ps.q_leak;
+		full[O_QDRAIN] = qd_a + qd_b;
+		full[O_QCHECK] = qc_a + qc_b;
+		full[O_QRELIEF] = qr_ab - qr_ba;
+		full[O_QSHUTTLE] = qs_a + qs_b;
+		full[O_QEXT] = qe_a + qe_b;
+		full[O_FFRIC] = f_fric;
+		full[O_FLOAD] = f_load;
+		full[O_FEXT] = f_ext;
+		full[O_FDAMP] = f_damp;
+		full[O_FSTOP] = f_stop;
+		full[O_TSHAFT] = t_pump;
+		full[O_PHYD] = dp * ps.q;
+		full[O_Z] = Y[Z];
+		full[O_XI] = Y[XI];
+		for (int k = 0; k < a->layout.noutputs; k++)
+			out[k] = full[a->layout.out[k]];
+	}
+	return 0;
+}
+
+/* the force that drives the rod and the torque that drives the shaft, at rest */
+static void driving(eha_hydrostatic *a, double t, const double *Y, double *f_drive, double *t_drive)
+{
+	double x = Y[X], pa = Y[PA], pb = Y[PB], dp = pa - pb;
+	double f_load = eha_load_force(&a->load, x, 0.0) + eha_system_load(&a->base, t, x, 0.0);
+	*f_drive = a->cyl.area * pa - a->cyl.area_b * pb - f_load - eha_cylinder_stop_force(&a->cyl, a->stop, x, 0.0);
+	*t_drive = 0.0;
+	if (a->motor_type == EHA_MOTOR_DC) {
+		pump_state ps;
+		pump_eval(a, 0.0, dp, is_servo(a) ? Y[EPS] : 1.0, 0.0, &ps);
+		*t_drive = a->dc.k_m * Y[I] - ps.t_ideal;
+	}
+}
+
+/*
+** Roots: g0 crosses zero at x_max, g1 at x_min (end stops, either mode);
+** rod and shaft, while stuck: driving force minus and plus the break-away
+** force; while sliding: the velocity (and a constant).
+*/
+static int hyd_roots(eha_system *s, double t, const double *y, double *g)
+{
+	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	double Y[NFULL];
+	expand(a, y, Y);
+	g[0] = Y[X] - a->cyl.x_max;
+	g[1] = Y[X] - a->cyl.x_min;
+	if (!a->rod_hybrid && !a->shaft_hybrid)
+		return 0;
+	double f_drive, t_drive;
+	driving(a, t, Y, &f_drive, &t_drive);
+	if (a->rod_hybrid) {
+		int r = a->root_rod;
+		if (a->rod == 0) {
+			g[r] = f_drive - a->dry.breakaway;
+			g[r + 1] = f_drive + a->dry.breakaway;
+		} else {
+			g[r] = Y[V];
+			g[r + 1] = 1.0;
+		}
+	}
+	if (a->shaft_hybrid) {
+		int r = a->root_shaft;
+		double tb = shaft_breakaway(a);
+		if (a->shaft == 0) {
+			g[r] = t_drive - tb;
+			g[r + 1] = t_drive + tb;
+		} else {
+			g[r] = Y[W];
+			g[r + 1] = 1.0;
+		}
+	}
+	return 0;
+}
+
+/* at a zero of the velocity: stick if the driving force is within the break-away force */
+static int stick_or_slide(double drive, double breakaway)
+{
+	if (fabs(drive) <= breakaway)
+		return 0;
+	return drive > 0 ? 1 : -1;
+}
+
+static int hyd_event(eha_system *s, double t, double *y, const int *dir)
+{
+	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	if (dir == NULL) {
+		/* a stop time: a break of a signal, or a sample of a discrete controller */
+		if (s->sample_fn && s->sample_period > 0.0) {
+			double k = t / s->sample_period;
+			if (fabs(k - nearbyint(k)) < 1e-6) {
+				double out[EHA_MAX_OUTPUTS], ydot[EHA_MAX_STATES];
+				if (s->cls->eval(s, t, y, ydot, out, NULL) < 0 ||
+				    s->sample_fn(s->fn_user, t, out, &s->u_hold) < 0) {
+					s->fn_failed = 1;
+					return -1;
+				}
+			}
+		}
+		return 0;
+	}
+	if (dir[0] != 0)
+		a->stop = dir[0] > 0 ? 1 : 0;
+	if (dir[1] != 0)
+		a->stop = dir[1] < 0 ? -1 : 0;
+	if (!a->rod_hybrid && !a->shaft_hybrid)
+		return 0;
+	double Y[NFULL];
+	expand(a, y, Y);
+	double f_drive, t_drive;
+	driving(a, t, Y, &f_drive, &t_drive);
+	if (a->rod_hybrid && (dir[a->root_rod] != 0 || dir[a->root_rod + 1] != 0)) {
+		if (a->rod != 0)
+			Y[V] = 0.0;   /* the velocity crossed zero: exactly zero now */
+		a->rod = stick_or_slide(f_drive, a->rod == 0 ? 0.999999 * a->dry.breakaway : a->dry.breakaway);
+	}
+	if (a->shaft_hybrid && (dir[a->root_shaft] != 0 || dir[a->root_shaft + 1] != 0)) {
+		double tb = shaft_breakaway(a);
+		if (a->shaft != 0)
+			Y[W] = 0.0;
+		a->shaft = stick_or_slide(t_drive, a->shaft == 0 ? 0.999999 * tb : tb);
+	}
+	compress(a, Y, y);
+	return 0;
+}
+
+static void hyd_stored_energy(const eha_system *s, const double *y, double *E)
+{
+	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
+	double Y[NFULL], full[NPOWER];
+	expand(a, y, Y);
+	for (int i = 0; i < NPOWER; i++)
+		full[i] = NAN;
+	full[P_KIN] = 0.5 * a->load.mass * Y[V] * Y[V];
+	full[P_ROTOR] = 0.5 * shaft_inertia(a) * Y[W] * Y[W];
+	full[P_INDUCT] = a->motor_type == EHA_MOTOR_DC ? 0.5 * a->dc.inductance * Y[I] * Y[I] : 0.0;
+	full[P_BRISTLE] = a->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_energy(&a->lugre, Y[Z]) : 0.0;
+	double d = a->stop > 0 ? Y[X] - a->cyl.x_max : a->stop < 0 ? Y[X] - a->cyl.x_min : 0.0;
+	full[P_STOPK] = 0.5 * a->cyl.stop_stiffness * d * d;
+	for (int k = 0; k < a->layout.npower; k++)
+		E[k] = full[a->layout.pw[k]];
+}
+
+/* ------------------------------------------------------------ assembly */
+
+static int check_combination(eha_hydrostatic *a, eha_err *err)
+{
+	const char *arch = eha_hyd_arch_name(a->arch);
+	int servo = is_servo(a);
+	if (a->arch == EHA_ARCH_FPVS && servo)
+		return eha_err_set(err, "%s: a servopump (pump.servo) needs architecture \"vpfs\" or \"vpvs\"", arch);
+	if (a->arch != EHA_ARCH_FPVS && !servo)
+		return eha_err_set(err, "%s: this architecture varies the displacement: it needs pump.servo", arch);
+	if (servo && a->motor_type == EHA_MOTOR_DC)
+		return eha_err_set(err, "%s: a DC motor under a servopump needs a speed controller; use motor.lag2 "
+		                   "(a speed-controlled motor) or drive it from fpvs", arch);
+	if (servo && !(a->motor_speed > 0.0))
+		return eha_err_set(err, "%s: 'motor_speed' (the %s motor speed, rad/s) is required and must be > 0",
+		                   arch, a->arch == EHA_ARCH_VPFS ? "constant" : "least");
+	if (servo && a->motor_type == EHA_MOTOR_LAG2 && a->motor_speed > a->lag2.speed_max)
+		return eha_err_set(err, "%s: 'motor_speed' = %g rad/s is above the motor's speed_max = %g rad/s",
+		                   arch, a->motor_speed, a->lag2.speed_max);
+	a->out_kind = eha_pid_output(&a->ctrl, &a->out_gain);
+	const char *gain = eha_ctrl_output_name(a->out_kind);
+	if (a->out_kind == EHA_CTRL_VOLTAGE && a->motor_type != EHA_MOTOR_DC)
+		return eha_err_set(err, "%s: control.%s needs a DC motor (motor.dc); this motor takes a speed", arch, gain);
+	if (a->out_kind == EHA_CTRL_DISPLACEMENT && !servo)
+		return eha_err_set(err, "%s: control.%s needs a servopump (pump.servo)", arch, gain);
+	if (a->out_kind == EHA_CTRL_SPEED && servo)
+		return eha_err_set(err, "%s: control.%s cannot drive a servopump; use flow_gain or displacement_gain", arch, gain);
+	if (a->load.mass <= 0.0)
+		return eha_err_set(err, "%s: the moved mass must be > 0 kg", arch);
+	return 0;
+}
+
+int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
+{
+	if (check_combination(a, err) < 0)
+		return -1;
+	int servo = is_servo(a), dcm = a->motor_type == EHA_MOTOR_DC;
+	a->rod_hybrid = a->friction_type == EHA_FRICTION_DRY && a->dry.breakaway > 0.0;
+	a->shaft_hybrid = dcm && shaft_breakaway(a) > 0.0;
+	int nroots = 2;
+	a->root_rod = a->rod_hybrid ? nroots : -1;
+	nroots += a->rod_hybrid ? 2 : 0;
+	a->root_shaft = a->shaft_hybrid ? nroots : -1;
+	nroots += a->shaft_hybrid ? 2 : 0;
+
+	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [W] = 1 };
+	keep_s[Z] = a->friction_type == EHA_FRICTION_LUGRE;
+	keep_s[WD] = a->motor_type == EHA_MOTOR_LAG2;
+	keep_s[I] = keep_s[U] = dcm;
+	keep_s[EPS] = keep_s[EPSR] = servo;
+	keep_s[XI] = a->ctrl.ki > 0.0;
+
+	int keep_o[NOUT];
+	for (int i = 0; i < NOUT; i++)
+		keep_o[i] = 1;
+	keep_o[O_WCMD] = !dcm;
+	keep_o[O_UMOT] = keep_o[O_IMOT] = keep_o[O_TMOT] = dcm;
+	keep_o[O_DISP] = keep_o[O_DISPCMD] = servo;
+	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW;
+	keep_o[O_QSHUTTLE] = a->has_shuttle;
+	keep_o[O_QEXT] = a->cyl.external_leakage > 0.0;
+	keep_o[O_FDAMP] = a->has_damper;
+	keep_o[O_Z] = keep_s[Z];
+	keep_o[O_XI] = keep_s[XI];
+
+	int keep_p[NPOWER];
+	for (int i = 0; i < NPOWER; i++)
+		keep_p[i] = 1;
+	keep_p[P_ELEC] = keep_p[P_STAGE] = keep_p[P_COPPER] = keep_p[P_MFRIC] = keep_p[P_INDUCT] = dcm;
+	keep_p[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2;
+	keep_p[P_ROTOR] = shaft_inertia(a) > 0.0;
+	keep_p[P_CEXT] = a->cyl.external_leakage > 0.0;
+	keep_p[P_SHUTTLE] = a->has_shuttle;
+	keep_p[P_DAMP] = a->has_damper;
+	keep_p[P_BRISTLE] = keep_s[Z];
+
+	memset(&a->cls, 0, sizeof a->cls);
+	a->cls.architecture = eha_hyd_arch_name(a->arch);
+	a->cls.nroots = nroots;
+	a->cls.tolerances = hyd_tolerances;
+	a->cls.initial = hyd_initial;
+	a->cls.eval = hyd_eval;
+	a->cls.roots = hyd_roots;
+	a->cls.event = hyd_event;
+	a->cls.stored_energy = hyd_stored_energy;
+	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
+	a->cls.out_position = eha_hydrostatic_output(a, "x");
+	a->cls.out_command = eha_hydrostatic_output(a, "x_ref");
+	a->base.cls = &a->cls;
+	return 0;
+}
+
+int eha_hydrostatic_output(const eha_hydrostatic *a, const char *name)
+{
+	for (int k = 0; k < a->layout.noutputs; k++)
+		if (strcmp(a->layout.outputs[k].name, name) == 0)
+			return k;
+	return -1;
+}

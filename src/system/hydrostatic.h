@@ -1,0 +1,95 @@
+/*
+** hydrostatic.h -- the electro-hydrostatic actuators as one ODE each: a motor
+** drives a pump in a closed circuit with the cylinder (Frischemeier Fig. 2
+** and 7; EHA study Fig. 3a; Yang 2024 Fig. 6-7).
+**
+**   fpvs  fixed pump, variable-speed motor (EHA-SM): motor.lag2, motor.dc or
+**         motor.pmsm with pump.map, pump.linear or pump.gear
+**   vpfs  variable pump, fixed-speed motor (EHA-SP): pump.servo with
+**         motor.induction (or a speed-controlled motor held at motor_speed)
+**   vpvs  both variable: pump.servo with a speed-controlled motor whose speed
+**         follows the demanded flow, never below motor_speed
+**
+** Common to all: a symmetric or single-rod cylinder with end stops, friction
+** (LuGre, Coulomb/Stribeck with stiction, or none), an optional parallel
+** damping cylinder, the load, cross-port relief valves, make-up check valves
+** and a shuttle valve from a pressurised reservoir, and a P/PI/PID or
+** discrete Lua position controller with one output gain (controller.h).
+**
+** Sign conventions: positive pump flow moves fluid from B to A and extends
+** the rod; dp = p_A - p_B; a positive load force opposes extension; pressures
+** are gauge.
+*/
+#ifndef EHA_HYDROSTATIC_H
+#define EHA_HYDROSTATIC_H
+
+#include "model/controller.h"
+#include "model/cylinder.h"
+#include "model/fluid.h"
+#include "model/friction.h"
+#include "model/load.h"
+#include "model/motor.h"
+#include "model/motor_dc.h"
+#include "model/pump.h"
+#include "model/supply.h"
+#include "model/valve.h"
+#include "system/system.h"
+
+typedef enum { EHA_ARCH_FPVS, EHA_ARCH_VPFS, EHA_ARCH_VPVS } eha_hyd_arch;
+typedef enum { EHA_MOTOR_LAG2, EHA_MOTOR_DC } eha_motor_type;
+typedef enum { EHA_PUMP_MAP, EHA_PUMP_LINEAR, EHA_PUMP_SERVO } eha_pump_type;
+typedef enum { EHA_FRICTION_NONE, EHA_FRICTION_LUGRE, EHA_FRICTION_DRY } eha_friction_type;
+
+typedef struct eha_hydrostatic {
+	eha_system base;
+	eha_system_class cls;          /* this instance's class (its layout) */
+	eha_layout layout;
+	eha_hyd_arch arch;
+	eha_fluid fluid;
+	eha_motor_type motor_type;
+	eha_motor_lag2 lag2;
+	eha_motor_dc dc;
+	eha_pump_type pump_type;
+	eha_pump_map pmap;
+	eha_pump_linear plin;          /* pump.linear and pump.servo */
+	eha_cylinder cyl;
+	eha_friction_type friction_type;
+	eha_lugre lugre;
+	eha_dry_friction dry;
+	eha_damper damper;
+	int has_damper;
+	eha_load load;
+	eha_relief relief;
+	int has_relief;
+	eha_check check;
+	int has_check;
+	eha_shuttle shuttle;
+	int has_shuttle;
+	eha_reservoir res;
+	eha_pid ctrl;
+	double motor_speed;            /* vpfs: the constant speed; vpvs: the least speed; rad/s */
+	/* modes, switched at roots */
+	int stop;                      /* end stop: -1 at x_min, +1 at x_max, 0 free */
+	int rod;                       /* dry friction: 0 stuck, +1/-1 sliding direction */
+	int shaft;                     /* motor shaft with break-away torque: 0 stuck, +1/-1 */
+	int rod_hybrid, shaft_hybrid;  /* whether those modes exist */
+	int root_rod, root_shaft;      /* index of their first root */
+	/* derived */
+	eha_ctrl_output out_kind;
+	double out_gain;
+} eha_hydrostatic;
+
+/*
+** Check the combination of components for the architecture (a servopump
+** needs vpfs or vpvs, a voltage gain needs a DC motor, ...), and lay out the
+** states, channels and ledger terms this actuator has.  Call once after the
+** components are filled in and whenever one changes.
+*/
+int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err);
+
+const char *eha_hyd_arch_name(eha_hyd_arch arch);
+
+/* the index of a state / an output by name in this instance's layout, -1 if absent */
+int eha_hydrostatic_output(const eha_hydrostatic *a, const char *name);
+
+#endif
