@@ -98,11 +98,13 @@ static const eha_unit eha_units[] = {
 	{ "MW", 1e6, D_POWER, 0, NULL },
 	{ "hp", 0.0, D_POWER, 0, "'hp' is ambiguous (mechanical or metric horsepower); give the power in W or kW" },
 	{ "J", 1.0, D_ENERGY, 0, NULL }, { "kJ", 1e3, D_ENERGY, 0, NULL },
+	{ "mJ", 1e-3, D_ENERGY, 0, NULL }, { "uJ", 1e-6, D_ENERGY, 0, NULL },
 	{ "MJ", 1e6, D_ENERGY, 0, NULL }, { "Wh", 3600.0, D_ENERGY, 0, NULL },
 	{ "kWh", 3.6e6, D_ENERGY, 0, NULL }, { "Nm", 1.0, D_ENERGY, 0, NULL },
 	/* angle (dimensionless), speed, frequency */
 	{ "rad", 1.0, D_NONE, 2, NULL }, { "deg", EHA_PI / 180.0, D_NONE, 2, NULL },
 	{ "rev", 2.0 * EHA_PI, D_NONE, 2, NULL }, { "rpm", 2.0 * EHA_PI / 60.0, D_FREQ, 2, NULL },
+	{ "krpm", 2.0 * EHA_PI * 1e3 / 60.0, D_FREQ, 2, NULL },
 	{ "Hz", 1.0, D_FREQ, 1, NULL }, { "kHz", 1e3, D_FREQ, 1, NULL },
 	{ "%", 0.01, D_NONE, 0, NULL },
 	/* electric, magnetic */
@@ -115,6 +117,8 @@ static const eha_unit eha_units[] = {
 	{ "H", 1.0, D_INDUCTANCE, 0, NULL }, { "mH", 1e-3, D_INDUCTANCE, 0, NULL },
 	{ "uH", 1e-6, D_INDUCTANCE, 0, NULL },
 	{ "Wb", 1.0, D_FLUX, 0, NULL }, { "mWb", 1e-3, D_FLUX, 0, NULL },
+	/* flux density (iron losses) */
+	{ "T", 1.0, { 0, 1, -2, -1, 0 }, 0, NULL }, { "mT", 1e-3, { 0, 1, -2, -1, 0 }, 0, NULL },
 	/* temperature: degC only as the whole unit, handled before the table */
 	{ "K", 1.0, D_TEMPERATURE, 0, NULL },
 	{ "degC", 0.0, D_TEMPERATURE, 0, "degC / °C is accepted only as the whole unit (e.g. '40 degC'); use K in a compound unit" },
@@ -581,7 +585,7 @@ static int whole_degc(const char *p)
 int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 {
 	eha_parser ps = { text, text, { 0, 0, 0, 0, 0 }, 1.0, 0, err };
-	eha_quantity r = { 0.0, D_NONE, 0 };
+	eha_quantity r = { 0.0, D_NONE, 0, 0 };
 	char *end;
 	double v;
 

@@ -8,11 +8,13 @@
 #define EHA_L_ACTUATOR_H
 
 #include "lua/lx.h"
-#include "system/fpvs.h"
+#include "system/hydrostatic.h"
 
 typedef struct lx_actuator {
-	eha_fpvs fpvs;      /* the only architecture so far */
-	double *arena;      /* table arrays */
+	eha_hydrostatic hyd;  /* fpvs, vpfs, vpvs */
+	double *arena;        /* pump map arrays (also the mark of a live actuator) */
+	double *extra;        /* viscosity table and motor curve arrays */
+	int lua_control;      /* control.lua: spec.control.law is called at its sample rate */
 } lx_actuator;
 
 lx_actuator *lx_check_actuator(lua_State *L, int idx);

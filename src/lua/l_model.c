@@ -34,9 +34,16 @@ static const char *const pump_extra[] = { "kind", "flow_map", "torque_map", "spe
 static const char *const cyl_extra[] = { "kind", "friction", NULL };
 static const char *const kind_extra[] = { "kind", NULL };
 static const char *const lugre_extra[] = { "kind", "positive", "negative", NULL };
+static const char *const law_extra[] = { "kind", "law", NULL };
+static void law_nested(lua_State *L, int src, int dst);
+static const char *const fluid_extra[] = { "kind", "temperature", "viscosity", "kinematic_viscosity", "viscosity_table", NULL };
+static const char *const visc_extra[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
+static void fluid_nested(lua_State *L, int src, int dst);
+static const char *const curve_extra[] = { "kind", "curve", NULL };
+static void induction_nested(lua_State *L, int src, int dst);
 
 static const lx_kind kinds[] = {
-	{ "fluid", &eha_fluid_desc, kind_extra, NULL },
+	{ "fluid", &eha_fluid_desc, fluid_extra, fluid_nested },
 	{ "motor.lag2", &eha_motor_lag2_desc, kind_extra, NULL },
 	{ "pump.map", &eha_pump_map_desc, pump_extra, pump_nested },
 	{ "cylinder", &eha_cylinder_desc, cyl_extra, cylinder_nested },
@@ -46,6 +53,19 @@ static const lx_kind kinds[] = {
 	{ "valve.check", &eha_check_desc, kind_extra, NULL },
 	{ "reservoir", &eha_reservoir_desc, kind_extra, NULL },
 	{ "control.pi", &eha_pi_desc, kind_extra, NULL },
+	{ "motor.dc", &eha_motor_dc_desc, kind_extra, NULL },
+	{ "pump.linear", &eha_pump_linear_desc, kind_extra, NULL },
+	{ "pump.servo", &eha_pump_servo_desc, kind_extra, NULL },
+	{ "friction.coulomb", &eha_coulomb_desc, kind_extra, NULL },
+	{ "friction.stribeck", &eha_stribeck_desc, kind_extra, NULL },
+	{ "damper", &eha_damper_desc, kind_extra, NULL },
+	{ "valve.shuttle", &eha_shuttle_desc, kind_extra, NULL },
+	{ "control.p", &eha_p_desc, kind_extra, NULL },
+	{ "control.pid", &eha_pid_desc, kind_extra, NULL },
+	{ "control.lua", &eha_ctrl_lua_desc, law_extra, law_nested },
+	{ "motor.induction", &eha_motor_induction_desc, curve_extra, induction_nested },
+	{ "motor.pmsm", &eha_motor_pmsm_desc, kind_extra, NULL },
+	{ "pump.gear", &eha_pump_gear_desc, kind_extra, NULL },
 };
 
 static const lx_kind *find_kind(const char *name)
@@ -67,7 +87,16 @@ typedef union lx_scratch {
 	eha_relief relief;
 	eha_check check;
 	eha_reservoir res;
-	eha_pi pi;
+	eha_pid pid;
+	eha_motor_dc dc;
+	eha_pump_linear linear;
+	eha_dry_friction dry;
+	eha_damper damper;
+	eha_shuttle shuttle;
+	eha_motor_induction im;
+	eha_motor_pmsm pmsm;
+	eha_pump_gear gear;
+	eha_viscosity visc;
 } lx_scratch;
 
 /* read the table at src as a component of kind k; push its normalised copy */
@@ -78,6 +107,7 @@ static void normalise(lua_State *L, int src, const lx_kind *k)
 	int dst = lua_gettop(L);
 	if (k->desc != NULL) {
 		lx_scratch obj;
+		memset(&obj, 0, sizeof obj);
 		lx_read_params(L, src, k->desc, &obj, k->extra);
 		for (int i = 0; i < k->desc->nparams; i++) {
 			double v = *eha_param_ptr(&obj, &k->desc->params[i]);
@@ -163,13 +193,150 @@ static void cylinder_nested(lua_State *L, int src, int dst)
 			lx_error(L, "cylinder: 'friction' must be a friction law, e.g. eha.friction.lugre{...}");
 		lua_getfield(L, -1, "kind");
 		const char *kind = lua_tostring(L, -1);
-		if (kind == NULL || strcmp(kind, "friction.lugre") != 0)
-			lx_error(L, "cylinder: 'friction' must be made by eha.friction.lugre{...} (got %s)",
-			         kind ? kind : "a plain table");
+		if (kind == NULL || (strcmp(kind, "friction.lugre") && strcmp(kind, "friction.coulomb") &&
+		                     strcmp(kind, "friction.stribeck")))
+			lx_error(L, "cylinder: 'friction' must be made by eha.friction.lugre{...}, .coulomb{...} "
+			         "or .stribeck{...} (got %s)", kind ? kind : "a plain table");
 		lua_pop(L, 1);
 		lua_setfield(L, dst, "friction");
 	} else
 		lua_pop(L, 1);
+}
+
+/* control.lua{ law = function(t, m) ... return u end, sample_rate = ..., <gain> = ... } */
+static void law_nested(lua_State *L, int src, int dst)
+{
+	lua_getfield(L, src, "law");
+	if (!lua_isfunction(L, -1))
+		lx_error(L, "control.lua: 'law' must be a function(t, m) returning the controller output in m "
+		         "(got %s)", luaL_typename(L, -1));
+	lua_setfield(L, dst, "law");
+}
+
+/*
+** A list field of SI numbers (or strings with units of dimension dim) into a
+** new Lua array at the top; at least 2 entries.
+*/
+static int number_list(lua_State *L, int t, const char *field, const eha_dim *dim, const char *where)
+{
+	lua_getfield(L, t, field);
+	if (!lua_istable(L, -1))
+		lx_error(L, "%s: '%s' must be a list of numbers", where, field);
+	int n = (int)luaL_len(L, -1);
+	if (n < 2)
+		lx_error(L, "%s: '%s' needs at least 2 points, got %d", where, field, n);
+	lua_createtable(L, n, 0);
+	for (int i = 1; i <= n; i++) {
+		char what[128];
+		double v;
+		eha_err err;
+		snprintf(what, sizeof what, "%s: %s[%d]", where, field, i);
+		lua_rawgeti(L, -2, i);
+		if (lx_quantity(L, -1, dim, 0, what, &v, &err) < 0)
+			lx_raise(L, &err);
+		if (!isfinite(v))
+			lx_error(L, "%s is not a finite number", what);
+		lua_pop(L, 1);
+		lua_pushnumber(L, v);
+		lua_rawseti(L, -2, i);
+	}
+	lua_remove(L, -2);
+	return n;
+}
+
+/* copy a normalised list field into C doubles (n entries at most); returns the count */
+static int copy_list(lua_State *L, int t, const char *field, double *dst, int n)
+{
+	lua_getfield(L, t, field);
+	int len = (int)luaL_len(L, -1);
+	for (int i = 0; i < len && i < n; i++) {
+		lua_rawgeti(L, -1, i + 1);
+		dst[i] = lua_tonumber(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
+	return len;
+}
+
+#define LX_CURVE_MAX 256   /* points of a user curve or viscosity table */
+
+/*
+** The oil's viscosity parameters and optional table, read with the
+** fluid.viscosity descriptor and checked now, including the temperature
+** against the table (so that a temperature outside it is reported at the
+** line that set it).  viscosity_table = { temperature = {...}, viscosity = {...} }.
+*/
+static void fluid_nested(lua_State *L, int src, int dst)
+{
+	eha_viscosity v;
+	double tx[LX_CURVE_MAX], ty[LX_CURVE_MAX];
+	eha_err err;
+	memset(&v, 0, sizeof v);
+	eha_component_desc d = eha_viscosity_desc;
+	d.name = "fluid";
+	d.check = NULL;                   /* run below, with the table */
+	lx_read_params(L, src, &d, &v, visc_extra);
+	if (lua_getfield(L, src, "viscosity_table") != LUA_TNIL) {
+		if (!lua_istable(L, -1))
+			lx_error(L, "fluid: 'viscosity_table' must be { temperature = {...}, viscosity = {...} }");
+		int tab = lua_gettop(L);
+		lua_newtable(L);
+		int n = number_list(L, tab, "temperature", &EHA_DIM_TEMPERATURE, "fluid: viscosity_table");
+		lua_setfield(L, -2, "temperature");
+		if (number_list(L, tab, "viscosity", &EHA_DIM_VISCOSITY_DYN, "fluid: viscosity_table") != n)
+			lx_error(L, "fluid: viscosity_table: 'temperature' and 'viscosity' must have as many points");
+		lua_setfield(L, -2, "viscosity");
+		if (n > LX_CURVE_MAX)
+			lx_error(L, "fluid: viscosity_table has %d points, at most %d", n, LX_CURVE_MAX);
+		copy_list(L, -1, "temperature", tx, n);
+		copy_list(L, -1, "viscosity", ty, n);
+		v.table = (eha_table1){ n, tx, ty };
+		lua_setfield(L, dst, "viscosity_table");
+	}
+	lua_pop(L, 1);
+	if (eha_viscosity_desc.check(&v, &err) < 0 ||
+	    eha_viscosity_check_temperature(&v, v.temperature, &err) < 0)
+		lx_raise(L, &err);
+	lx_push_params(L, &eha_viscosity_desc, &v);
+	lua_pushnil(L);
+	while (lua_next(L, -2)) {           /* merge into dst */
+		lua_pushvalue(L, -2);
+		lua_insert(L, -2);
+		lua_settable(L, dst);
+	}
+	lua_pop(L, 1);
+}
+
+/* curve = { speed = {n/n_syn ...}, torque = {M/M_k ...} }: checked with the motor's other parameters */
+static void induction_nested(lua_State *L, int src, int dst)
+{
+	if (lua_getfield(L, src, "curve") == LUA_TNIL) {
+		lua_pop(L, 1);
+		return;
+	}
+	if (!lua_istable(L, -1))
+		lx_error(L, "motor.induction: 'curve' must be { speed = {n/n_syn ...}, torque = {M/M_k ...} }");
+	int tab = lua_gettop(L);
+	lua_newtable(L);
+	int n = number_list(L, tab, "speed", &EHA_DIM_NONE, "motor.induction: curve");
+	lua_setfield(L, -2, "speed");
+	if (number_list(L, tab, "torque", &EHA_DIM_NONE, "motor.induction: curve") != n)
+		lx_error(L, "motor.induction: curve: 'speed' and 'torque' must have as many points");
+	lua_setfield(L, -2, "torque");
+	if (n > LX_CURVE_MAX)
+		lx_error(L, "motor.induction: curve has %d points, at most %d", n, LX_CURVE_MAX);
+	double cx[LX_CURVE_MAX], cy[LX_CURVE_MAX];
+	copy_list(L, -1, "speed", cx, n);
+	copy_list(L, -1, "torque", cy, n);
+	eha_motor_induction m;
+	eha_err err;
+	memset(&m, 0, sizeof m);
+	lx_read_params(L, src, &eha_motor_induction_desc, &m, curve_extra);
+	m.curve = (eha_table1){ n, cx, cy };
+	if (eha_induction_check_curve(&m, &err) < 0)
+		lx_raise(L, &err);
+	lua_setfield(L, dst, "curve");
+	lua_pop(L, 1);
 }
 
 /* ------------------------------------------------------------ pump maps */
@@ -420,76 +587,108 @@ static int actuator_gc(lua_State *L)
 {
 	lx_actuator *a = luaL_checkudata(L, 1, LX_ACTUATOR);
 	free(a->arena);
+	free(a->extra);
 	a->arena = NULL;
+	a->extra = NULL;
 	return 0;
 }
 
 static int actuator_tostring(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
-	lua_pushfstring(L, "ehalab.Actuator(%s, %f mm stroke)", a->fpvs.base.cls->architecture, a->fpvs.cyl.stroke * 1e3);
+	lua_pushfstring(L, "ehalab.Actuator(%s, %f mm stroke)", a->hyd.base.cls->architecture, a->hyd.rod.cyl.stroke * 1e3);
 	return 1;
 }
 
-/* the component in field `slot` of the spec, as kind `kind_name` (plain tables allowed when single-kind) */
-static void spec_component(lua_State *L, int spec, int norm, const char *slot, const char *kind_name,
-                           const char *hint, int required)
+/* the kinds a slot of the actuator accepts; the first is the one a plain table is read as */
+typedef struct slot_spec {
+	const char *slot;
+	const char *const *kinds;
+	const char *hint;
+	int required;
+	int plain_ok;          /* a plain table (no constructor) is read as kinds[0] */
+} slot_spec;
+
+static const char *const k_fluid[] = { "fluid", NULL };
+static const char *const k_motor[] = { "motor.lag2", "motor.dc", "motor.induction", "motor.pmsm", NULL };
+static const char *const k_pump[] = { "pump.map", "pump.linear", "pump.servo", "pump.gear", NULL };
+static const char *const k_cyl[] = { "cylinder", NULL };
+static const char *const k_load[] = { "load", NULL };
+static const char *const k_relief[] = { "valve.relief", NULL };
+static const char *const k_check[] = { "valve.check", NULL };
+static const char *const k_shuttle[] = { "valve.shuttle", NULL };
+static const char *const k_res[] = { "reservoir", NULL };
+static const char *const k_damper[] = { "damper", NULL };
+static const char *const k_ctrl[] = { "control.p", "control.pi", "control.pid", "control.lua", NULL };
+
+static const slot_spec slots[] = {
+	{ "fluid", k_fluid, "eha.fluid{...}", 0, 1 },
+	{ "motor", k_motor, "eha.motor.lag2{...}, .dc{...}, .induction{...} or .pmsm{...}", 1, 0 },
+	{ "pump", k_pump, "eha.pump.map{...}, .linear{...}, .servo{...} or .gear{...}", 1, 0 },
+	{ "cylinder", k_cyl, "eha.cylinder{...}", 1, 1 },
+	{ "load", k_load, "eha.rod.load{...} or { mass = ..., spring = ... }", 1, 1 },
+	{ "relief", k_relief, "eha.valve.relief{...}", 0, 1 },
+	{ "check", k_check, "eha.valve.check{...}", 0, 1 },
+	{ "shuttle", k_shuttle, "eha.valve.shuttle{...}", 0, 1 },
+	{ "reservoir", k_res, "eha.reservoir{...}", 1, 1 },
+	{ "damper", k_damper, "eha.rod.damper{...}", 0, 1 },
+	{ "control", k_ctrl, "eha.control.p{...}, .pi{...}, .pid{...} or .lua{...}", 1, 0 },
+};
+
+/* the component in field s->slot of the spec, normalised into norm[slot]; its kind or NULL */
+static const char *spec_component(lua_State *L, int spec, int norm, const slot_spec *s)
 {
-	lua_getfield(L, spec, slot);
+	lua_getfield(L, spec, s->slot);
 	if (lua_isnil(L, -1)) {
-		if (required)
-			lx_error(L, "actuator: component '%s' is missing (%s)", slot, hint);
+		if (s->required)
+			lx_error(L, "actuator: component '%s' is missing (%s)", s->slot, s->hint);
 		lua_pop(L, 1);
-		return;
+		return NULL;
 	}
 	if (!lua_istable(L, -1))
-		lx_error(L, "actuator: '%s' must be a component (%s), got a %s", slot, hint, luaL_typename(L, -1));
+		lx_error(L, "actuator: '%s' must be a component (%s), got a %s", s->slot, s->hint, luaL_typename(L, -1));
 	lua_getfield(L, -1, "kind");
-	const char *kind = lua_tostring(L, -1);
-	if (kind != NULL && strcmp(kind, kind_name) != 0)
-		lx_error(L, "actuator: '%s' is a %s; this architecture needs %s", slot, kind, hint);
+	const char *kind = lua_tostring(L, -1), *found = NULL;
+	for (const char *const *k = s->kinds; kind && *k; k++)
+		if (strcmp(*k, kind) == 0)
+			found = *k;
+	if (kind != NULL && found == NULL)
+		lx_error(L, "actuator: '%s' is a %s; it must be %s", s->slot, kind, s->hint);
 	lua_pop(L, 1);
 	if (kind == NULL) {
-		const lx_kind *k = find_kind(kind_name);
-		if (k->nested == pump_nested || strchr(kind_name, '.') != NULL) {
-			/* kinds with a family name must come from their constructor */
-			if (strncmp(kind_name, "valve.", 6) != 0)
-				lx_error(L, "actuator: '%s' must be made with %s", slot, hint);
-		}
-		normalise(L, -1, k);
+		if (!s->plain_ok)
+			lx_error(L, "actuator: '%s' must be made with %s", s->slot, s->hint);
+		found = s->kinds[0];
+		normalise(L, -1, find_kind(found));
 		lua_remove(L, -2);
 	}
-	lua_setfield(L, norm, slot);
+	lua_setfield(L, norm, s->slot);
+	return found;
 }
 
-static void read_slot(lua_State *L, int norm, const char *slot, const eha_component_desc *d, void *obj, int *present)
+/* the parameters of norm[slot] into obj (zeroed first: kinds of one struct read different subsets) */
+static int read_slot(lua_State *L, int norm, const char *slot, const eha_component_desc *d, void *obj, size_t size)
 {
+	memset(obj, 0, size);
 	if (lua_getfield(L, norm, slot) == LUA_TNIL) {
-		if (present)
-			*present = 0;
-		else
-			eha_params_defaults(d, obj);
+		eha_params_defaults(d, obj);
 		lua_pop(L, 1);
-		return;
+		return 0;
 	}
-	static const char *const any_extra[] = { "kind", "friction", "flow_map", "torque_map", "speed_map", NULL };
+	static const char *const any_extra[] = { "kind", "friction", "flow_map", "torque_map", "speed_map", "law", "curve",
+	                                         "temperature", "viscosity", "kinematic_viscosity", "viscosity_table", NULL };
 	lx_read_params(L, -1, d, obj, any_extra);
-	if (present)
-		*present = 1;
 	lua_pop(L, 1);
+	return 1;
 }
 
 static const char *const actuator_fields[] = {
-	"architecture", "fluid", "motor", "pump", "cylinder", "load", "relief", "check", "reservoir", "control", NULL
+	"architecture", "fluid", "motor", "pump", "cylinder", "load", "relief", "check", "shuttle", "reservoir",
+	"damper", "control", "motor_speed", NULL
 };
 
-/*
-** eha.actuator{ architecture = "fpvs", motor = ..., pump = ..., cylinder = ...,
-**               load = {...}, relief = ..., check = ..., reservoir = ..., control = ..., fluid = ... }
-*/
-static int l_actuator(lua_State *L)
+static void check_actuator_fields(lua_State *L)
 {
-	luaL_checktype(L, 1, LUA_TTABLE);
 	lua_pushnil(L);
 	while (lua_next(L, 1)) {
 		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
@@ -506,65 +705,185 @@ static int l_actuator(lua_State *L)
 			if (key && bestd <= 3)
 				lx_error(L, "actuator: unknown component '%s' (did you mean '%s'?)", key, best);
 			lx_error(L, "actuator: unknown component '%s' (known: architecture, fluid, motor, pump, cylinder, "
-			         "load, relief, check, reservoir, control)", key ? key : "(not a name)");
+			         "load, relief, check, shuttle, reservoir, damper, control, motor_speed)", key ? key : "(not a name)");
 		}
 		lua_pop(L, 1);
 	}
+}
+
+static const char *const architectures[] = { "fpvs", "vpfs", "vpvs", NULL };
+
+static int kind_is(const char *kind, const char *name)
+{
+	return kind != NULL && strcmp(kind, name) == 0;
+}
+
+/*
+** eha.actuator{ architecture = "fpvs" | "vpfs" | "vpvs", motor = ..., pump = ...,
+**               cylinder = ..., load = {...}, relief = ..., check = ..., shuttle = ...,
+**               reservoir = ..., damper = ..., control = ..., fluid = ..., motor_speed = ... }
+*/
+static int l_actuator(lua_State *L)
+{
+	luaL_checktype(L, 1, LUA_TTABLE);
+	check_actuator_fields(L);
 	lua_getfield(L, 1, "architecture");
 	const char *arch = luaL_optstring(L, -1, "fpvs");
-	if (strcmp(arch, "fpvs") != 0)
-		lx_error(L, "actuator: unknown architecture '%s' (known: fpvs)", arch);
+	int ai = 0;
+	while (architectures[ai] && strcmp(architectures[ai], arch) != 0)
+		ai++;
+	if (!architectures[ai])
+		lx_error(L, "actuator: unknown architecture '%s' (known: fpvs, vpfs, vpvs)", arch);
 	lua_pop(L, 1);
 
 	/* normalise every component into a spec table kept with the actuator */
 	lua_newtable(L);
 	int norm = lua_gettop(L);
-	lua_pushstring(L, "fpvs");
+	lua_pushstring(L, architectures[ai]);
 	lua_setfield(L, norm, "architecture");
-	spec_component(L, 1, norm, "fluid", "fluid", "eha.fluid{...}", 0);
-	spec_component(L, 1, norm, "motor", "motor.lag2", "eha.motor.lag2{...}", 1);
-	spec_component(L, 1, norm, "pump", "pump.map", "eha.pump.map{...}", 1);
-	spec_component(L, 1, norm, "cylinder", "cylinder", "eha.cylinder{...}", 1);
-	spec_component(L, 1, norm, "load", "load", "eha.load{...} or { mass = ..., spring = ... }", 1);
-	spec_component(L, 1, norm, "relief", "valve.relief", "eha.valve.relief{...}", 0);
-	spec_component(L, 1, norm, "check", "valve.check", "eha.valve.check{...}", 0);
-	spec_component(L, 1, norm, "reservoir", "reservoir", "eha.reservoir{...}", 1);
-	spec_component(L, 1, norm, "control", "control.pi", "eha.control.pi{...}", 1);
+	const char *kinds_of[sizeof slots / sizeof slots[0]];
+	for (size_t i = 0; i < sizeof slots / sizeof slots[0]; i++)
+		kinds_of[i] = spec_component(L, 1, norm, &slots[i]);
+	const char *motor = kinds_of[1], *pump = kinds_of[2], *ctrl = kinds_of[10];
+	double motor_speed = 0.0;
+	if (lua_getfield(L, 1, "motor_speed") != LUA_TNIL) {
+		eha_err e;
+		if (lx_quantity(L, -1, &EHA_DIM_FREQ, 1, "actuator: 'motor_speed'", &motor_speed, &e) < 0)
+			lx_raise(L, &e);
+		if (!(motor_speed > 0.0 && isfinite(motor_speed)))
+			lx_error(L, "actuator: 'motor_speed' = %g rad/s must be > 0", motor_speed);
+	}
+	lua_pop(L, 1);
+	lua_pushnumber(L, motor_speed);
+	lua_setfield(L, norm, "motor_speed");
 
 	lx_actuator *a = lua_newuserdatauv(L, sizeof *a, 1);
 	memset(a, 0, sizeof *a);              /* valid and empty before any resource */
 	luaL_setmetatable(L, LX_ACTUATOR);
-	eha_fpvs *s = &a->fpvs;
-	s->base.cls = &eha_fpvs_class;
+	eha_hydrostatic *s = &a->hyd;
 	eha_err err;
+	s->arch = (eha_hyd_arch)ai;
+	s->motor_speed = motor_speed;
 
-	read_slot(L, norm, "fluid", &eha_fluid_desc, &s->fluid, NULL);
-	read_slot(L, norm, "motor", &eha_motor_lag2_desc, &s->motor, NULL);
-	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &s->cyl, NULL);
-	read_slot(L, norm, "load", &eha_load_desc, &s->load, NULL);
-	read_slot(L, norm, "relief", &eha_relief_desc, &s->relief, &s->has_relief);
-	read_slot(L, norm, "check", &eha_check_desc, &s->check, &s->has_check);
-	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, NULL);
-	read_slot(L, norm, "control", &eha_pi_desc, &s->ctrl, NULL);
-
-	/* friction: cylinder.friction.{positive,negative} */
-	lua_getfield(L, norm, "cylinder");
-	if (lua_getfield(L, -1, "friction") == LUA_TTABLE) {
-		static const char *const sets[2] = { "positive", "negative" };
-		for (int i = 0; i < 2; i++) {
-			lua_getfield(L, -1, sets[i]);
-			lx_read_params(L, -1, &eha_lugre_set_desc, &s->fric.set[i], kind_extra);
-			lua_pop(L, 1);
+	read_slot(L, norm, "fluid", &eha_fluid_desc, &s->fluid, sizeof s->fluid);
+	/* the arrays of the viscosity table and the motor curve live in a->extra */
+	size_t nvt = 0, ncv = 0;
+	lua_getfield(L, norm, "fluid");
+	if (lua_istable(L, -1) && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
+		lua_getfield(L, -1, "temperature");
+		nvt = luaL_len(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_settop(L, norm + 1);
+	lua_getfield(L, norm, "motor");
+	if (lua_getfield(L, -1, "curve") == LUA_TTABLE) {
+		lua_getfield(L, -1, "speed");
+		ncv = luaL_len(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_settop(L, norm + 1);
+	a->extra = malloc(sizeof(double) * (2 * (nvt + ncv) + 1));
+	if (a->extra == NULL)
+		lx_error(L, "actuator: out of memory");
+	eha_viscosity_init(&s->viscosity);
+	lua_getfield(L, norm, "fluid");
+	if (lua_istable(L, -1)) {
+		static const char *const extra_v[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
+		lx_read_params(L, -1, &eha_viscosity_desc, &s->viscosity, extra_v);
+		if (nvt > 0 && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
+			copy_list(L, -1, "temperature", a->extra, (int)nvt);
+			copy_list(L, -1, "viscosity", a->extra + nvt, (int)nvt);
+			s->viscosity.table = (eha_table1){ (int)nvt, a->extra, a->extra + nvt };
 		}
-		s->has_friction = 1;
+	}
+	lua_settop(L, norm + 1);
+	if (kind_is(motor, "motor.dc")) {
+		s->motor_type = EHA_MOTOR_DC;
+		read_slot(L, norm, "motor", &eha_motor_dc_desc, &s->dc, sizeof s->dc);
+	} else if (kind_is(motor, "motor.induction")) {
+		s->motor_type = EHA_MOTOR_INDUCTION;
+		read_slot(L, norm, "motor", &eha_motor_induction_desc, &s->im, sizeof s->im);
+		lua_getfield(L, norm, "motor");
+		if (ncv > 0 && lua_getfield(L, -1, "curve") == LUA_TTABLE) {
+			double *cx = a->extra + 2 * nvt;
+			copy_list(L, -1, "speed", cx, (int)ncv);
+			copy_list(L, -1, "torque", cx + ncv, (int)ncv);
+			s->im.curve = (eha_table1){ (int)ncv, cx, cx + ncv };
+			if (eha_induction_check_curve(&s->im, &err) < 0)
+				lx_raise(L, &err);
+		}
+		lua_settop(L, norm + 1);
+	} else if (kind_is(motor, "motor.pmsm")) {
+		s->motor_type = EHA_MOTOR_PMSM;
+		read_slot(L, norm, "motor", &eha_motor_pmsm_desc, &s->pmsm, sizeof s->pmsm);
+	} else {
+		s->motor_type = EHA_MOTOR_LAG2;
+		read_slot(L, norm, "motor", &eha_motor_lag2_desc, &s->lag2, sizeof s->lag2);
+	}
+	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &s->rod.cyl, sizeof s->rod.cyl);
+	read_slot(L, norm, "load", &eha_load_desc, &s->rod.load, sizeof s->rod.load);
+	s->has_relief = read_slot(L, norm, "relief", &eha_relief_desc, &s->relief, sizeof s->relief);
+	s->has_check = read_slot(L, norm, "check", &eha_check_desc, &s->check, sizeof s->check);
+	s->has_shuttle = read_slot(L, norm, "shuttle", &eha_shuttle_desc, &s->shuttle, sizeof s->shuttle);
+	s->rod.has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &s->rod.damper, sizeof s->rod.damper);
+	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, sizeof s->res);
+	const lx_kind *ck = find_kind(ctrl);
+	read_slot(L, norm, "control", ck->desc, &s->ctrl, sizeof s->ctrl);
+
+	/* friction: cylinder.friction, one of the laws */
+	lua_getfield(L, norm, "cylinder");
+	s->rod.friction_type = EHA_FRICTION_NONE;
+	if (lua_getfield(L, -1, "friction") == LUA_TTABLE) {
+		lua_getfield(L, -1, "kind");
+		const char *fk = lua_tostring(L, -1);
+		lua_pop(L, 1);
+		if (kind_is(fk, "friction.lugre")) {
+			static const char *const sets[2] = { "positive", "negative" };
+			for (int i = 0; i < 2; i++) {
+				lua_getfield(L, -1, sets[i]);
+				lx_read_params(L, -1, &eha_lugre_set_desc, &s->rod.lugre.set[i], kind_extra);
+				lua_pop(L, 1);
+			}
+			s->rod.friction_type = EHA_FRICTION_LUGRE;
+		} else {
+			const eha_component_desc *d = kind_is(fk, "friction.stribeck") ? &eha_stribeck_desc : &eha_coulomb_desc;
+			memset(&s->rod.dry, 0, sizeof s->rod.dry);
+			lx_read_params(L, -1, d, &s->rod.dry, kind_extra);
+			s->rod.friction_type = EHA_FRICTION_DRY;
+		}
 	}
 	lua_pop(L, 2);
 
 	lua_getfield(L, norm, "pump");
-	a->arena = load_pump(L, lua_gettop(L), &s->pump, &err);
-	if (a->arena == NULL)
-		lx_raise(L, &err);
+	int pi = lua_gettop(L);
+	if (kind_is(pump, "pump.map")) {
+		s->pump_type = EHA_PUMP_MAP;
+		a->arena = load_pump(L, pi, &s->pmap, &err);
+		if (a->arena == NULL)
+			lx_raise(L, &err);
+	} else if (kind_is(pump, "pump.gear")) {
+		s->pump_type = EHA_PUMP_GEAR;
+		memset(&s->gear, 0, sizeof s->gear);
+		lx_read_params(L, pi, &eha_pump_gear_desc, &s->gear, pump_extra);
+		s->gear.density = s->fluid.density;   /* one density: the fluid's */
+		a->arena = malloc(sizeof(double));
+		if (a->arena == NULL)
+			lx_error(L, "actuator: out of memory");
+	} else {
+		s->pump_type = kind_is(pump, "pump.servo") ? EHA_PUMP_SERVO : EHA_PUMP_LINEAR;
+		memset(&s->plin, 0, sizeof s->plin);
+		lx_read_params(L, pi, s->pump_type == EHA_PUMP_SERVO ? &eha_pump_servo_desc : &eha_pump_linear_desc,
+		               &s->plin, pump_extra);
+		a->arena = malloc(sizeof(double));   /* no tables; the arena marks the actuator alive */
+		if (a->arena == NULL)
+			lx_error(L, "actuator: out of memory");
+	}
 	lua_pop(L, 1);
+
+	/* a discrete Lua controller: the study layer calls spec.control.law */
+	a->lua_control = kind_is(ctrl, "control.lua");
+	if (eha_hydrostatic_init(s, &err) < 0)
+		lx_error(L, "actuator: %s", err.msg);
 
 	lua_pushvalue(L, norm);
 	lua_setiuservalue(L, -2, 1);
@@ -584,7 +903,7 @@ static int actuator_index(lua_State *L)
 	lx_actuator *a = lx_check_actuator(L, 1);
 	const char *key = luaL_checkstring(L, 2);
 	if (strcmp(key, "architecture") == 0) {
-		lua_pushstring(L, a->fpvs.base.cls->architecture);
+		lua_pushstring(L, a->hyd.base.cls->architecture);
 		return 1;
 	}
 	lua_getmetatable(L, 1);
@@ -603,28 +922,32 @@ static int l_describe(lua_State *L)
 		d = &eha_lugre_set_desc;
 	if (d == NULL)
 		return luaL_argerror(L, 1, lua_pushfstring(L, "unknown component kind '%s'", name));
-	lua_createtable(L, d->nparams, 0);
-	for (int i = 0; i < d->nparams; i++) {
-		const eha_param *p = &d->params[i];
-		char range[96];
-		eha_param_range_text(p, range, sizeof range);
-		lua_createtable(L, 0, 6);
-		lua_pushstring(L, p->name);
-		lua_setfield(L, -2, "name");
-		lua_pushstring(L, p->unit);
-		lua_setfield(L, -2, "unit");
-		if (!(p->flags & (EHA_P_REQUIRED | EHA_P_OPTIONAL))) {
-			lua_pushnumber(L, p->def);
-			lua_setfield(L, -2, "default");
+	/* the fluid's table has its viscosity parameters too (one Lua kind, two C structs) */
+	const eha_component_desc *parts[2] = { d, strcmp(name, "fluid") == 0 ? &eha_viscosity_desc : NULL };
+	lua_newtable(L);
+	int row = 0;
+	for (int j = 0; j < 2 && parts[j]; j++)
+		for (int i = 0; i < parts[j]->nparams; i++) {
+			const eha_param *p = &parts[j]->params[i];
+			char range[96];
+			eha_param_range_text(p, range, sizeof range);
+			lua_createtable(L, 0, 6);
+			lua_pushstring(L, p->name);
+			lua_setfield(L, -2, "name");
+			lua_pushstring(L, p->unit);
+			lua_setfield(L, -2, "unit");
+			if (!(p->flags & (EHA_P_REQUIRED | EHA_P_OPTIONAL))) {
+				lua_pushnumber(L, p->def);
+				lua_setfield(L, -2, "default");
+			}
+			lua_pushboolean(L, (p->flags & EHA_P_REQUIRED) != 0);
+			lua_setfield(L, -2, "required");
+			lua_pushstring(L, range);
+			lua_setfield(L, -2, "range");
+			lua_pushstring(L, p->doc);
+			lua_setfield(L, -2, "doc");
+			lua_rawseti(L, -2, ++row);
 		}
-		lua_pushboolean(L, (p->flags & EHA_P_REQUIRED) != 0);
-		lua_setfield(L, -2, "required");
-		lua_pushstring(L, range);
-		lua_setfield(L, -2, "range");
-		lua_pushstring(L, p->doc);
-		lua_setfield(L, -2, "doc");
-		lua_rawseti(L, -2, i + 1);
-	}
 	return 1;
 }
 

@@ -23,12 +23,22 @@ lx_result *lx_new_result(lua_State *L, const eha_system_class *cls, const eha_ru
 		lx_error(L, "run: %d samples of %d channels do not fit in memory", cap, nch);
 	lx_result *res = lua_newuserdatauv(L, sizeof(lx_result) + cells * sizeof(double), 0);
 	memset(res, 0, sizeof *res);
-	res->r.cls = cls;
+	res->cls = *cls;
+	memcpy(res->outputs, cls->outputs, sizeof(eha_channel) * (size_t)cls->noutputs);
+	memcpy(res->power, cls->power, sizeof(eha_power_term) * (size_t)cls->npower);
+	res->cls.outputs = res->outputs;
+	res->cls.power = res->power;
+	res->r.cls = &res->cls;
 	res->r.nch = nch;
 	res->r.cap = cap;
 	res->r.data = res->data;
 	luaL_setmetatable(L, LX_RESULT);
 	return res;
+}
+
+void lx_result_own_class(lx_result *res)
+{
+	res->r.cls = &res->cls;
 }
 
 lx_result *lx_check_lresult(lua_State *L, int idx)

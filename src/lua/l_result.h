@@ -16,11 +16,19 @@ typedef struct lx_result {
 	double step_from, step_to, step_at;
 	eha_stepinfo_opts step_opts;
 	char step_error[EHA_ERR_MSG];   /* why the metrics could not be computed */
+	/* the run's layout, copied: an actuator's class lives in the actuator,
+	   which may be collected while its results are still read */
+	eha_system_class cls;
+	eha_channel outputs[EHA_MAX_OUTPUTS];
+	eha_power_term power[EHA_MAX_POWER];
 	double data[];
 } lx_result;
 
-/* a new result userdata sized for the run, pushed on the stack */
+/* a new result userdata sized for the run, pushed on the stack; res->r.cls
+   points at its own copy of cls (call lx_result_own_class after eha_run,
+   which sets r.cls to the system's) */
 lx_result *lx_new_result(lua_State *L, const eha_system_class *cls, const eha_run_opts *o);
 lx_result *lx_check_lresult(lua_State *L, int idx);
+void lx_result_own_class(lx_result *res);
 
 #endif

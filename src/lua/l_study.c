@@ -62,26 +62,119 @@ static void read_run_opts(lua_State *L, int t, const char *what, eha_run_opts *o
 }
 
 /*
+** The Lua functions of a run -- a command or load given as a function, a
+** discrete controller's law -- are called from inside the solver.  They sit
+** at fixed stack slots during the run; the first error (with its file:line
+** and traceback) is kept and raised once the solver has stopped.
+*/
+typedef struct run_fns {
+	lua_State *L;
+	int msgh, command, load, law;      /* stack slots, 0 when absent */
+	const eha_system_class *cls;
+	int failed;
+	char error[EHA_ERR_MSG];
+} run_fns;
+
+static int traceback_handler(lua_State *L)
+{
+	const char *msg = lua_tostring(L, 1);
+	luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
+	return 1;
+}
+
+/* call the function at slot with nargs arguments already pushed; the number it returns */
+static double call_number(run_fns *f, int slot, int nargs, const char *what, int *fail)
+{
+	lua_State *L = f->L;
+	lua_pushvalue(L, slot);
+	lua_insert(L, -nargs - 1);
+	if (lua_pcall(L, nargs, 1, f->msgh) != LUA_OK) {
+		if (!f->failed)
+			snprintf(f->error, sizeof f->error, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
+		f->failed = 1;
+		*fail = 1;
+		lua_pop(L, 1);
+		return NAN;
+	}
+	int isnum;
+	double v = lua_tonumberx(L, -1, &isnum);
+	if (!isnum || !isfinite(v)) {
+		if (!f->failed) {
+			lua_Debug ar;
+			lua_pushvalue(L, slot);
+			lua_getinfo(L, ">S", &ar);
+			snprintf(f->error, sizeof f->error, "%s:%d: %s must return a finite number, got %s",
+			         ar.short_src, ar.linedefined, what, isnum ? "a non-finite number" : luaL_typename(L, -1));
+		}
+		f->failed = 1;
+		*fail = 1;
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
+static double fn_command(void *user, double t, int *fail)
+{
+	run_fns *f = user;
+	lua_pushnumber(f->L, t);
+	return call_number(f, f->command, 1, "the command function", fail);
+}
+
+static double fn_load(void *user, double t, double x, double v, int *fail)
+{
+	run_fns *f = user;
+	lua_pushnumber(f->L, t);
+	lua_pushnumber(f->L, x);
+	lua_pushnumber(f->L, v);
+	return call_number(f, f->load, 3, "the load function", fail);
+}
+
+/* the law gets t and a table of every output channel by name */
+static int fn_law(void *user, double t, const double *out, double *u)
+{
+	run_fns *f = user;
+	int fail = 0;
+	lua_pushnumber(f->L, t);
+	lua_createtable(f->L, 0, f->cls->noutputs);
+	for (int k = 0; k < f->cls->noutputs; k++) {
+		lua_pushnumber(f->L, out[k]);
+		lua_setfield(f->L, -2, f->cls->outputs[k].name);
+	}
+	*u = call_number(f, f->law, 2, "control.lua law", &fail);
+	return fail ? -1 : 0;
+}
+
+/*
 ** Run the actuator with the command s; push the result.  Returns 1 when the
 ** run completed, 0 when the solver failed (the reason is in res->r.message).
-** Raises when the run was interrupted.
+** Raises when the run was interrupted or a Lua function of the run failed.
 */
-static int run_actuator(lua_State *L, lx_actuator *a, const eha_signal *cmd, eha_run_opts *o, lx_result **out)
+static int run_actuator(lua_State *L, lx_actuator *a, run_fns *fns, eha_run_opts *o, lx_result **out)
 {
 	eha_lua_ctx *c = lx_ctx(L);
 	eha_err err;
-	lx_result *res = lx_new_result(L, a->fpvs.base.cls, o);
+	eha_system *sys = &a->hyd.base;
+	lx_result *res = lx_new_result(L, sys->cls, o);
 	o->abort_flag = c->abort_flag;
 	o->should_stop = lx_should_stop;
 	o->stop_user = c;
-	a->fpvs.base.command = *cmd;
-	int rc = eha_run(&a->fpvs.base, o, &res->r, &err);
+	fns->L = L;
+	fns->cls = sys->cls;
+	lua_pushcfunction(L, traceback_handler);
+	fns->msgh = lua_gettop(L);
+	sys->command_fn = fns->command ? fn_command : NULL;
+	sys->load_fn = fns->load ? fn_load : NULL;
+	sys->sample_fn = fns->law ? fn_law : NULL;
+	sys->fn_user = fns;
+	int rc = eha_run(sys, o, &res->r, &err);
+	sys->command_fn = NULL;
+	sys->load_fn = NULL;
+	sys->sample_fn = NULL;
+	sys->fn_user = NULL;
+	lua_pop(L, 1);                     /* the handler */
+	lx_result_own_class(res);
 	*out = res;
-	if (rc == 0)
-		return 1;
-	if (res->r.status == EHA_ODE_BADINPUT)
-		lx_error(L, "%s", err.msg);
-	if (res->r.status == EHA_ODE_INTERRUPTED) {
+	if (c->killed || (c->abort_flag && *c->abort_flag) || res->r.status == EHA_ODE_INTERRUPTED) {
 		if (c->abort_flag && *c->abort_flag)
 			lx_error(L, "script stopped: interrupted during a simulation at t = %g s", res->r.t_reached);
 		/* lx_kill, not only the flag: a pcall around the run must not let the
@@ -90,9 +183,32 @@ static int run_actuator(lua_State *L, lx_actuator *a, const eha_signal *cmd, eha
 		lx_error(L, "script stopped: time limit of %g s exceeded (--time-limit) during a simulation at t = %g s",
 		         c->opts.time_limit, res->r.t_reached);
 	}
+	if (fns->failed) {
+		/* the message has the function's file:line already */
+		lua_pushfstring(L, "%s (the run stopped at t = %f s)", fns->error, res->r.t_reached);
+		return lua_error(L);
+	}
+	if (rc == 0)
+		return 1;
+	if (res->r.status == EHA_ODE_BADINPUT)
+		lx_error(L, "%s", err.msg);
 	if (c->opts.sim_failures)
 		(*c->opts.sim_failures)++;
 	return 0;
+}
+
+/* the actuator's discrete controller, if it has one: spec.control.law at its sample rate */
+static void push_law(lua_State *L, lx_actuator *a, run_fns *fns)
+{
+	if (!a->lua_control)
+		return;
+	lua_getiuservalue(L, 1, 1);
+	lua_getfield(L, -1, "control");
+	lua_getfield(L, -1, "law");
+	lua_replace(L, -3);
+	lua_pop(L, 1);
+	fns->law = lua_gettop(L);
+	a->hyd.base.sample_period = 1.0 / a->hyd.ctrl.sample_rate;
 }
 
 static int push_outcome(lua_State *L, lx_result *res, int ok)
@@ -105,9 +221,28 @@ static int push_outcome(lua_State *L, lx_result *res, int ok)
 	return 3;
 }
 
-static const char *const run_known[] = { "command", "duration", "dt", "rtol", "max_step", NULL };
+static const char *const run_known[] = { "command", "mode", "load", "duration", "dt", "rtol", "max_step", NULL };
 
-/* act:run{ command = signal or number, duration = ..., dt = ..., rtol = ..., max_step = ... } */
+/* the dimension of an open-loop command: what the drive takes */
+static const eha_dim *open_loop_dim(const lx_actuator *a, const char **unit)
+{
+	if (a->hyd.pump_type == EHA_PUMP_SERVO) {
+		*unit = "a servopump displacement, e.g. \"1 cm3/rev\"";
+		return &EHA_DIM_DISPLACEMENT;
+	}
+	if (a->hyd.motor_type == EHA_MOTOR_DC) {
+		*unit = "a motor voltage, e.g. \"100 V\"";
+		return &EHA_DIM_VOLTAGE;
+	}
+	*unit = "a motor speed, e.g. \"1000 rpm\"";
+	return &EHA_DIM_FREQ;
+}
+
+/*
+** act:run{ command = signal | number | function(t), mode = "position" | "open",
+**          load = signal | number | function(t, x, v), duration = ..., dt = ...,
+**          rtol = ..., max_step = ... }
+*/
 static int act_run(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
@@ -115,19 +250,51 @@ static int act_run(lua_State *L)
 	check_options(L, 2, "run", run_known);
 	eha_run_opts o;
 	read_run_opts(L, 2, "run", &o);
-	double *buf = lua_newuserdatauv(L, sizeof(double) * 2 * LX_SIGNAL_MAXPWL, 0);
-	eha_signal cmd;
+	eha_system *sys = &a->hyd.base;
+	run_fns fns = { 0 };
+
+	lua_getfield(L, 2, "mode");
+	const char *mode = luaL_optstring(L, -1, "position");
+	if (strcmp(mode, "position") && strcmp(mode, "open"))
+		return lx_error(L, "run: 'mode' must be \"position\" (closed loop, the command is a position) or "
+		                "\"open\" (the command drives the motor or servopump directly), got \"%s\"", mode);
+	sys->open_loop = strcmp(mode, "open") == 0;
+	lua_pop(L, 1);
+	const char *unit = "a position, e.g. \"10 mm\"";
+	const eha_dim *dim = sys->open_loop ? open_loop_dim(a, &unit) : &EHA_DIM_LENGTH;
+
+	double *buf = lua_newuserdatauv(L, sizeof(double) * 4 * LX_SIGNAL_MAXPWL, 0);
 	lua_getfield(L, 2, "command");
 	if (lua_isnil(L, -1))
-		return lx_error(L, "run: 'command' is required (a position signal such as eha.signal.step{ to = \"10 mm\" })");
-	lx_to_signal(L, -1, &EHA_DIM_LENGTH, "run: command", &cmd, buf, LX_SIGNAL_MAXPWL);
-	lua_pop(L, 1);
+		return lx_error(L, "run: 'command' is required (%s, a signal such as eha.signal.step{...}, or a function of t)", unit);
+	if (lua_isfunction(L, -1)) {
+		fns.command = lua_gettop(L);
+		memset(&sys->command, 0, sizeof sys->command);
+	} else {
+		lx_to_signal(L, -1, dim, "run: command", &sys->command, buf, LX_SIGNAL_MAXPWL);
+		lua_pop(L, 1);
+	}
+	lua_getfield(L, 2, "load");
+	sys->has_load = 0;
+	if (lua_isfunction(L, -1))
+		fns.load = lua_gettop(L);
+	else {
+		if (!lua_isnil(L, -1)) {
+			lx_to_signal(L, -1, &EHA_DIM_FORCE, "run: load", &sys->load, buf + 2 * LX_SIGNAL_MAXPWL, LX_SIGNAL_MAXPWL);
+			sys->has_load = 1;
+		}
+		lua_pop(L, 1);
+	}
+	if (!sys->open_loop)       /* open loop: the command drives, the controller is out */
+		push_law(L, a, &fns);
 	lx_result *res;
-	int ok = run_actuator(L, a, &cmd, &o, &res);
+	int ok = run_actuator(L, a, &fns, &o, &res);
+	sys->open_loop = 0;
+	sys->has_load = 0;
 	return push_outcome(L, res, ok);
 }
 
-static const char *const step_known[] = { "to", "from", "at", "duration", "dt", "rtol", "max_step",
+static const char *const step_known[] = { "to", "from", "at", "load", "duration", "dt", "rtol", "max_step",
                                           "settling", "settle_rule", NULL };
 
 /*
@@ -149,7 +316,7 @@ static int act_step(lua_State *L)
 	double from = lx_opt_field(L, 2, "from", &EHA_DIM_LENGTH, 0.0, "step");
 	double at = lx_opt_field(L, 2, "at", &EHA_DIM_TIME, 0.0, "step");
 	double frac = lx_opt_field(L, 2, "settling", &EHA_DIM_NONE, 0.02, "step");
-	const eha_cylinder *cyl = &a->fpvs.cyl;
+	const eha_cylinder *cyl = &a->hyd.rod.cyl;
 	if (!(to >= cyl->x_min && to <= cyl->x_max) || !(from >= cyl->x_min && from <= cyl->x_max))
 		return lx_error(L, "step: from %g m to %g m leaves the stroke [%g, %g] m", from, to, cyl->x_min, cyl->x_max);
 	if (to == from)
@@ -171,9 +338,26 @@ static int act_step(lua_State *L)
 	}
 	lua_pop(L, 1);
 
-	eha_signal cmd = { .kind = EHA_SIG_STEP, .t0 = at, .y0 = from, .y1 = to };
+	eha_system *sys = &a->hyd.base;
+	run_fns fns = { 0 };
+	sys->open_loop = 0;
+	sys->command = (eha_signal){ .kind = EHA_SIG_STEP, .t0 = at, .y0 = from, .y1 = to };
+	double *buf = lua_newuserdatauv(L, sizeof(double) * 2 * LX_SIGNAL_MAXPWL, 0);
+	lua_getfield(L, 2, "load");
+	sys->has_load = 0;
+	if (lua_isfunction(L, -1))
+		fns.load = lua_gettop(L);
+	else {
+		if (!lua_isnil(L, -1)) {
+			lx_to_signal(L, -1, &EHA_DIM_FORCE, "step: load", &sys->load, buf, LX_SIGNAL_MAXPWL);
+			sys->has_load = 1;
+		}
+		lua_pop(L, 1);
+	}
+	push_law(L, a, &fns);
 	lx_result *res;
-	int ok = run_actuator(L, a, &cmd, &o, &res);
+	int ok = run_actuator(L, a, &fns, &o, &res);
+	sys->has_load = 0;
 	res->step_from = from;
 	res->step_to = to;
 	res->step_at = at;

@@ -39,9 +39,6 @@ typedef enum eha_ctrl_output {
 	EHA_CTRL_FLOW, EHA_CTRL_SPEED, EHA_CTRL_VOLTAGE, EHA_CTRL_DISPLACEMENT
 } eha_ctrl_output;
 
-/* the foundation's name, until the FPVS system moves to hydrostatic.c */
-typedef eha_pid eha_pi;
-
 extern const eha_component_desc eha_p_desc, eha_pi_desc, eha_pid_desc, eha_ctrl_lua_desc;
 
 /* which output gain is given, and its value */

@@ -1,10 +1,28 @@
 /*
-** fluid.h -- the hydraulic fluid: bulk modulus and density.  (Viscosity as a
-** function of temperature comes with the loss models of the line family.)
+** fluid.h -- the hydraulic fluid: bulk modulus and density ("fluid"), and
+** its viscosity as a function of temperature ("fluid.viscosity").
+**
+** The viscosity model is a struct of its own rather than more fields of
+** eha_fluid: eha_fluid is initialised positionally elsewhere ({ beta, rho }),
+** and any added member would make those initialisers incomplete (an error
+** under -Wextra -Werror).  The two structs travel together: the loss models
+** take the kinematic viscosity and the density as plain numbers.
+**
+** Temperature is stored in kelvin (the units parser turns "40 degC" into
+** 313.15 K).  The viscosity comes, in order of precedence, from
+**   - a constant: `viscosity` (dynamic, Pa s) or `kinematic_viscosity` (m^2/s);
+**   - a user table of (T in K, dynamic viscosity in Pa s), n >= 2 points;
+**   - otherwise Yang 2024 Table 22 (ten points, -55 .. 135 degC), both of its
+**     columns: kinematic (mm^2/s) and dynamic (N s/m^2) viscosity.
+** Between table points log(viscosity) is interpolated linearly in T (see
+** fluid.c for why).  A temperature outside the table is an error, never a
+** clamp: eha_viscosity_check_temperature says so with the range, and the
+** evaluation returns NAN there.
 */
 #ifndef EHA_FLUID_H
 #define EHA_FLUID_H
 
+#include "core/table.h"
 #include "model/param.h"
 
 typedef struct eha_fluid {
@@ -12,6 +30,47 @@ typedef struct eha_fluid {
 	double density;        /* kg/m^3 */
 } eha_fluid;
 
-extern const eha_component_desc eha_fluid_desc;
+extern const eha_component_desc eha_fluid_desc;   /* "fluid" */
+
+typedef struct eha_viscosity {
+	double temperature;    /* oil temperature of the run, K (default 313.15 K = 40 degC) */
+	double viscosity;      /* constant dynamic viscosity, Pa s (NAN: not given) */
+	double kinematic;      /* constant kinematic viscosity, m^2/s (NAN: not given) */
+	eha_table1 table;      /* user table: x = T (K), y = dynamic viscosity (Pa s); n = 0: Yang Table 22 */
+} eha_viscosity;
+
+extern const eha_component_desc eha_viscosity_desc;   /* "fluid.viscosity" */
+
+/* Yang 2024 Table 22 as stored: temperature in K, kinematic in m^2/s, dynamic in Pa s */
+enum { EHA_YANG_T22_N = 10 };
+extern const double eha_yang_t22_temp[EHA_YANG_T22_N];
+extern const double eha_yang_t22_kin[EHA_YANG_T22_N];
+extern const double eha_yang_t22_dyn[EHA_YANG_T22_N];
+
+/* defaults of every parameter and an empty user table (= Yang Table 22) */
+void eha_viscosity_init(eha_viscosity *v);
+
+/* the temperature range the viscosity is defined over, K (-inf .. inf for a constant) */
+void eha_viscosity_range(const eha_viscosity *v, double *t_lo, double *t_hi);
+
+/* 0 when T lies in the range; else -1 and, e.g.,
+   "fluid.viscosity: parameter 'temperature' = 150 degC (423.15 K) is outside the
+    viscosity table (accepted: -55 .. 135 degC = 218.15 .. 408.15 K) ..." */
+int eha_viscosity_check_temperature(const eha_viscosity *v, double T, eha_err *err);
+
+/*
+** Dynamic viscosity (Pa s) at temperature T (K); *nu (may be NULL) gets the
+** kinematic viscosity (m^2/s).  With Yang's table both come from their own
+** columns; with a user table or a constant the other one is derived with
+** `density` (kg/m^3).  NAN outside the range (check first).  No allocation,
+** no error report: for the right-hand side.
+*/
+double eha_viscosity_eval(const eha_viscosity *v, double T, double density, double *nu);
+
+/* the same with the density of the fluid (the name the loss models use) */
+static inline double eha_fluid_viscosity(const eha_fluid *f, const eha_viscosity *v, double T, double *nu)
+{
+	return eha_viscosity_eval(v, T, f->density, nu);
+}
 
 #endif

@@ -35,6 +35,8 @@ static const eha_param dc_params[] = {
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "s", "time constant of the PWM stage as a first-order lag" },
 	{ "u_max", &EHA_DIM_VOLTAGE, offsetof(eha_motor_dc, u_max), 0, 0, INFINITY,
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "V", "voltage limit of the PWM stage" },
+	{ "i_max", &EHA_DIM_CURRENT, offsetof(eha_motor_dc, i_max), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "A", "current limit of the drive (default: none)" },
 	/* Frischemeier names eta_PWM but gives no value; 0.97 is typical of a
 	   MOSFET/IGBT PWM stage of a few kW at rated load */
 	{ "eta_pwm", &EHA_DIM_NONE, offsetof(eha_motor_dc, eta_pwm), 0.97, 0, 1,

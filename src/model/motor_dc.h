@@ -11,6 +11,12 @@
 ** requires (Frischemeier: "K_ind can be assumed to be of the same size as
 ** K_M").  Movement starts only when |K_M I - T_pump| exceeds the break-away
 ** torque of motor and pump; the stick/slip switching is the system's (roots).
+**
+** Current limit: a PWM drive limits its current.  Quasi-statically, the
+** winding current stays within +-i_max while the commanded voltage stays
+** within K_M w +- R i_max, so the command is clamped to that band (and to
+** +-U_max) before the PWM lag; without it a voltage step into a stalled
+** motor would draw U/R, hundreds of amperes.
 */
 #ifndef EHA_MOTOR_DC_H
 #define EHA_MOTOR_DC_H
@@ -27,6 +33,7 @@ typedef struct eha_motor_dc {
 	double breakaway;    /* static torque of motor (pump's added by the system), N m */
 	double t_pwm;        /* PWM lag time constant, s */
 	double u_max;        /* voltage limit, V */
+	double i_max;        /* current limit of the drive, A (NAN: none) */
 	double eta_pwm;      /* power stage efficiency */
 } eha_motor_dc;
 
@@ -36,6 +43,15 @@ extern const eha_component_desc eha_motor_dc_desc;
 static inline double eha_motor_dc_limit(const eha_motor_dc *m, double u_cmd)
 {
 	return u_cmd > m->u_max ? m->u_max : u_cmd < -m->u_max ? -m->u_max : u_cmd;
+}
+
+/* the voltage command within the current limit at speed w */
+static inline double eha_motor_dc_current_limit(const eha_motor_dc *m, double u_cmd, double w)
+{
+	if (!(m->i_max > 0.0))
+		return u_cmd;
+	double emf = m->k_m * w, band = m->resistance * m->i_max;
+	return u_cmd > emf + band ? emf + band : u_cmd < emf - band ? emf - band : u_cmd;
 }
 
 /* dI/dt at voltage u, current i, speed w */

@@ -73,8 +73,11 @@ void eha_param_range_text(const eha_param *p, char *buf, size_t n)
 		snprintf(buf, n, "%s %g%s%s", (p->flags & EHA_P_LO_OPEN) ? ">" : ">=", p->lo, sp, u);
 	else if (isinf(p->lo))
 		snprintf(buf, n, "%s %g%s%s", (p->flags & EHA_P_HI_OPEN) ? "<" : "<=", p->hi, sp, u);
-	else
-		snprintf(buf, n, "%s%g .. %g%s%s", (p->flags & EHA_P_LO_OPEN) ? "> " : "", p->lo, p->hi, sp, u);
+	else if (!(p->flags & (EHA_P_LO_OPEN | EHA_P_HI_OPEN)))
+		snprintf(buf, n, "%g .. %g%s%s", p->lo, p->hi, sp, u);
+	else   /* an open end: spelt out, "0 .. 1" would read as closed */
+		snprintf(buf, n, "%s %g and %s %g%s%s", (p->flags & EHA_P_LO_OPEN) ? ">" : ">=", p->lo,
+		         (p->flags & EHA_P_HI_OPEN) ? "<" : "<=", p->hi, sp, u);
 }
 
 int eha_param_check_value(const eha_component_desc *d, const eha_param *p, double v, eha_err *err)

@@ -1,5 +1,19 @@
 /*
-** supply.c -- reservoir parameter table.
+** supply.c -- reservoir and hydraulic supply parameter tables and laws
+** (see supply.h).
+**
+** Chosen values, and why:
+**  - efficiency 0.85, volumetric_efficiency 0.95: Yang 2024 section 4.3
+**    sets the EDP to 85 % overall (about 90 % mechanical, 95 % volumetric;
+**    the Vickers PV3-240 it cites spans 80-90 %).  The same 0.85 serves the
+**    fixed pump of supply.relief (same pump technology, no better figure).
+**  - dp_droop 5 % of p_set: an aircraft EDP of a 3000 psi system holds about
+**    2850 psi at rated flow and 3000 psi at zero flow; the droop of a
+**    pressure compensator is of that order.
+**  - relief q_nom = pump_flow: the relief of a fixed-pump supply must pass
+**    the whole pump flow when nothing is drawn; p_override 10 % of p_open,
+**    the default of valve.relief (a direct-operated relief valve).
+**  - standby_power 0: Yang counts no drag at zero flow beyond the leakage.
 */
 #include "model/supply.h"
 
@@ -13,3 +27,156 @@ static const eha_param reservoir_params[] = {
 const eha_component_desc eha_reservoir_desc = {
 	"reservoir", reservoir_params, EHA_NPARAMS(reservoir_params), sizeof(eha_reservoir), NULL
 };
+
+/* ------------------------------------------------------------ constant */
+
+static const eha_param constant_params[] = {
+	{ "pressure", &EHA_DIM_PRESSURE, offsetof(eha_supply_constant, pressure), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Pa", "supply pressure above the reservoir (Yang section 2.1: 28 MPa)" },
+};
+
+const eha_component_desc eha_supply_constant_desc = {
+	"supply.constant", constant_params, EHA_NPARAMS(constant_params), sizeof(eha_supply_constant), NULL
+};
+
+double eha_supply_constant_power(const eha_supply_constant *s, double q)
+{
+	return s->pressure * q;
+}
+
+/* --------------------------------------------------------- compensated */
+
+static int compensated_check(void *obj, eha_err *err)
+{
+	eha_supply_compensated *s = obj;
+	if (isnan(s->dp_droop))
+		s->dp_droop = 0.05 * s->p_set;
+	if (!(s->dp_droop < s->p_set))
+		return eha_err_set(err, "supply.compensated: parameter 'dp_droop' = %g Pa is out of range (accepted: "
+		                   "> 0 .. < p_set = %g Pa: the pump must reach full flow above zero pressure)",
+		                   s->dp_droop, s->p_set);
+	if (s->efficiency > s->volumetric_efficiency)
+		return eha_err_set(err, "supply.compensated: parameter 'efficiency' = %g is out of range (accepted: <= "
+		                   "volumetric_efficiency = %g: the overall efficiency includes the volumetric one)",
+		                   s->efficiency, s->volumetric_efficiency);
+	return 0;
+}
+
+static const eha_param compensated_params[] = {
+	{ "p_set", &EHA_DIM_PRESSURE, offsetof(eha_supply_compensated, p_set), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Pa", "compensator setting: pressure at zero flow (dead head)" },
+	{ "q_max", &EHA_DIM_FLOW, offsetof(eha_supply_compensated, q_max), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/s", "full-flow delivery (maximum displacement at the drive speed)" },
+	{ "dp_droop", &EHA_DIM_PRESSURE, offsetof(eha_supply_compensated, dp_droop), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "Pa", "pressure fall from zero to full flow (default 5 % of p_set)" },
+	{ "efficiency", &EHA_DIM_NONE, offsetof(eha_supply_compensated, efficiency), 0.85, 0, 1,
+	  EHA_P_LO_OPEN, "", "overall efficiency at full flow (Yang section 4.3: 0.85)" },
+	{ "volumetric_efficiency", &EHA_DIM_NONE, offsetof(eha_supply_compensated, volumetric_efficiency), 0.95, 0, 1,
+	  EHA_P_LO_OPEN, "", "volumetric efficiency at full flow; sets the leakage (Yang section 4.3: 0.95)" },
+	{ "standby_power", &EHA_DIM_POWER, offsetof(eha_supply_compensated, standby_power), 0.0, 0, INFINITY,
+	  0, "W", "constant drag at any flow (churning, drive)" },
+	{ "volume", &EHA_DIM_VOLUME, offsetof(eha_supply_compensated, volume), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "m^3", "supply volume: the pressure becomes a state (default: static characteristic)" },
+};
+
+const eha_component_desc eha_supply_compensated_desc = {
+	"supply.compensated", compensated_params, EHA_NPARAMS(compensated_params), sizeof(eha_supply_compensated),
+	compensated_check
+};
+
+double eha_supply_compensated_flow(const eha_supply_compensated *s, double p)
+{
+	if (p >= s->p_set)
+		return 0.0;
+	if (p <= s->p_set - s->dp_droop)
+		return s->q_max;
+	return s->q_max * (s->p_set - p) / s->dp_droop;
+}
+
+double eha_supply_compensated_pressure(const eha_supply_compensated *s, double q)
+{
+	if (q <= 0.0)
+		return s->p_set;
+	if (q > s->q_max)
+		return NAN;
+	return s->p_set - s->dp_droop * q / s->q_max;
+}
+
+double eha_supply_compensated_leak(const eha_supply_compensated *s, double p)
+{
+	if (!(p > 0.0))
+		return 0.0;
+	double p_ff = s->p_set - s->dp_droop;
+	return s->q_max * (1.0 / s->volumetric_efficiency - 1.0) * p / p_ff;
+}
+
+double eha_supply_compensated_input_power(const eha_supply_compensated *s, double p, double q, double *loss)
+{
+	double eta_hm = s->efficiency / s->volumetric_efficiency;
+	double pin = p * (q + eha_supply_compensated_leak(s, p)) / eta_hm + s->standby_power;
+	if (loss)
+		*loss = pin - p * q;
+	return pin;
+}
+
+/* -------------------------------------------------------------- relief */
+
+static int relief_supply_check(void *obj, eha_err *err)
+{
+	eha_supply_relief *s = obj;
+	if (isnan(s->relief.q_nom))
+		s->relief.q_nom = s->pump_flow;
+	if (isnan(s->relief.p_override))
+		s->relief.p_override = 0.1 * s->relief.p_open;
+	(void)err;
+	return 0;
+}
+
+static const eha_param relief_supply_params[] = {
+	{ "pump_flow", &EHA_DIM_FLOW, offsetof(eha_supply_relief, pump_flow), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/s", "delivered flow of the fixed pump" },
+	{ "volume", &EHA_DIM_VOLUME, offsetof(eha_supply_relief, volume), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3", "supply volume between pump, relief valve and consumers" },
+	{ "p_open", &EHA_DIM_PRESSURE, offsetof(eha_supply_relief, relief.p_open), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Pa", "relief opening pressure" },
+	{ "q_nom", &EHA_DIM_FLOW, offsetof(eha_supply_relief, relief.q_nom), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "m^3/s", "relief nominal flow (default: pump_flow)" },
+	{ "p_override", &EHA_DIM_PRESSURE, offsetof(eha_supply_relief, relief.p_override), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "Pa", "relief pressure rise above p_open at q_nom (default 10 % of p_open)" },
+	{ "efficiency", &EHA_DIM_NONE, offsetof(eha_supply_relief, efficiency), 0.85, 0, 1,
+	  EHA_P_LO_OPEN, "", "overall pump efficiency (Yang section 4.3: 0.85)" },
+	{ "p_initial", &EHA_DIM_PRESSURE, offsetof(eha_supply_relief, p_initial), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL, "Pa", "initial supply pressure (default: the relief's steady pressure with no demand)" },
+};
+
+const eha_component_desc eha_supply_relief_desc = {
+	"supply.relief", relief_supply_params, EHA_NPARAMS(relief_supply_params), sizeof(eha_supply_relief),
+	relief_supply_check
+};
+
+double eha_supply_relief_dpdt(const eha_supply_relief *s, double beta, double p, double q_out)
+{
+	return eha_supply_volume_dpdt(beta, s->volume, s->pump_flow, eha_supply_relief_flow(s, p), q_out);
+}
+
+double eha_supply_relief_steady(const eha_supply_relief *s, double q_out)
+{
+	double excess = s->pump_flow - q_out;
+	if (excess < 0.0)
+		return NAN;         /* the consumers take more than the pump gives: no steady state */
+	if (excess == 0.0)
+		return s->relief.p_open;
+	return s->relief.p_open + s->relief.p_override * excess / s->relief.q_nom;
+}
+
+double eha_supply_relief_p0(const eha_supply_relief *s)
+{
+	return isnan(s->p_initial) ? eha_supply_relief_steady(s, 0.0) : s->p_initial;
+}
+
+double eha_supply_relief_input_power(const eha_supply_relief *s, double p, double *relief_loss)
+{
+	if (relief_loss)
+		*relief_loss = p * eha_supply_relief_flow(s, p);
+	return p * s->pump_flow / s->efficiency;
+}

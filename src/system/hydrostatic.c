@@ -6,7 +6,8 @@
 **   p_A, p_B      pressures of each side (chamber + dead volume + line)
 **   z             LuGre bristle deflection
 **   w, wd         motor speed and, for the speed lag, its rate
-**   i, u          DC motor current and PWM output voltage
+**   i, u          DC motor current and PWM output voltage (i: the PMSM's q current)
+**   wi            PMSM speed controller integral
 **   eps, eps_r    servopump displacement (fraction of D_max) and its rate state
 **   xi            integral of the position error
 ** and each actuator keeps the states its components have (eha_layout).
@@ -24,7 +25,7 @@
 #include <math.h>
 #include <string.h>
 
-enum { X, V, PA, PB, Z, W, WD, I, U, EPS, EPSR, XI, NFULL };
+enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, NFULL };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
@@ -42,7 +43,7 @@ static const eha_channel outputs[NOUT] = {
 	[O_UCTRL] = { "u_ctrl", "m", "controller output before the output gain" },
 	[O_QDEM] = { "q_demand", "m^3/s", "flow demanded by the controller" },
 	[O_UMOT] = { "u_motor", "V", "motor terminal voltage (PWM output)" },
-	[O_IMOT] = { "i_motor", "A", "motor current" },
+	[O_IMOT] = { "i_motor", "A", "motor current (PMSM: q-axis current)" },
 	[O_TMOT] = { "T_motor", "N m", "electromagnetic torque of the motor" },
 	[O_DISP] = { "displacement", "m^3/rad", "servopump displacement" },
 	[O_DISPCMD] = { "displacement_cmd", "m^3/rad", "servopump displacement command after the limit" },
@@ -64,7 +65,7 @@ static const eha_channel outputs[NOUT] = {
 	[O_XI] = { "error_integral", "m s", "integral of the position error" },
 };
 
-enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_COPPER, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
+enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_SWITCH, P_COND, P_COPPER, P_IRON, P_SLIP, P_STATOR, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
        P_CLEAK, P_CEXT, P_CHECK, P_RELIEF, P_SHUTTLE, P_FRIC, P_DAMP, P_STOPD,
        P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_BRISTLE, P_STOPK, NPOWER };
 
@@ -74,7 +75,12 @@ static const eha_power_term terms[NPOWER] = {
 	[P_RES] = { "reservoir", EHA_PW_INPUT, "reservoir pressure times net flow into the circuit" },
 	[P_LOAD] = { "load", EHA_PW_OUTPUT, "rod output power F_load v (EHA study eq. 10)" },
 	[P_STAGE] = { "power_stage", EHA_PW_LOSS, "PWM power stage loss (1 - eta_pwm)" },
-	[P_COPPER] = { "motor_copper", EHA_PW_LOSS, "winding (copper) loss R i^2" },
+	[P_SWITCH] = { "driver_switching", EHA_PW_LOSS, "PMSM driver switching loss (Yang eqs 32-33)" },
+	[P_COND] = { "driver_conduction", EHA_PW_LOSS, "PMSM driver conduction loss (Yang eq. 34)" },
+	[P_COPPER] = { "motor_copper", EHA_PW_LOSS, "winding (copper) loss R i^2 (Yang eq. 29 for the PMSM)" },
+	[P_IRON] = { "motor_iron", EHA_PW_LOSS, "PMSM iron loss (Yang eqs 30-31)" },
+	[P_SLIP] = { "motor_slip", EHA_PW_LOSS, "induction motor rotor (slip) loss M (w_syn - w)" },
+	[P_STATOR] = { "motor_stator", EHA_PW_LOSS, "induction motor stator, iron and stray losses (1 - eta_s)" },
 	[P_MFRIC] = { "motor_friction", EHA_PW_LOSS, "motor viscous and Coulomb friction" },
 	[P_PFRIC] = { "pump_friction", EHA_PW_LOSS, "pump torque loss (friction)" },
 	[P_PLEAK] = { "pump_leakage", EHA_PW_LOSS, "pump internal leakage: q_leak dp" },
@@ -109,14 +115,20 @@ static int is_servo(const eha_hydrostatic *a) { return a->pump_type == EHA_PUMP_
 /* rotor inertia on the motor shaft (motor and pump, Frischemeier 5.3) */
 static double shaft_inertia(const eha_hydrostatic *a)
 {
-	double jp = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->plin.inertia;
-	return a->motor_type == EHA_MOTOR_DC ? a->dc.inertia + jp : jp;
+	double jp = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->pump_type == EHA_PUMP_GEAR ? a->gear.inertia : a->plin.inertia;
+	switch (a->motor_type) {
+	case EHA_MOTOR_DC: return a->dc.inertia + jp;
+	case EHA_MOTOR_INDUCTION: return a->im.inertia + jp;
+	case EHA_MOTOR_PMSM: return a->pmsm.inertia + jp;
+	case EHA_MOTOR_LAG2: break;
+	}
+	return jp;     /* a speed source: the pump's inertia is in its shaft power */
 }
 
 /* static torque that holds the shaft (motor and pump break-away) */
 static double shaft_breakaway(const eha_hydrostatic *a)
 {
-	double pump = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->plin.friction;
+	double pump = a->pump_type == EHA_PUMP_LINEAR || a->pump_type == EHA_PUMP_SERVO ? a->plin.friction : 0.0;
 	return a->motor_type == EHA_MOTOR_DC ? a->dc.breakaway + pump : 0.0;
 }
 
@@ -163,6 +175,15 @@ static void pump_eval(const eha_hydrostatic *a, double w, double dp, double eps,
 		p->q = eha_pump_linear_flow(&a->plin, p->D, w, dp, &p->q_leak);
 		p->t_ideal = eha_pump_linear_torque(&a->plin, p->D, w, dp, dir, &p->t_fric);
 		return;
+	case EHA_PUMP_GEAR: {
+		double t_loss;
+		p->D = a->gear.displacement;
+		p->q = eha_gear_flow(&a->gear, w, dp, a->mu, &p->q_leak);
+		double t = eha_gear_torque(&a->gear, w, dp, a->mu, &t_loss);
+		p->t_ideal = p->D * dp;
+		p->t_fric = t - p->t_ideal;
+		return;
+	}
 	}
 }
 
@@ -171,6 +192,8 @@ static double pump_speed_for(const eha_hydrostatic *a, double q, double dp)
 {
 	if (a->pump_type == EHA_PUMP_MAP)
 		return eha_pump_map_speed_for(&a->pmap, q, dp);
+	if (a->pump_type == EHA_PUMP_GEAR)
+		return eha_gear_speed_for(&a->gear, q, dp, a->mu);
 	return eha_pump_linear_speed_for(&a->plin, a->plin.displacement, q, dp);
 }
 
@@ -259,13 +282,14 @@ static void hyd_tolerances(const eha_system *s, double *atol)
 {
 	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
 	double full[NFULL];
-	double stroke = a->cyl.stroke;
+	double stroke = a->rod.cyl.stroke;
 	full[X] = 1e-7 * stroke;        /* 10 nm on a 0.1 m stroke */
 	full[V] = 1e-6;                 /* m/s */
 	full[PA] = full[PB] = 10.0;     /* Pa: 1e-6 of the working pressure */
 	full[Z] = 1e-10;                /* m: bristles deflect ~1e-4 m */
 	full[W] = 1e-4;                 /* rad/s */
 	full[WD] = 1e-2;                /* rad/s^2 */
+	full[WI] = 1e-5;                /* rad */
 	full[I] = 1e-5;                 /* A */
 	full[U] = 1e-5;                 /* V */
 	full[EPS] = 1e-8;               /* of D_max */
@@ -274,43 +298,55 @@ static void hyd_tolerances(const eha_system *s, double *atol)
 	compress(a, full, atol);
 }
 
-/* load force at rest and the pressures that carry it, mean at reservoir pressure */
-static void rest_pressures(const eha_hydrostatic *a, double x0, double f, double *pa, double *pb)
-{
-	double pr = a->res.pressure, AA = a->cyl.area, AB = a->cyl.area_b;
-	double r = f + eha_load_force(&a->load, x0, 0.0) - (AA - AB) * pr;
-	*pa = pr + 0.5 * r / AA;
-	*pb = pr - 0.5 * r / AB;
-}
-
 static int hyd_initial(eha_system *s, double *y, eha_err *err)
 {
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
 	double full[NFULL] = { 0 };
-	double x0 = s->open_loop ? 0.0 : eha_system_command(s, -INFINITY);
-	if (s->open_loop && !(x0 >= a->cyl.x_min && x0 <= a->cyl.x_max))
-		x0 = 0.5 * (a->cyl.x_min + a->cyl.x_max);
-	if (!(x0 >= a->cyl.x_min && x0 <= a->cyl.x_max))
+	s->fn_failed = 0;
+	/* the rest position: the command before it starts (a function is asked at t = 0) */
+	double x0 = s->open_loop ? 0.0 : eha_system_command(s, s->command_fn ? 0.0 : -INFINITY);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the command function failed at t = 0 s", a->cls.architecture);
+	if (s->open_loop && !(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
+		x0 = 0.5 * (a->rod.cyl.x_min + a->rod.cyl.x_max);
+	if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
 		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m",
-		                   a->cls.architecture, x0, a->cyl.x_min, a->cyl.x_max);
+		                   a->cls.architecture, x0, a->rod.cyl.x_min, a->rod.cyl.x_max);
 	double f_ext = eha_system_load(s, 0.0, x0, 0.0);
 	if (s->fn_failed)
 		return eha_err_set(err, "%s: the load function failed at t = 0 s", a->cls.architecture);
 	full[X] = x0;
-	rest_pressures(a, x0, f_ext, &full[PA], &full[PB]);
+	eha_rod_rest_pressures(&a->rod, x0, f_ext, a->res.pressure, &full[PA], &full[PB]);
 	double dp = full[PA] - full[PB];
 	if (is_servo(a)) {
 		/* running at its constant speed before the test, displacement at zero */
 		full[W] = a->motor_speed;
+		if (a->motor_type == EHA_MOTOR_INDUCTION) {
+			/* on its curve, carrying the pump's friction at zero displacement */
+			pump_state ps;
+			double w = a->im.w_syn;
+			for (int k = 0; k < 3; k++) {
+				pump_eval(a, w, dp, 0.0, 1.0, &ps);
+				if (eha_induction_steady_speed(&a->im, ps.t_fric, &w, err) < 0)
+					return -1;
+			}
+			full[W] = w;
+		}
 	}
-	if (a->motor_type == EHA_MOTOR_DC) {
+	if (a->motor_type == EHA_MOTOR_DC || a->motor_type == EHA_MOTOR_PMSM) {
 		/* the current that holds the pump against the load pressure */
-		double D = a->pump_type == EHA_PUMP_MAP ? a->pmap.displacement : a->plin.displacement;
-		full[I] = D * dp / a->dc.k_m;
-		full[U] = a->dc.resistance * full[I];
+		pump_state ps;
+		pump_eval(a, 0.0, dp, 0.0, 0.0, &ps);
+		if (a->motor_type == EHA_MOTOR_DC) {
+			full[I] = ps.t_ideal / a->dc.k_m;
+			full[U] = a->dc.resistance * full[I];
+		} else {
+			full[I] = ps.t_ideal / a->pmsm.kt;
+			/* the speed PI integral that asks for that current at zero error */
+			full[WI] = a->pmsm.speed_ki > 0.0 ? full[I] / a->pmsm.speed_ki : 0.0;
+		}
 	}
-	a->stop = 0;
-	a->rod = 0;
+	eha_rod_reset(&a->rod);
 	a->shaft = 0;
 	if (a->shaft_hybrid && fabs(full[W]) > 0.0)
 		a->shaft = full[W] > 0 ? 1 : -1;
@@ -333,7 +369,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double Y[NFULL], D_[NFULL] = { 0 };
 	expand(a, y, Y);
 	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], w = Y[W];
-	const double AA = a->cyl.area, AB = a->cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
+	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
 	const double dp = pa - pb;
 
 	/* controller and output stage */
@@ -361,7 +397,8 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 			double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
 			u = a->ctrl.kp * e + a->ctrl.ki * Y[XI] + a->ctrl.kd * (rate - v) + a->ctrl.feedforward * rate;
 		}
-		double u_lim = isnan(a->ctrl.output_max) ? u : clamp(u, a->ctrl.output_max);
+		/* output_max: NAN or 0 (a kind without the parameter) is no limit */
+		double u_lim = a->ctrl.output_max > 0.0 ? clamp(u, a->ctrl.output_max) : u;
 		dc.limited = u_lim != u;
 		output_stage(a, u_lim, w, dp, &dc);
 	}
@@ -386,6 +423,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 
 	/* the motor */
 	double t_motor = 0.0, p_elec = 0.0, p_stage = 0.0, p_copper = 0.0, p_mfric = 0.0, p_induct = 0.0;
+	double p_iron = 0.0, p_switch = 0.0, p_cond = 0.0, p_slip_loss = 0.0, p_stator_loss = 0.0;
 	double wdot = 0.0;
 	switch (a->motor_type) {
 	case EHA_MOTOR_LAG2:
@@ -395,7 +433,10 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	case EHA_MOTOR_DC: {
 		const eha_motor_dc *m = &a->dc;
 		double i = Y[I], uv = Y[U];
-		D_[U] = (dc.u_cmd - uv) / m->t_pwm;
+		double u_lim = eha_motor_dc_current_limit(m, dc.u_cmd, w);
+		if (u_lim != dc.u_cmd && e * u > 0.0)
+			windup = a->ctrl.anti_windup > 0.5;
+		D_[U] = (u_lim - uv) / m->t_pwm;
 		D_[I] = eha_motor_dc_current_rate(m, uv, i, w);
 		t_motor = m->k_m * i;
 		double t_mfric = m->viscous * w + m->friction * dir;
@@ -411,11 +452,31 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		p_mfric = t_mfric * w;
 		break;
 	}
+	case EHA_MOTOR_INDUCTION: {
+		/* on its stationary curve, friction included (Frischemeier 5.4) */
+		double p_slip, p_stator;
+		t_motor = eha_induction_power(&a->im, w, &p_elec, &p_slip, &p_stator);
+		wdot = (t_motor - t_pump) / shaft_inertia(a);
+		p_slip_loss = p_slip;
+		p_stator_loss = p_stator;
+		break;
+	}
+	case EHA_MOTOR_PMSM: {
+		/* speed PI and current lag of the vector control (i_d = 0), Yang eqs 29-35 */
+		const eha_motor_pmsm *m = &a->pmsm;
+		double iq = Y[I];
+		eha_pmsm_control(m, dc.w_cmd, w, Y[WI], iq, &D_[WI], &D_[I]);
+		t_motor = eha_pmsm_torque(m, 0.0, iq);
+		wdot = (t_motor - t_pump) / shaft_inertia(a);
+		eha_pmsm_losses(m, w, iq, &p_copper, &p_iron, &p_switch, &p_cond);
+		p_elec = t_motor * w + p_copper + p_iron + p_switch + p_cond;
+		break;
+	}
 	}
 	D_[W] = wdot;
 
 	/* flows (m^3/s) */
-	double drain = a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->plin.drain;
+	double drain = a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->pump_type == EHA_PUMP_GEAR ? 0.0 : a->plin.drain;
 	double qd_a = drain * (pa - pr), qd_b = drain * (pb - pr);
 	double qc_a = a->has_check ? eha_check_flow(&a->check, pr - pa) : 0.0;
 	double qc_b = a->has_check ? eha_check_flow(&a->check, pr - pb) : 0.0;
@@ -424,13 +485,13 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double qs_a = 0.0, qs_b = 0.0;
 	if (a->has_shuttle)
 		eha_shuttle_flows(&a->shuttle, pa, pb, pr, &qs_a, &qs_b);
-	double qe_a = a->cyl.external_leakage * pa, qe_b = a->cyl.external_leakage * pb;
-	double q_cl = a->cyl.leakage * dp;
+	double qe_a = a->rod.cyl.external_leakage * pa, qe_b = a->rod.cyl.external_leakage * pb;
+	double q_cl = a->rod.cyl.leakage * dp;
 	double q_a = ps.q - qd_a + qc_a + qs_a - qr_ab + qr_ba - q_cl - qe_a;
 	double q_b = -ps.q - qd_b + qc_b + qs_b + qr_ab - qr_ba + q_cl - qe_b;
 
 	double va, vb;
-	eha_cylinder_volumes(&a->cyl, x, &va, &vb);
+	eha_cylinder_volumes(&a->rod.cyl, x, &va, &vb);
 	if (!(va > 0.0 && vb > 0.0))
 		return 1;   /* a trial step far through an end stop: let CVODE retry smaller */
 
@@ -438,34 +499,14 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double f_ext = eha_system_load(s, t, x, v);
 	if (s->fn_failed)
 		return -1;
-	double f_load = eha_load_force(&a->load, x, v) + f_ext;
-	double f_stop = eha_cylinder_stop_force(&a->cyl, a->stop, x, v);
-	double f_damp = a->has_damper ? eha_damper_force(&a->damper, v) : 0.0;
-	double f_fric = 0.0, zd = 0.0, acc;
-	double f_drive = AA * pa - AB * pb - f_load - f_stop - f_damp;
-	switch (a->friction_type) {
-	case EHA_FRICTION_LUGRE:
-		f_fric = eha_lugre_eval(&a->lugre, v, Y[Z], &zd);
-		break;
-	case EHA_FRICTION_DRY:
-		if (a->rod_hybrid && a->rod == 0)
-			f_fric = f_drive;       /* stuck: friction takes whatever drives */
-		else
-			f_fric = eha_dry_slip_force(&a->dry, v, a->rod_hybrid ? (double)a->rod : sgn(v));
-		break;
-	case EHA_FRICTION_NONE:
-		break;
-	}
-	acc = (f_drive - f_fric) / a->load.mass;
-	double xdot = v;
-	if (a->friction_type == EHA_FRICTION_DRY && a->rod_hybrid && a->rod == 0)
-		acc = xdot = 0.0;
+	eha_rod_forces rf;
+	eha_rod_eval(&a->rod, x, v, Y[Z], pa, pb, f_ext, &rf);
 
-	D_[X] = xdot;
-	D_[V] = acc;
+	D_[X] = rf.xdot;
+	D_[V] = rf.acc;
 	D_[PA] = beta / va * (q_a - AA * v);
 	D_[PB] = beta / vb * (q_b + AB * v);
-	D_[Z] = zd;
+	D_[Z] = rf.zd;
 	D_[XI] = windup ? 0.0 : e;
 	compress(a, D_, ydot);
 	if (out == NULL && pw == NULL)
@@ -473,13 +514,20 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 
 	if (pw != NULL) {
 		double full[NPOWER] = { 0 };
-		double s0z = a->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_sigma0(&a->lugre, Y[Z]) * Y[Z] : 0.0;
+		eha_rod_power rp;
+		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
 		full[P_ELEC] = p_elec;
-		full[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2 ? t_pump * w : 0.0;
+		/* a speed source also accelerates the pump's rotor */
+		full[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2 ? (t_pump + shaft_inertia(a) * wdot) * w : 0.0;
 		full[P_RES] = pr * (qc_a + qc_b + qs_a + qs_b - qd_a - qd_b);
-		full[P_LOAD] = f_load * v;
+		full[P_LOAD] = rp.load;
 		full[P_STAGE] = p_stage;
+		full[P_SWITCH] = p_switch;
+		full[P_COND] = p_cond;
 		full[P_COPPER] = p_copper;
+		full[P_IRON] = p_iron;
+		full[P_SLIP] = p_slip_loss;
+		full[P_STATOR] = p_stator_loss;
 		full[P_MFRIC] = p_mfric;
 		full[P_PFRIC] = ps.t_fric * w;
 		full[P_PLEAK] = ps.q_leak * dp;
@@ -489,15 +537,15 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_CHECK] = qc_a * (pr - pa) + qc_b * (pr - pb);
 		full[P_RELIEF] = (qr_ab - qr_ba) * dp;
 		full[P_SHUTTLE] = qs_a * (pr - pa) + qs_b * (pr - pb);
-		full[P_FRIC] = f_fric * v - s0z * zd;
-		full[P_DAMP] = f_damp * v;
-		full[P_STOPD] = a->stop ? a->cyl.stop_damping * v * v : 0.0;
+		full[P_FRIC] = rp.friction;
+		full[P_DAMP] = rp.damper;
+		full[P_STOPD] = rp.end_stop;
 		full[P_INDUCT] = p_induct;
 		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
-		full[P_KIN] = a->load.mass * v * acc;
+		full[P_KIN] = rp.kinetic;
 		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
-		full[P_BRISTLE] = s0z * zd;
-		full[P_STOPK] = a->stop ? (f_stop - a->cyl.stop_damping * v) * v : 0.0;
+		full[P_BRISTLE] = rp.bristle;
+		full[P_STOPK] = rp.end_stop_spring;
 		for (int k = 0; k < a->layout.npower; k++)
 			pw[k] = full[a->layout.pw[k]];
 	}
@@ -525,11 +573,11 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_QRELIEF] = qr_ab - qr_ba;
 		full[O_QSHUTTLE] = qs_a + qs_b;
 		full[O_QEXT] = qe_a + qe_b;
-		full[O_FFRIC] = f_fric;
-		full[O_FLOAD] = f_load;
+		full[O_FFRIC] = rf.f_fric;
+		full[O_FLOAD] = rf.f_load;
 		full[O_FEXT] = f_ext;
-		full[O_FDAMP] = f_damp;
-		full[O_FSTOP] = f_stop;
+		full[O_FDAMP] = rf.f_damp;
+		full[O_FSTOP] = rf.f_stop;
 		full[O_TSHAFT] = t_pump;
 		full[O_PHYD] = dp * ps.q;
 		full[O_Z] = Y[Z];
@@ -541,65 +589,40 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 }
 
 /* the force that drives the rod and the torque that drives the shaft, at rest */
-static void driving(eha_hydrostatic *a, double t, const double *Y, double *f_drive, double *t_drive)
+static void driving(eha_hydrostatic *a, double t, const double *Y, double *f_rest, double *t_rest)
 {
-	double x = Y[X], pa = Y[PA], pb = Y[PB], dp = pa - pb;
-	double f_load = eha_load_force(&a->load, x, 0.0) + eha_system_load(&a->base, t, x, 0.0);
-	*f_drive = a->cyl.area * pa - a->cyl.area_b * pb - f_load - eha_cylinder_stop_force(&a->cyl, a->stop, x, 0.0);
-	*t_drive = 0.0;
+	double x = Y[X], pa = Y[PA], pb = Y[PB];
+	*f_rest = eha_rod_drive_at_rest(&a->rod, x, pa, pb, eha_system_load(&a->base, t, x, 0.0));
+	*t_rest = 0.0;
 	if (a->motor_type == EHA_MOTOR_DC) {
 		pump_state ps;
-		pump_eval(a, 0.0, dp, is_servo(a) ? Y[EPS] : 1.0, 0.0, &ps);
-		*t_drive = a->dc.k_m * Y[I] - ps.t_ideal;
+		pump_eval(a, 0.0, pa - pb, is_servo(a) ? Y[EPS] : 1.0, 0.0, &ps);
+		*t_rest = a->dc.k_m * Y[I] - ps.t_ideal;
 	}
 }
 
-/*
-** Roots: g0 crosses zero at x_max, g1 at x_min (end stops, either mode);
-** rod and shaft, while stuck: driving force minus and plus the break-away
-** force; while sliding: the velocity (and a constant).
-*/
+/* the rod's roots (end stops, stick/slip), then the shaft's: while stuck the
+   driving torque -+ break-away torque, while turning the speed */
 static int hyd_roots(eha_system *s, double t, const double *y, double *g)
 {
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
-	double Y[NFULL];
+	double Y[NFULL], f_rest = 0.0, t_rest = 0.0;
 	expand(a, y, Y);
-	g[0] = Y[X] - a->cyl.x_max;
-	g[1] = Y[X] - a->cyl.x_min;
-	if (!a->rod_hybrid && !a->shaft_hybrid)
-		return 0;
-	double f_drive, t_drive;
-	driving(a, t, Y, &f_drive, &t_drive);
-	if (a->rod_hybrid) {
-		int r = a->root_rod;
-		if (a->rod == 0) {
-			g[r] = f_drive - a->dry.breakaway;
-			g[r + 1] = f_drive + a->dry.breakaway;
-		} else {
-			g[r] = Y[V];
-			g[r + 1] = 1.0;
-		}
-	}
+	if (a->rod.hybrid || a->shaft_hybrid)
+		driving(a, t, Y, &f_rest, &t_rest);
+	eha_rod_roots(&a->rod, Y[X], Y[V], f_rest, g);
 	if (a->shaft_hybrid) {
 		int r = a->root_shaft;
 		double tb = shaft_breakaway(a);
 		if (a->shaft == 0) {
-			g[r] = t_drive - tb;
-			g[r + 1] = t_drive + tb;
+			g[r] = t_rest - tb;
+			g[r + 1] = t_rest + tb;
 		} else {
 			g[r] = Y[W];
 			g[r + 1] = 1.0;
 		}
 	}
 	return 0;
-}
-
-/* at a zero of the velocity: stick if the driving force is within the break-away force */
-static int stick_or_slide(double drive, double breakaway)
-{
-	if (fabs(drive) <= breakaway)
-		return 0;
-	return drive > 0 ? 1 : -1;
 }
 
 static int hyd_event(eha_system *s, double t, double *y, const int *dir)
@@ -620,26 +643,17 @@ static int hyd_event(eha_system *s, double t, double *y, const int *dir)
 		}
 		return 0;
 	}
-	if (dir[0] != 0)
-		a->stop = dir[0] > 0 ? 1 : 0;
-	if (dir[1] != 0)
-		a->stop = dir[1] < 0 ? -1 : 0;
-	if (!a->rod_hybrid && !a->shaft_hybrid)
-		return 0;
-	double Y[NFULL];
+	double Y[NFULL], f_rest = 0.0, t_rest = 0.0;
 	expand(a, y, Y);
-	double f_drive, t_drive;
-	driving(a, t, Y, &f_drive, &t_drive);
-	if (a->rod_hybrid && (dir[a->root_rod] != 0 || dir[a->root_rod + 1] != 0)) {
-		if (a->rod != 0)
-			Y[V] = 0.0;   /* the velocity crossed zero: exactly zero now */
-		a->rod = stick_or_slide(f_drive, a->rod == 0 ? 0.999999 * a->dry.breakaway : a->dry.breakaway);
-	}
+	if (a->rod.hybrid || a->shaft_hybrid)
+		driving(a, t, Y, &f_rest, &t_rest);
+	eha_rod_event(&a->rod, dir, f_rest, &Y[V]);
 	if (a->shaft_hybrid && (dir[a->root_shaft] != 0 || dir[a->root_shaft + 1] != 0)) {
 		double tb = shaft_breakaway(a);
 		if (a->shaft != 0)
 			Y[W] = 0.0;
-		a->shaft = stick_or_slide(t_drive, a->shaft == 0 ? 0.999999 * tb : tb);
+		/* as for the rod: at release the root sits at |T| = T_b within tolerance */
+		a->shaft = fabs(t_rest) <= (a->shaft == 0 ? 0.999999 * tb : tb) ? 0 : t_rest > 0 ? 1 : -1;
 	}
 	compress(a, Y, y);
 	return 0;
@@ -652,12 +666,9 @@ static void hyd_stored_energy(const eha_system *s, const double *y, double *E)
 	expand(a, y, Y);
 	for (int i = 0; i < NPOWER; i++)
 		full[i] = NAN;
-	full[P_KIN] = 0.5 * a->load.mass * Y[V] * Y[V];
+	eha_rod_stored(&a->rod, Y[X], Y[V], Y[Z], &full[P_KIN], &full[P_BRISTLE], &full[P_STOPK]);
 	full[P_ROTOR] = 0.5 * shaft_inertia(a) * Y[W] * Y[W];
 	full[P_INDUCT] = a->motor_type == EHA_MOTOR_DC ? 0.5 * a->dc.inductance * Y[I] * Y[I] : 0.0;
-	full[P_BRISTLE] = a->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_energy(&a->lugre, Y[Z]) : 0.0;
-	double d = a->stop > 0 ? Y[X] - a->cyl.x_max : a->stop < 0 ? Y[X] - a->cyl.x_min : 0.0;
-	full[P_STOPK] = 0.5 * a->cyl.stop_stiffness * d * d;
 	for (int k = 0; k < a->layout.npower; k++)
 		E[k] = full[a->layout.pw[k]];
 }
@@ -672,6 +683,11 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 		return eha_err_set(err, "%s: a servopump (pump.servo) needs architecture \"vpfs\" or \"vpvs\"", arch);
 	if (a->arch != EHA_ARCH_FPVS && !servo)
 		return eha_err_set(err, "%s: this architecture varies the displacement: it needs pump.servo", arch);
+	if (!servo && a->motor_type == EHA_MOTOR_INDUCTION)
+		return eha_err_set(err, "%s: motor.induction runs at a fixed speed; with a fixed pump use architecture \"vpfs\" "
+		                   "and pump.servo", arch);
+	if (a->motor_type == EHA_MOTOR_INDUCTION && !(a->motor_speed > 0.0))
+		a->motor_speed = a->im.w_syn;   /* the speed the displacement command is scaled with */
 	if (servo && a->motor_type == EHA_MOTOR_DC)
 		return eha_err_set(err, "%s: a DC motor under a servopump needs a speed controller; use motor.lag2 "
 		                   "(a speed-controlled motor) or drive it from fpvs", arch);
@@ -689,8 +705,16 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 		return eha_err_set(err, "%s: control.%s needs a servopump (pump.servo)", arch, gain);
 	if (a->out_kind == EHA_CTRL_SPEED && servo)
 		return eha_err_set(err, "%s: control.%s cannot drive a servopump; use flow_gain or displacement_gain", arch, gain);
-	if (a->load.mass <= 0.0)
+	if (a->rod.load.mass <= 0.0)
 		return eha_err_set(err, "%s: the moved mass must be > 0 kg", arch);
+	if (a->pump_type == EHA_PUMP_GEAR) {
+		double T = a->viscosity.temperature, nu;
+		if (eha_viscosity_check_temperature(&a->viscosity, T, err) < 0)
+			return -1;
+		a->mu = eha_viscosity_eval(&a->viscosity, T, a->fluid.density, &nu);
+		if (!(a->mu > 0.0))
+			return eha_err_set(err, "%s: no viscosity at %g K for the gear pump", arch, T);
+	}
 	return 0;
 }
 
@@ -699,43 +723,50 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	if (check_combination(a, err) < 0)
 		return -1;
 	int servo = is_servo(a), dcm = a->motor_type == EHA_MOTOR_DC;
-	a->rod_hybrid = a->friction_type == EHA_FRICTION_DRY && a->dry.breakaway > 0.0;
+	eha_rod_setup(&a->rod);
 	a->shaft_hybrid = dcm && shaft_breakaway(a) > 0.0;
-	int nroots = 2;
-	a->root_rod = a->rod_hybrid ? nroots : -1;
-	nroots += a->rod_hybrid ? 2 : 0;
+	int nroots = eha_rod_nroots(&a->rod);
 	a->root_shaft = a->shaft_hybrid ? nroots : -1;
 	nroots += a->shaft_hybrid ? 2 : 0;
 
 	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [W] = 1 };
-	keep_s[Z] = a->friction_type == EHA_FRICTION_LUGRE;
+	keep_s[Z] = a->rod.friction_type == EHA_FRICTION_LUGRE;
 	keep_s[WD] = a->motor_type == EHA_MOTOR_LAG2;
-	keep_s[I] = keep_s[U] = dcm;
+	int pmsm = a->motor_type == EHA_MOTOR_PMSM, im = a->motor_type == EHA_MOTOR_INDUCTION;
+	keep_s[I] = dcm || pmsm;
+	keep_s[U] = dcm;
+	keep_s[WI] = pmsm;
 	keep_s[EPS] = keep_s[EPSR] = servo;
 	keep_s[XI] = a->ctrl.ki > 0.0;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
 		keep_o[i] = 1;
-	keep_o[O_WCMD] = !dcm;
-	keep_o[O_UMOT] = keep_o[O_IMOT] = keep_o[O_TMOT] = dcm;
+	keep_o[O_WCMD] = !dcm && !im;
+	keep_o[O_UMOT] = dcm;
+	keep_o[O_IMOT] = dcm || pmsm;
+	keep_o[O_TMOT] = dcm || pmsm || im;
 	keep_o[O_DISP] = keep_o[O_DISPCMD] = servo;
 	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW;
 	keep_o[O_QSHUTTLE] = a->has_shuttle;
-	keep_o[O_QEXT] = a->cyl.external_leakage > 0.0;
-	keep_o[O_FDAMP] = a->has_damper;
+	keep_o[O_QEXT] = a->rod.cyl.external_leakage > 0.0;
+	keep_o[O_FDAMP] = a->rod.has_damper;
 	keep_o[O_Z] = keep_s[Z];
 	keep_o[O_XI] = keep_s[XI];
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)
 		keep_p[i] = 1;
-	keep_p[P_ELEC] = keep_p[P_STAGE] = keep_p[P_COPPER] = keep_p[P_MFRIC] = keep_p[P_INDUCT] = dcm;
+	keep_p[P_ELEC] = dcm || pmsm || im;
+	keep_p[P_STAGE] = keep_p[P_MFRIC] = keep_p[P_INDUCT] = dcm;
+	keep_p[P_COPPER] = dcm || pmsm;
+	keep_p[P_IRON] = keep_p[P_SWITCH] = keep_p[P_COND] = pmsm;
+	keep_p[P_SLIP] = keep_p[P_STATOR] = im;
 	keep_p[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2;
 	keep_p[P_ROTOR] = shaft_inertia(a) > 0.0;
-	keep_p[P_CEXT] = a->cyl.external_leakage > 0.0;
+	keep_p[P_CEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_p[P_SHUTTLE] = a->has_shuttle;
-	keep_p[P_DAMP] = a->has_damper;
+	keep_p[P_DAMP] = a->rod.has_damper;
 	keep_p[P_BRISTLE] = keep_s[Z];
 
 	memset(&a->cls, 0, sizeof a->cls);

@@ -3,8 +3,8 @@
 ** drives a pump in a closed circuit with the cylinder (Frischemeier Fig. 2
 ** and 7; EHA study Fig. 3a; Yang 2024 Fig. 6-7).
 **
-**   fpvs  fixed pump, variable-speed motor (EHA-SM): motor.lag2, motor.dc or
-**         motor.pmsm with pump.map, pump.linear or pump.gear
+**   fpvs  fixed pump, variable-speed motor (EHA-SM; Yang's EHA): motor.lag2,
+**         motor.dc or motor.pmsm with pump.map, pump.linear or pump.gear
 **   vpfs  variable pump, fixed-speed motor (EHA-SP): pump.servo with
 **         motor.induction (or a speed-controlled motor held at motor_speed)
 **   vpvs  both variable: pump.servo with a speed-controlled motor whose speed
@@ -24,21 +24,22 @@
 #define EHA_HYDROSTATIC_H
 
 #include "model/controller.h"
-#include "model/cylinder.h"
 #include "model/fluid.h"
-#include "model/friction.h"
-#include "model/load.h"
 #include "model/motor.h"
 #include "model/motor_dc.h"
+#include "model/motor_induction.h"
+#include "model/motor_pmsm.h"
 #include "model/pump.h"
+#include "model/pump_gear.h"
 #include "model/supply.h"
 #include "model/valve.h"
+#include "system/rod.h"
+#include "system/rod.h"
 #include "system/system.h"
 
 typedef enum { EHA_ARCH_FPVS, EHA_ARCH_VPFS, EHA_ARCH_VPVS } eha_hyd_arch;
-typedef enum { EHA_MOTOR_LAG2, EHA_MOTOR_DC } eha_motor_type;
-typedef enum { EHA_PUMP_MAP, EHA_PUMP_LINEAR, EHA_PUMP_SERVO } eha_pump_type;
-typedef enum { EHA_FRICTION_NONE, EHA_FRICTION_LUGRE, EHA_FRICTION_DRY } eha_friction_type;
+typedef enum { EHA_MOTOR_LAG2, EHA_MOTOR_DC, EHA_MOTOR_INDUCTION, EHA_MOTOR_PMSM } eha_motor_type;
+typedef enum { EHA_PUMP_MAP, EHA_PUMP_LINEAR, EHA_PUMP_SERVO, EHA_PUMP_GEAR } eha_pump_type;
 
 typedef struct eha_hydrostatic {
 	eha_system base;
@@ -46,19 +47,17 @@ typedef struct eha_hydrostatic {
 	eha_layout layout;
 	eha_hyd_arch arch;
 	eha_fluid fluid;
+	eha_viscosity viscosity;       /* the oil's viscosity at its temperature (gear pump losses) */
 	eha_motor_type motor_type;
 	eha_motor_lag2 lag2;
 	eha_motor_dc dc;
+	eha_motor_induction im;
+	eha_motor_pmsm pmsm;
 	eha_pump_type pump_type;
 	eha_pump_map pmap;
 	eha_pump_linear plin;          /* pump.linear and pump.servo */
-	eha_cylinder cyl;
-	eha_friction_type friction_type;
-	eha_lugre lugre;
-	eha_dry_friction dry;
-	eha_damper damper;
-	int has_damper;
-	eha_load load;
+	eha_pump_gear gear;
+	eha_rod rod;                   /* cylinder, friction, damper, load, end stops */
 	eha_relief relief;
 	int has_relief;
 	eha_check check;
@@ -68,15 +67,14 @@ typedef struct eha_hydrostatic {
 	eha_reservoir res;
 	eha_pid ctrl;
 	double motor_speed;            /* vpfs: the constant speed; vpvs: the least speed; rad/s */
-	/* modes, switched at roots */
-	int stop;                      /* end stop: -1 at x_min, +1 at x_max, 0 free */
-	int rod;                       /* dry friction: 0 stuck, +1/-1 sliding direction */
+	/* the shaft's modes, switched at roots (the rod has its own) */
 	int shaft;                     /* motor shaft with break-away torque: 0 stuck, +1/-1 */
-	int rod_hybrid, shaft_hybrid;  /* whether those modes exist */
-	int root_rod, root_shaft;      /* index of their first root */
+	int shaft_hybrid;              /* whether those modes exist */
+	int root_shaft;                /* index of its first root (after the rod's) */
 	/* derived */
 	eha_ctrl_output out_kind;
 	double out_gain;
+	double mu;                     /* dynamic viscosity at the fluid's temperature, Pa s */
 } eha_hydrostatic;
 
 /*

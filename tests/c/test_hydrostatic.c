@@ -35,12 +35,12 @@ static void make_sm(eha_hydrostatic *a)
 	a->plin = (eha_pump_linear){ .displacement = D, .leak_speed = 0.03, .leak_pressure = 2e-13,
 	                             .drain = 0.0, .inertia = 1e-4, .viscous = 5e-5, .friction = 0.1,
 	                             .dp_smooth = 1e5 };
-	a->cyl = (eha_cylinder){ .area = AREA, .area_b = AREA, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
+	a->rod.cyl = (eha_cylinder){ .area = AREA, .area_b = AREA, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
 	                         .dead_volume = 5e-5, .line_volume = 1e-4, .leakage = 0.0,
 	                         .stop_stiffness = 1e9, .stop_damping = 1e6 };
-	a->friction_type = EHA_FRICTION_DRY;
-	a->dry = (eha_dry_friction){ .coulomb = 1000, .breakaway = 1500, .viscous = 2e4 };
-	a->load = (eha_load){ .mass = 500 };
+	a->rod.friction_type = EHA_FRICTION_DRY;
+	a->rod.dry = (eha_dry_friction){ .coulomb = 1000, .breakaway = 1500, .viscous = 2e4 };
+	a->rod.load = (eha_load){ .mass = 500 };
 	a->check = (eha_check){ 7.5e-7, 1e5, 1e4 };
 	a->has_check = 1;
 	a->res.pressure = 5e5;
@@ -192,11 +192,11 @@ int main(void)
 
 	/* single-rod cylinder with a shuttle valve, and the parallel damper */
 	make_sm(&a);
-	a.cyl.area_b = 0.6 * AREA;
+	a.rod.cyl.area_b = 0.6 * AREA;
 	a.shuttle = (eha_shuttle){ .conductance = 1e-9, .dp_switch = 5e5 };
 	a.has_shuttle = 1;
-	a.damper = (eha_damper){ .coefficient = 1e6 };
-	a.has_damper = 1;
+	a.rod.damper = (eha_damper){ .coefficient = 1e6 };
+	a.rod.has_damper = 1;
 	simulate(&a, (eha_signal){ .kind = EHA_SIG_PWL, .n = 4, .pt = (double[]){ 0, 0.01, 0.5, 0.51 },
 	                           .py = (double[]){ 0, 0.02, 0.02, -0.02 } }, 0, 1.2, &R);
 	tap_ok(R.rc == 0, "differential cylinder: out and back simulated");

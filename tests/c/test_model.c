@@ -43,13 +43,13 @@ static void make_eha(eha_hydrostatic *a)
 	a->lag2 = (eha_motor_lag2){ 20, 1, 188 };
 	a->pump_type = EHA_PUMP_MAP;
 	make_pump(&a->pmap);
-	a->cyl = (eha_cylinder){ .area = 2.372e-3, .area_b = 2.372e-3, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
+	a->rod.cyl = (eha_cylinder){ .area = 2.372e-3, .area_b = 2.372e-3, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
 	                         .dead_volume = 3e-5, .line_volume = 1e-3, .leakage = 1e-14,
 	                         .stop_stiffness = 1e8, .stop_damping = 1e5 };
-	a->friction_type = EHA_FRICTION_LUGRE;
-	a->lugre.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
-	a->lugre.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
-	a->load = (eha_load){ 100, 4e5, 0, 0 };
+	a->rod.friction_type = EHA_FRICTION_LUGRE;
+	a->rod.lugre.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
+	a->rod.lugre.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
+	a->rod.load = (eha_load){ 100, 4e5, 0, 0 };
 	a->relief = (eha_relief){ 25e6, 1.667e-3, 2.5e6 };
 	a->has_relief = 1;
 	a->check = (eha_check){ 7.5e-7, 1e5, 1e4 };
@@ -154,9 +154,9 @@ int main(void)
 		eha_hydrostatic a;
 		eha_result r = { 0 };
 		make_eha(&a);
-		a.load.spring = 0.0;
-		a.cyl.x_max = 0.03;       /* a stop below the command: the rod must land on it */
-		a.cyl.x_min = -0.07;
+		a.rod.load.spring = 0.0;
+		a.rod.cyl.x_max = 0.03;       /* a stop below the command: the rod must land on it */
+		a.rod.cyl.x_min = -0.07;
 		int rc = run_step(&a, -0.04, 0.03, 3.0, &r, &err);
 		tap_ok(rc == 0, "end stop: run completed%s%s", rc ? ": " : "", rc ? err.msg : "");
 		tap_ok(r.stats.events >= 1, "end stop: contact found by a root (%ld events)", r.stats.events);

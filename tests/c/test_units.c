@@ -113,6 +113,9 @@ int main(void)
 	tap_ok(eha_units_parse("1800 rpm", &q, &e) == 0 && q.has_angle == 1 && q.has_hz == 0, "has_angle set for rpm");
 	tap_ok(eha_units_parse("9.94 cm3", &q, &e) == 0 && q.has_angle == 0, "has_angle clear for cm3");
 	tap_ok(eha_units_parse("50 Hz", &q, &e) == 0 && q.has_angle == 0, "has_angle clear for Hz");
+	tap_ok(eha_units_parse("6 krpm", &q, &e) == 0 && fabs(q.value - 200 * 3.14159265358979) < 1e-9, "6 krpm = 200 pi rad/s");
+	tap_ok(eha_units_parse("0.5 mJ", &q, &e) == 0 && fabs(q.value - 5e-4) < 1e-18, "0.5 mJ = 5e-4 J");
+	tap_ok(eha_units_parse("1.5 T", &q, &e) == 0 && q.dim.kg == 1 && q.dim.A == -1 && q.value == 1.5, "tesla: kg s^-2 A^-1");
 	tap_ok(eha_units_parse("28e6", &q, &e) == 0 && eha_dim_eq(q.dim, EHA_DIM_NONE) && q.value == 28e6,
 	       "bare number is SI and dimensionless");
 

@@ -1,0 +1,132 @@
+/*
+** rod.c -- piston, rod, friction, load and end stops (see rod.h).
+*/
+#include "system/rod.h"
+
+#include <math.h>
+
+static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+
+void eha_rod_setup(eha_rod *r)
+{
+	r->hybrid = r->friction_type == EHA_FRICTION_DRY && r->dry.breakaway > 0.0;
+}
+
+int eha_rod_nroots(const eha_rod *r)
+{
+	return r->hybrid ? 4 : 2;
+}
+
+void eha_rod_reset(eha_rod *r)
+{
+	r->stop = 0;
+	r->mode = 0;
+}
+
+void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, double pb, double f_ext,
+                  eha_rod_forces *f)
+{
+	f->f_load = eha_load_force(&r->load, x, v) + f_ext;
+	f->f_stop = eha_cylinder_stop_force(&r->cyl, r->stop, x, v);
+	f->f_damp = r->has_damper ? eha_damper_force(&r->damper, v) : 0.0;
+	f->f_drive = r->cyl.area * pa - r->cyl.area_b * pb - f->f_load - f->f_stop - f->f_damp;
+	f->f_fric = 0.0;
+	f->zd = 0.0;
+	int stuck = r->hybrid && r->mode == 0;
+	switch (r->friction_type) {
+	case EHA_FRICTION_LUGRE:
+		f->f_fric = eha_lugre_eval(&r->lugre, v, z, &f->zd);
+		break;
+	case EHA_FRICTION_DRY:
+		/* stuck: friction takes whatever drives; sliding: the law in the mode's direction */
+		f->f_fric = stuck ? f->f_drive : eha_dry_slip_force(&r->dry, v, r->hybrid ? (double)r->mode : sgn(v));
+		break;
+	case EHA_FRICTION_NONE:
+		break;
+	}
+	f->xdot = stuck ? 0.0 : v;
+	f->acc = stuck ? 0.0 : (f->f_drive - f->f_fric) / r->load.mass;
+}
+
+void eha_rod_power_terms(const eha_rod *r, double v, double z, const eha_rod_forces *f, eha_rod_power *p)
+{
+	/* LuGre: sigma0 z dz/dt is the bristle spring's, the rest of F v dissipates */
+	double s0z = r->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_sigma0(&r->lugre, z) * z : 0.0;
+	p->load = f->f_load * v;
+	p->friction = f->f_fric * v - s0z * f->zd;
+	p->damper = f->f_damp * v;
+	p->end_stop = r->stop ? r->cyl.stop_damping * v * v : 0.0;
+	p->kinetic = r->load.mass * v * f->acc;
+	p->bristle = s0z * f->zd;
+	p->end_stop_spring = r->stop ? (f->f_stop - r->cyl.stop_damping * v) * v : 0.0;
+}
+
+double eha_rod_drive_at_rest(const eha_rod *r, double x, double pa, double pb, double f_ext)
+{
+	return r->cyl.area * pa - r->cyl.area_b * pb - eha_load_force(&r->load, x, 0.0) - f_ext -
+	       eha_cylinder_stop_force(&r->cyl, r->stop, x, 0.0);
+}
+
+/*
+** g0 crosses zero at x_max, g1 at x_min (in either contact mode); with
+** stick/slip, while stuck g2, g3 = driving force -+ F_s, while sliding
+** g2 = v (g3 a constant).
+*/
+void eha_rod_roots(const eha_rod *r, double x, double v, double f_rest, double *g)
+{
+	g[0] = x - r->cyl.x_max;
+	g[1] = x - r->cyl.x_min;
+	if (!r->hybrid)
+		return;
+	if (r->mode == 0) {
+		g[2] = f_rest - r->dry.breakaway;
+		g[3] = f_rest + r->dry.breakaway;
+	} else {
+		g[2] = v;
+		g[3] = 1.0;
+	}
+}
+
+/* at a zero of the velocity: stick if the driving force is within the break-away force */
+static int stick_or_slide(double drive, double breakaway)
+{
+	if (fabs(drive) <= breakaway)
+		return 0;
+	return drive > 0 ? 1 : -1;
+}
+
+void eha_rod_event(eha_rod *r, const int *dir, double f_rest, double *v)
+{
+	if (dir[0] != 0)
+		r->stop = dir[0] > 0 ? 1 : 0;
+	if (dir[1] != 0)
+		r->stop = dir[1] < 0 ? -1 : 0;
+	if (!r->hybrid || (dir[2] == 0 && dir[3] == 0))
+		return;
+	if (r->mode != 0)
+		*v = 0.0;          /* the velocity crossed zero: exactly zero now */
+	/* releasing: the root sits at |F| = F_s within the solver's tolerance,
+	   so a hair below it must count as above */
+	r->mode = stick_or_slide(f_rest, r->mode == 0 ? 0.999999 * r->dry.breakaway : r->dry.breakaway);
+}
+
+void eha_rod_stored(const eha_rod *r, double x, double v, double z, double *kinetic, double *bristle, double *stop_spring)
+{
+	*kinetic = 0.5 * r->load.mass * v * v;
+	*bristle = r->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_energy(&r->lugre, z) : 0.0;
+	double d = r->stop > 0 ? x - r->cyl.x_max : r->stop < 0 ? x - r->cyl.x_min : 0.0;
+	*stop_spring = 0.5 * r->cyl.stop_stiffness * d * d;
+}
+
+/*
+** A_A p_A - A_B p_B = F with p_A = p_mean + a, p_B = p_mean - b and the
+** pressure force split evenly, A_A a = A_B b (on a symmetric cylinder the
+** two sides are p_mean +- F/(2A)).
+*/
+void eha_rod_rest_pressures(const eha_rod *r, double x0, double f_ext, double p_mean, double *pa, double *pb)
+{
+	double AA = r->cyl.area, AB = r->cyl.area_b;
+	double rest = f_ext + eha_load_force(&r->load, x0, 0.0) - (AA - AB) * p_mean;
+	*pa = p_mean + 0.5 * rest / AA;
+	*pb = p_mean - 0.5 * rest / AB;
+}

@@ -1,0 +1,78 @@
+/*
+** rod.h -- the mechanical side every actuator shares: cylinder piston and
+** rod with the moved mass, friction (LuGre, or dry friction with stiction),
+** the parallel damping cylinder, the load and the end stops.
+**
+**   m dv/dt = A_A p_A - A_B p_B - F_friction - F_load - F_stop - F_damper
+**
+** Modes switched by the architecture's root functions: end stop contact
+** (as in the foundation) and, for dry friction with a break-away force,
+** stick and slip.  While stuck the velocity is held at exactly zero and two
+** roots watch the driving force against +-F_s; while sliding one root
+** watches the velocity, and at its zero the driving force decides whether
+** the rod sticks or reverses (Frischemeier 5.1: "movement is only possible
+** if the effective force exceeds the friction").
+*/
+#ifndef EHA_ROD_H
+#define EHA_ROD_H
+
+#include "model/cylinder.h"
+#include "model/friction.h"
+#include "model/load.h"
+
+typedef enum { EHA_FRICTION_NONE, EHA_FRICTION_LUGRE, EHA_FRICTION_DRY } eha_friction_type;
+
+typedef struct eha_rod {
+	eha_cylinder cyl;
+	eha_friction_type friction_type;
+	eha_lugre lugre;
+	eha_dry_friction dry;
+	eha_damper damper;
+	int has_damper;
+	eha_load load;
+	int stop;          /* end stop: -1 at x_min, +1 at x_max, 0 free */
+	int mode;          /* dry friction: 0 stuck, +1/-1 sliding direction */
+	int hybrid;        /* stick/slip modes exist (dry friction with F_s > 0) */
+} eha_rod;
+
+/* the forces and rates of one evaluation */
+typedef struct eha_rod_forces {
+	double f_load;     /* spring, damper, constant and external force */
+	double f_stop, f_damp, f_fric;
+	double f_drive;    /* pressure force minus load, stop and damper: what friction resists */
+	double zd;         /* LuGre dz/dt */
+	double xdot, acc;  /* dx/dt, dv/dt */
+} eha_rod_forces;
+
+/* the ledger terms of the rod (W; stored ones as rates) */
+typedef struct eha_rod_power {
+	double load, friction, damper, end_stop;          /* output, losses */
+	double kinetic, bristle, end_stop_spring;         /* stored */
+} eha_rod_power;
+
+/* after the parameters are set: which modes exist */
+void eha_rod_setup(eha_rod *r);
+/* number of root functions: 2 end stops, 2 more with stick/slip */
+int eha_rod_nroots(const eha_rod *r);
+/* modes at rest at t = 0 */
+void eha_rod_reset(eha_rod *r);
+
+/* forces at (x, v, z) with side pressures pa, pb and the external force */
+void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, double pb, double f_ext,
+                  eha_rod_forces *f);
+void eha_rod_power_terms(const eha_rod *r, double v, double z, const eha_rod_forces *f, eha_rod_power *p);
+
+/* the driving force with the rod at rest (velocity-dependent forces zero) */
+double eha_rod_drive_at_rest(const eha_rod *r, double x, double pa, double pb, double f_ext);
+/* g[0..nroots-1]; f_rest from eha_rod_drive_at_rest */
+void eha_rod_roots(const eha_rod *r, double x, double v, double f_rest, double *g);
+/* switch modes for the roots found (dir[0..nroots-1]); may zero *v */
+void eha_rod_event(eha_rod *r, const int *dir, double f_rest, double *v);
+
+/* stored energies with a closed form */
+void eha_rod_stored(const eha_rod *r, double x, double v, double z, double *kinetic, double *bristle, double *stop_spring);
+
+/* side pressures that carry the load at rest at x0 (mean p_mean on a symmetric cylinder) */
+void eha_rod_rest_pressures(const eha_rod *r, double x0, double f_ext, double p_mean, double *pa, double *pb);
+
+#endif
