@@ -193,6 +193,8 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 	CHECKPTR(LS = SUNLinSol_Dense(yv, A, ctx), "SUNLinSol_Dense");
 	CHECK(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
 	CHECK(CVodeSetMaxNumSteps(mem, p->max_steps > 0 ? p->max_steps : 500000), "CVodeSetMaxNumSteps");
+	if (p->stab_lim_det)
+		CHECK(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
 	if (p->hmax > 0.0)
 		CHECK(CVodeSetMaxStep(mem, p->hmax), "CVodeSetMaxStep");
 

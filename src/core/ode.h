@@ -51,6 +51,12 @@ typedef struct eha_ode_problem {
 	const double *atol;       /* absolute tolerance per state (n values) */
 	double hmax;              /* 0: no limit */
 	long max_steps;           /* 0: 500000 */
+	/* BDF of order 3-5 is not stable near the imaginary axis: a lightly
+	   damped mode far above the dynamics of interest (the hydraulic mode of
+	   a valve-controlled cylinder, ~5000 rad/s) rings at solver level unless
+	   CVODE's stability limit detection lowers the order.  It costs ~20 %
+	   on problems without such a mode, so it is the model's choice. */
+	int stab_lim_det;
 	volatile sig_atomic_t *abort_flag;   /* set by SIGINT; may be NULL */
 } eha_ode_problem;
 

@@ -66,6 +66,12 @@ static const lx_kind kinds[] = {
 	{ "motor.induction", &eha_motor_induction_desc, curve_extra, induction_nested },
 	{ "motor.pmsm", &eha_motor_pmsm_desc, kind_extra, NULL },
 	{ "pump.gear", &eha_pump_gear_desc, kind_extra, NULL },
+	{ "line", &eha_line_desc, kind_extra, NULL },
+	{ "servovalve.linear", &eha_servovalve_linear_desc, kind_extra, NULL },
+	{ "servovalve.orifice", &eha_servovalve_orifice_desc, kind_extra, NULL },
+	{ "supply.constant", &eha_supply_constant_desc, kind_extra, NULL },
+	{ "supply.compensated", &eha_supply_compensated_desc, kind_extra, NULL },
+	{ "supply.relief", &eha_supply_relief_desc, kind_extra, NULL },
 };
 
 static const lx_kind *find_kind(const char *name)
@@ -97,6 +103,12 @@ typedef union lx_scratch {
 	eha_motor_pmsm pmsm;
 	eha_pump_gear gear;
 	eha_viscosity visc;
+	eha_line line;
+	eha_servovalve_linear sv_lin;
+	eha_servovalve_orifice sv_orf;
+	eha_supply_constant sup_const;
+	eha_supply_compensated sup_comp;
+	eha_supply_relief sup_relief;
 } lx_scratch;
 
 /* read the table at src as a component of kind k; push its normalised copy */
@@ -596,7 +608,8 @@ static int actuator_gc(lua_State *L)
 static int actuator_tostring(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
-	lua_pushfstring(L, "ehalab.Actuator(%s, %f mm stroke)", a->hyd.base.cls->architecture, a->hyd.rod.cyl.stroke * 1e3);
+	lua_pushfstring(L, "ehalab.Actuator(%s, %f mm stroke)", lx_actuator_system(a)->cls->architecture,
+	                lx_actuator_rod(a)->cyl.stroke * 1e3);
 	return 1;
 }
 
@@ -687,25 +700,32 @@ static const char *const actuator_fields[] = {
 	"damper", "control", "motor_speed", NULL
 };
 
-static void check_actuator_fields(lua_State *L)
+/* refuse a field the architecture does not take, suggesting the nearest */
+static void check_actuator_fields(lua_State *L, const char *const *fields)
 {
 	lua_pushnil(L);
 	while (lua_next(L, 1)) {
 		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
 		int known = 0;
-		for (const char *const *f = actuator_fields; key && *f; f++)
+		for (const char *const *f = fields; key && *f; f++)
 			known |= strcmp(*f, key) == 0;
 		if (!known) {
 			const char *best = NULL;
 			int bestd = 1 << 20;
-			for (const char *const *f = actuator_fields; key && *f; f++) {
+			for (const char *const *f = fields; key && *f; f++) {
 				int k = eha_edit_distance(key, *f);
 				if (k < bestd) { bestd = k; best = *f; }
 			}
 			if (key && bestd <= 3)
 				lx_error(L, "actuator: unknown component '%s' (did you mean '%s'?)", key, best);
-			lx_error(L, "actuator: unknown component '%s' (known: architecture, fluid, motor, pump, cylinder, "
-			         "load, relief, check, shuttle, reservoir, damper, control, motor_speed)", key ? key : "(not a name)");
+			luaL_Buffer b;
+			luaL_buffinit(L, &b);
+			for (const char *const *f = fields; *f; f++) {
+				luaL_addstring(&b, f == fields ? "" : ", ");
+				luaL_addstring(&b, *f);
+			}
+			luaL_pushresult(&b);
+			lx_error(L, "actuator: unknown component '%s' (known: %s)", key ? key : "(not a name)", lua_tostring(L, -1));
 		}
 		lua_pop(L, 1);
 	}
@@ -718,32 +738,108 @@ static int kind_is(const char *kind, const char *name)
 	return kind != NULL && strcmp(kind, name) == 0;
 }
 
-/*
-** eha.actuator{ architecture = "fpvs" | "vpfs" | "vpvs", motor = ..., pump = ...,
-**               cylinder = ..., load = {...}, relief = ..., check = ..., shuttle = ...,
-**               reservoir = ..., damper = ..., control = ..., fluid = ..., motor_speed = ... }
-*/
-static int l_actuator(lua_State *L)
+/* cylinder.friction, one of the laws, into the rod */
+static void read_friction(lua_State *L, int norm, eha_rod *rod)
 {
-	luaL_checktype(L, 1, LUA_TTABLE);
-	check_actuator_fields(L);
-	lua_getfield(L, 1, "architecture");
-	const char *arch = luaL_optstring(L, -1, "fpvs");
-	int ai = 0;
-	while (architectures[ai] && strcmp(architectures[ai], arch) != 0)
-		ai++;
-	if (!architectures[ai])
-		lx_error(L, "actuator: unknown architecture '%s' (known: fpvs, vpfs, vpvs)", arch);
-	lua_pop(L, 1);
+	lua_getfield(L, norm, "cylinder");
+	rod->friction_type = EHA_FRICTION_NONE;
+	if (lua_getfield(L, -1, "friction") == LUA_TTABLE) {
+		lua_getfield(L, -1, "kind");
+		const char *fk = lua_tostring(L, -1);
+		lua_pop(L, 1);
+		if (kind_is(fk, "friction.lugre")) {
+			static const char *const sets[2] = { "positive", "negative" };
+			for (int i = 0; i < 2; i++) {
+				lua_getfield(L, -1, sets[i]);
+				lx_read_params(L, -1, &eha_lugre_set_desc, &rod->lugre.set[i], kind_extra);
+				lua_pop(L, 1);
+			}
+			rod->friction_type = EHA_FRICTION_LUGRE;
+		} else {
+			const eha_component_desc *d = kind_is(fk, "friction.stribeck") ? &eha_stribeck_desc : &eha_coulomb_desc;
+			memset(&rod->dry, 0, sizeof rod->dry);
+			lx_read_params(L, -1, d, &rod->dry, kind_extra);
+			rod->friction_type = EHA_FRICTION_DRY;
+		}
+	}
+	lua_pop(L, 2);
+}
 
-	/* normalise every component into a spec table kept with the actuator */
+/* the rod: cylinder, friction, load and the optional damper */
+static void read_rod(lua_State *L, int norm, eha_rod *rod)
+{
+	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &rod->cyl, sizeof rod->cyl);
+	read_slot(L, norm, "load", &eha_load_desc, &rod->load, sizeof rod->load);
+	rod->has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &rod->damper, sizeof rod->damper);
+	read_friction(L, norm, rod);
+}
+
+/* the length of list field `list` of norm[slot][field], 0 when absent */
+static size_t nested_len(lua_State *L, int norm, const char *slot, const char *field, const char *list)
+{
+	size_t n = 0;
+	int top = lua_gettop(L);
+	if (lua_getfield(L, norm, slot) == LUA_TTABLE && lua_getfield(L, -1, field) == LUA_TTABLE) {
+		lua_getfield(L, -1, list);
+		n = luaL_len(L, -1);
+	}
+	lua_settop(L, top);
+	return n;
+}
+
+/*
+** The fluid and its viscosity; the viscosity table's arrays and `more`
+** doubles for the caller (a motor curve) in a->extra.  Returns the caller's part.
+*/
+static double *read_fluid(lua_State *L, int norm, lx_actuator *a, eha_fluid *f, eha_viscosity *v, size_t more)
+{
+	read_slot(L, norm, "fluid", &eha_fluid_desc, f, sizeof *f);
+	size_t nvt = nested_len(L, norm, "fluid", "viscosity_table", "temperature");
+	a->extra = malloc(sizeof(double) * (2 * nvt + more + 1));
+	if (a->extra == NULL)
+		lx_error(L, "actuator: out of memory");
+	eha_viscosity_init(v);
+	int top = lua_gettop(L);
+	if (lua_getfield(L, norm, "fluid") == LUA_TTABLE) {
+		static const char *const extra_v[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
+		lx_read_params(L, -1, &eha_viscosity_desc, v, extra_v);
+		if (nvt > 0 && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
+			copy_list(L, -1, "temperature", a->extra, (int)nvt);
+			copy_list(L, -1, "viscosity", a->extra + nvt, (int)nvt);
+			v->table = (eha_table1){ (int)nvt, a->extra, a->extra + nvt };
+		}
+	}
+	lua_settop(L, top);
+	return a->extra + 2 * nvt;
+}
+
+/* the normalised components of the spec at 1 into a new table at the top; their kinds in kinds_of */
+static int normalise_spec(lua_State *L, const slot_spec *sl, size_t n, const char *arch, const char **kinds_of)
+{
 	lua_newtable(L);
 	int norm = lua_gettop(L);
-	lua_pushstring(L, architectures[ai]);
+	lua_pushstring(L, arch);
 	lua_setfield(L, norm, "architecture");
+	for (size_t i = 0; i < n; i++)
+		kinds_of[i] = spec_component(L, 1, norm, &sl[i]);
+	return norm;
+}
+
+/* a new, empty actuator userdata at the top */
+static lx_actuator *new_actuator(lua_State *L)
+{
+	lx_actuator *a = lua_newuserdatauv(L, sizeof *a, 1);
+	memset(a, 0, sizeof *a);              /* valid and empty before any resource */
+	luaL_setmetatable(L, LX_ACTUATOR);
+	return a;
+}
+
+/* the EHA architectures: fpvs, vpfs, vpvs */
+static int hydrostatic_actuator(lua_State *L, int ai)
+{
+	check_actuator_fields(L, actuator_fields);
 	const char *kinds_of[sizeof slots / sizeof slots[0]];
-	for (size_t i = 0; i < sizeof slots / sizeof slots[0]; i++)
-		kinds_of[i] = spec_component(L, 1, norm, &slots[i]);
+	int norm = normalise_spec(L, slots, sizeof slots / sizeof slots[0], architectures[ai], kinds_of);
 	const char *motor = kinds_of[1], *pump = kinds_of[2], *ctrl = kinds_of[10];
 	double motor_speed = 0.0;
 	if (lua_getfield(L, 1, "motor_speed") != LUA_TNIL) {
@@ -757,46 +853,15 @@ static int l_actuator(lua_State *L)
 	lua_pushnumber(L, motor_speed);
 	lua_setfield(L, norm, "motor_speed");
 
-	lx_actuator *a = lua_newuserdatauv(L, sizeof *a, 1);
-	memset(a, 0, sizeof *a);              /* valid and empty before any resource */
-	luaL_setmetatable(L, LX_ACTUATOR);
+	lx_actuator *a = new_actuator(L);
 	eha_hydrostatic *s = &a->hyd;
 	eha_err err;
 	s->arch = (eha_hyd_arch)ai;
 	s->motor_speed = motor_speed;
 
-	read_slot(L, norm, "fluid", &eha_fluid_desc, &s->fluid, sizeof s->fluid);
-	/* the arrays of the viscosity table and the motor curve live in a->extra */
-	size_t nvt = 0, ncv = 0;
-	lua_getfield(L, norm, "fluid");
-	if (lua_istable(L, -1) && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
-		lua_getfield(L, -1, "temperature");
-		nvt = luaL_len(L, -1);
-		lua_pop(L, 1);
-	}
-	lua_settop(L, norm + 1);
-	lua_getfield(L, norm, "motor");
-	if (lua_getfield(L, -1, "curve") == LUA_TTABLE) {
-		lua_getfield(L, -1, "speed");
-		ncv = luaL_len(L, -1);
-		lua_pop(L, 1);
-	}
-	lua_settop(L, norm + 1);
-	a->extra = malloc(sizeof(double) * (2 * (nvt + ncv) + 1));
-	if (a->extra == NULL)
-		lx_error(L, "actuator: out of memory");
-	eha_viscosity_init(&s->viscosity);
-	lua_getfield(L, norm, "fluid");
-	if (lua_istable(L, -1)) {
-		static const char *const extra_v[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
-		lx_read_params(L, -1, &eha_viscosity_desc, &s->viscosity, extra_v);
-		if (nvt > 0 && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
-			copy_list(L, -1, "temperature", a->extra, (int)nvt);
-			copy_list(L, -1, "viscosity", a->extra + nvt, (int)nvt);
-			s->viscosity.table = (eha_table1){ (int)nvt, a->extra, a->extra + nvt };
-		}
-	}
-	lua_settop(L, norm + 1);
+	/* the motor curve's arrays follow the viscosity table's in a->extra */
+	size_t ncv = nested_len(L, norm, "motor", "curve", "speed");
+	double *curve = read_fluid(L, norm, a, &s->fluid, &s->viscosity, 2 * ncv);
 	if (kind_is(motor, "motor.dc")) {
 		s->motor_type = EHA_MOTOR_DC;
 		read_slot(L, norm, "motor", &eha_motor_dc_desc, &s->dc, sizeof s->dc);
@@ -805,10 +870,9 @@ static int l_actuator(lua_State *L)
 		read_slot(L, norm, "motor", &eha_motor_induction_desc, &s->im, sizeof s->im);
 		lua_getfield(L, norm, "motor");
 		if (ncv > 0 && lua_getfield(L, -1, "curve") == LUA_TTABLE) {
-			double *cx = a->extra + 2 * nvt;
-			copy_list(L, -1, "speed", cx, (int)ncv);
-			copy_list(L, -1, "torque", cx + ncv, (int)ncv);
-			s->im.curve = (eha_table1){ (int)ncv, cx, cx + ncv };
+			copy_list(L, -1, "speed", curve, (int)ncv);
+			copy_list(L, -1, "torque", curve + ncv, (int)ncv);
+			s->im.curve = (eha_table1){ (int)ncv, curve, curve + ncv };
 			if (eha_induction_check_curve(&s->im, &err) < 0)
 				lx_raise(L, &err);
 		}
@@ -820,39 +884,12 @@ static int l_actuator(lua_State *L)
 		s->motor_type = EHA_MOTOR_LAG2;
 		read_slot(L, norm, "motor", &eha_motor_lag2_desc, &s->lag2, sizeof s->lag2);
 	}
-	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &s->rod.cyl, sizeof s->rod.cyl);
-	read_slot(L, norm, "load", &eha_load_desc, &s->rod.load, sizeof s->rod.load);
+	read_rod(L, norm, &s->rod);
 	s->has_relief = read_slot(L, norm, "relief", &eha_relief_desc, &s->relief, sizeof s->relief);
 	s->has_check = read_slot(L, norm, "check", &eha_check_desc, &s->check, sizeof s->check);
 	s->has_shuttle = read_slot(L, norm, "shuttle", &eha_shuttle_desc, &s->shuttle, sizeof s->shuttle);
-	s->rod.has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &s->rod.damper, sizeof s->rod.damper);
 	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, sizeof s->res);
-	const lx_kind *ck = find_kind(ctrl);
-	read_slot(L, norm, "control", ck->desc, &s->ctrl, sizeof s->ctrl);
-
-	/* friction: cylinder.friction, one of the laws */
-	lua_getfield(L, norm, "cylinder");
-	s->rod.friction_type = EHA_FRICTION_NONE;
-	if (lua_getfield(L, -1, "friction") == LUA_TTABLE) {
-		lua_getfield(L, -1, "kind");
-		const char *fk = lua_tostring(L, -1);
-		lua_pop(L, 1);
-		if (kind_is(fk, "friction.lugre")) {
-			static const char *const sets[2] = { "positive", "negative" };
-			for (int i = 0; i < 2; i++) {
-				lua_getfield(L, -1, sets[i]);
-				lx_read_params(L, -1, &eha_lugre_set_desc, &s->rod.lugre.set[i], kind_extra);
-				lua_pop(L, 1);
-			}
-			s->rod.friction_type = EHA_FRICTION_LUGRE;
-		} else {
-			const eha_component_desc *d = kind_is(fk, "friction.stribeck") ? &eha_stribeck_desc : &eha_coulomb_desc;
-			memset(&s->rod.dry, 0, sizeof s->rod.dry);
-			lx_read_params(L, -1, d, &s->rod.dry, kind_extra);
-			s->rod.friction_type = EHA_FRICTION_DRY;
-		}
-	}
-	lua_pop(L, 2);
+	read_slot(L, norm, "control", find_kind(ctrl)->desc, &s->ctrl, sizeof s->ctrl);
 
 	lua_getfield(L, norm, "pump");
 	int pi = lua_gettop(L);
@@ -861,19 +898,18 @@ static int l_actuator(lua_State *L)
 		a->arena = load_pump(L, pi, &s->pmap, &err);
 		if (a->arena == NULL)
 			lx_raise(L, &err);
-	} else if (kind_is(pump, "pump.gear")) {
-		s->pump_type = EHA_PUMP_GEAR;
-		memset(&s->gear, 0, sizeof s->gear);
-		lx_read_params(L, pi, &eha_pump_gear_desc, &s->gear, pump_extra);
-		s->gear.density = s->fluid.density;   /* one density: the fluid's */
-		a->arena = malloc(sizeof(double));
-		if (a->arena == NULL)
-			lx_error(L, "actuator: out of memory");
 	} else {
-		s->pump_type = kind_is(pump, "pump.servo") ? EHA_PUMP_SERVO : EHA_PUMP_LINEAR;
-		memset(&s->plin, 0, sizeof s->plin);
-		lx_read_params(L, pi, s->pump_type == EHA_PUMP_SERVO ? &eha_pump_servo_desc : &eha_pump_linear_desc,
-		               &s->plin, pump_extra);
+		if (kind_is(pump, "pump.gear")) {
+			s->pump_type = EHA_PUMP_GEAR;
+			memset(&s->gear, 0, sizeof s->gear);
+			lx_read_params(L, pi, &eha_pump_gear_desc, &s->gear, pump_extra);
+			s->gear.density = s->fluid.density;   /* one density: the fluid's */
+		} else {
+			s->pump_type = kind_is(pump, "pump.servo") ? EHA_PUMP_SERVO : EHA_PUMP_LINEAR;
+			memset(&s->plin, 0, sizeof s->plin);
+			lx_read_params(L, pi, s->pump_type == EHA_PUMP_SERVO ? &eha_pump_servo_desc : &eha_pump_linear_desc,
+			               &s->plin, pump_extra);
+		}
 		a->arena = malloc(sizeof(double));   /* no tables; the arena marks the actuator alive */
 		if (a->arena == NULL)
 			lx_error(L, "actuator: out of memory");
@@ -884,10 +920,114 @@ static int l_actuator(lua_State *L)
 	a->lua_control = kind_is(ctrl, "control.lua");
 	if (eha_hydrostatic_init(s, &err) < 0)
 		lx_error(L, "actuator: %s", err.msg);
-
 	lua_pushvalue(L, norm);
 	lua_setiuservalue(L, -2, 1);
 	return 1;
+}
+
+/* ------------------------------------------------------------ the CVA */
+
+static const char *const k_supply[] = { "supply.constant", "supply.compensated", "supply.relief", NULL };
+static const char *const k_line[] = { "line", NULL };
+static const char *const k_valve[] = { "servovalve.linear", "servovalve.orifice", NULL };
+
+static const slot_spec cva_slots[] = {
+	{ "fluid", k_fluid, "eha.fluid{...}", 0, 1 },
+	{ "supply", k_supply, "eha.supply.constant{...}, .compensated{...} or .relief{...}", 1, 0 },
+	{ "pressure_line", k_line, "eha.line{...}", 1, 1 },
+	{ "return_line", k_line, "eha.line{...}", 1, 1 },
+	{ "valve", k_valve, "eha.servovalve.linear{...} or .orifice{...}", 1, 0 },
+	{ "cylinder", k_cyl, "eha.cylinder{...}", 1, 1 },
+	{ "load", k_load, "eha.load{...} or { mass = ..., spring = ... }", 1, 1 },
+	{ "reservoir", k_res, "eha.reservoir{...}", 1, 1 },
+	{ "damper", k_damper, "eha.damper{...}", 0, 1 },
+	{ "control", k_ctrl, "eha.control.p{...}, .pi{...}, .pid{...} or .lua{...}", 0, 0 },
+};
+
+static const char *const cva_fields[] = {
+	"architecture", "fluid", "supply", "pressure_line", "return_line", "valve", "cylinder", "load", "reservoir",
+	"damper", "control", "port_volume", NULL
+};
+
+/*
+** eha.actuator{ architecture = "cva", supply = ..., pressure_line = eha.line{...},
+**               return_line = eha.line{...}, valve = eha.servovalve.*{...}, cylinder = ...,
+**               load = ..., reservoir = ..., damper = ..., control = ..., fluid = ..., port_volume = ... }
+*/
+static int cva_actuator(lua_State *L)
+{
+	check_actuator_fields(L, cva_fields);
+	const char *kinds_of[sizeof cva_slots / sizeof cva_slots[0]];
+	int norm = normalise_spec(L, cva_slots, sizeof cva_slots / sizeof cva_slots[0], "cva", kinds_of);
+	const char *supply = kinds_of[1], *valve = kinds_of[4], *ctrl = kinds_of[9];
+	/* each valve port's passage; 1 cm^3 is a drilling of a servo valve manifold */
+	double port_volume = lx_opt_field(L, 1, "port_volume", &EHA_DIM_VOLUME, 1e-6, "actuator");
+	lua_pushnumber(L, port_volume);
+	lua_setfield(L, norm, "port_volume");
+
+	lx_actuator *a = new_actuator(L);
+	a->is_cva = 1;
+	eha_cva *s = &a->cva;
+	eha_err err;
+	s->port_volume = port_volume;
+	read_fluid(L, norm, a, &s->fluid, &s->viscosity, 0);
+	if (kind_is(supply, "supply.constant")) {
+		s->supply_kind = EHA_CVA_SUPPLY_CONSTANT;
+		read_slot(L, norm, "supply", &eha_supply_constant_desc, &s->sup_const, sizeof s->sup_const);
+	} else if (kind_is(supply, "supply.compensated")) {
+		s->supply_kind = EHA_CVA_SUPPLY_COMPENSATED;
+		read_slot(L, norm, "supply", &eha_supply_compensated_desc, &s->sup_comp, sizeof s->sup_comp);
+	} else {
+		s->supply_kind = EHA_CVA_SUPPLY_RELIEF;
+		read_slot(L, norm, "supply", &eha_supply_relief_desc, &s->sup_relief, sizeof s->sup_relief);
+	}
+	read_slot(L, norm, "pressure_line", &eha_line_desc, &s->pressure_line, sizeof s->pressure_line);
+	read_slot(L, norm, "return_line", &eha_line_desc, &s->return_line, sizeof s->return_line);
+	if (kind_is(valve, "servovalve.linear")) {
+		s->valve_kind = EHA_CVA_VALVE_LINEAR;
+		read_slot(L, norm, "valve", &eha_servovalve_linear_desc, &s->sv_lin, sizeof s->sv_lin);
+	} else {
+		s->valve_kind = EHA_CVA_VALVE_ORIFICE;
+		read_slot(L, norm, "valve", &eha_servovalve_orifice_desc, &s->sv_orf, sizeof s->sv_orf);
+	}
+	read_rod(L, norm, &s->rod);
+	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, sizeof s->res);
+	/* no controller: open loop only (Yang ran the CVA's velocity steps open loop) */
+	if (ctrl)
+		read_slot(L, norm, "control", find_kind(ctrl)->desc, &s->ctrl, sizeof s->ctrl);
+	else {
+		eha_params_defaults(&eha_p_desc, &s->ctrl);
+		s->ctrl.kp = 0.0;
+	}
+	a->arena = malloc(sizeof(double));       /* no tables; the arena marks the actuator alive */
+	if (a->arena == NULL)
+		lx_error(L, "actuator: out of memory");
+	a->lua_control = kind_is(ctrl, "control.lua");
+	if (eha_cva_init(s, &err) < 0)
+		lx_error(L, "actuator: %s", err.msg);
+	lua_pushvalue(L, norm);
+	lua_setiuservalue(L, -2, 1);
+	return 1;
+}
+
+/*
+** eha.actuator{ architecture = "fpvs" | "vpfs" | "vpvs" | "cva", ... }: the
+** components each architecture takes are in `slots` and `cva_slots`.
+*/
+static int l_actuator(lua_State *L)
+{
+	luaL_checktype(L, 1, LUA_TTABLE);
+	lua_getfield(L, 1, "architecture");
+	const char *arch = luaL_optstring(L, -1, "fpvs");
+	int ai = 0;
+	while (architectures[ai] && strcmp(architectures[ai], arch) != 0)
+		ai++;
+	lua_pop(L, 1);
+	if (strcmp(arch, "cva") == 0)
+		return cva_actuator(L);
+	if (!architectures[ai])
+		lx_error(L, "actuator: unknown architecture '%s' (known: fpvs, vpfs, vpvs, cva)", arch);
+	return hydrostatic_actuator(L, ai);
 }
 
 /* act:spec() -> the normalised specification (a copy is not needed: it is read-only by convention) */
@@ -903,7 +1043,7 @@ static int actuator_index(lua_State *L)
 	lx_actuator *a = lx_check_actuator(L, 1);
 	const char *key = luaL_checkstring(L, 2);
 	if (strcmp(key, "architecture") == 0) {
-		lua_pushstring(L, a->hyd.base.cls->architecture);
+		lua_pushstring(L, lx_actuator_system(a)->cls->architecture);
 		return 1;
 	}
 	lua_getmetatable(L, 1);

@@ -153,7 +153,7 @@ static int run_actuator(lua_State *L, lx_actuator *a, run_fns *fns, eha_run_opts
 {
 	eha_lua_ctx *c = lx_ctx(L);
 	eha_err err;
-	eha_system *sys = &a->hyd.base;
+	eha_system *sys = lx_actuator_system(a);
 	lx_result *res = lx_new_result(L, sys->cls, o);
 	o->abort_flag = c->abort_flag;
 	o->should_stop = lx_should_stop;
@@ -208,7 +208,7 @@ static void push_law(lua_State *L, lx_actuator *a, run_fns *fns)
 	lua_replace(L, -3);
 	lua_pop(L, 1);
 	fns->law = lua_gettop(L);
-	a->hyd.base.sample_period = 1.0 / a->hyd.ctrl.sample_rate;
+	lx_actuator_system(a)->sample_period = 1.0 / lx_actuator_control(a)->sample_rate;
 }
 
 static int push_outcome(lua_State *L, lx_result *res, int ok)
@@ -226,6 +226,10 @@ static const char *const run_known[] = { "command", "mode", "load", "duration", 
 /* the dimension of an open-loop command: what the drive takes */
 static const eha_dim *open_loop_dim(const lx_actuator *a, const char **unit)
 {
+	if (a->is_cva) {
+		*unit = "a servo valve command, e.g. \"2 V\"";
+		return &EHA_DIM_VOLTAGE;
+	}
 	if (a->hyd.pump_type == EHA_PUMP_SERVO) {
 		*unit = "a servopump displacement, e.g. \"1 cm3/rev\"";
 		return &EHA_DIM_DISPLACEMENT;
@@ -250,7 +254,7 @@ static int act_run(lua_State *L)
 	check_options(L, 2, "run", run_known);
 	eha_run_opts o;
 	read_run_opts(L, 2, "run", &o);
-	eha_system *sys = &a->hyd.base;
+	eha_system *sys = lx_actuator_system(a);
 	run_fns fns = { 0 };
 
 	lua_getfield(L, 2, "mode");
@@ -316,7 +320,7 @@ static int act_step(lua_State *L)
 	double from = lx_opt_field(L, 2, "from", &EHA_DIM_LENGTH, 0.0, "step");
 	double at = lx_opt_field(L, 2, "at", &EHA_DIM_TIME, 0.0, "step");
 	double frac = lx_opt_field(L, 2, "settling", &EHA_DIM_NONE, 0.02, "step");
-	const eha_cylinder *cyl = &a->hyd.rod.cyl;
+	const eha_cylinder *cyl = &lx_actuator_rod(a)->cyl;
 	if (!(to >= cyl->x_min && to <= cyl->x_max) || !(from >= cyl->x_min && from <= cyl->x_max))
 		return lx_error(L, "step: from %g m to %g m leaves the stroke [%g, %g] m", from, to, cyl->x_min, cyl->x_max);
 	if (to == from)
@@ -338,7 +342,7 @@ static int act_step(lua_State *L)
 	}
 	lua_pop(L, 1);
 
-	eha_system *sys = &a->hyd.base;
+	eha_system *sys = lx_actuator_system(a);
 	run_fns fns = { 0 };
 	sys->open_loop = 0;
 	sys->command = (eha_signal){ .kind = EHA_SIG_STEP, .t0 = at, .y0 = from, .y1 = to };

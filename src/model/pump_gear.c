@@ -47,8 +47,8 @@ static const eha_param gear_params[] = {
 	  EHA_P_LO_OPEN, "m", "end-face (axial) gap delta_1 between gear and side plate (not in Yang: chosen)" },
 	{ "gap_radial", &EHA_DIM_LENGTH, offsetof(eha_pump_gear, gap_radial), 15e-6, 0, 0.5e-3,
 	  EHA_P_LO_OPEN, "m", "radial gap delta_2 between tooth tips and housing (not in Yang: chosen)" },
-	{ "density", &EHA_DIM_DENSITY, offsetof(eha_pump_gear, density), 840, 0, INFINITY,
-	  EHA_P_LO_OPEN, "kg/m^3", "oil density in the w^2 term of eq. 21 (Yang Table 2; the system copies the fluid's)" },
+	/* no "density": the w^2 term of eq. 21 takes the fluid's, which the
+	   system copies into the struct (one density per actuator) */
 	/* Yang's J (Table 2) already holds motor and pump shaft */
 	{ "inertia", &EHA_DIM_INERTIA, offsetof(eha_pump_gear, inertia), 0.0, 0, INFINITY,
 	  0, "kg m^2", "rotor inertia added to the motor's (0: Yang's J includes the pump)" },

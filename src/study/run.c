@@ -235,6 +235,7 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 		.rhs = cb_rhs, .roots = cls->nroots ? cb_roots : NULL, .event = cb_event,
 		.quad = cb_quad, .sample = cb_sample, .should_stop = cb_should_stop, .user = &c,
 		.rtol = o->rtol, .atol = atol, .hmax = o->hmax, .abort_flag = o->abort_flag,
+		.stab_lim_det = cls->stab_lim_det,
 	};
 	struct timespec t0, t1;
 	clock_gettime(CLOCK_MONOTONIC, &t0);

@@ -49,6 +49,7 @@ typedef struct eha_system_class {
 	const eha_channel *outputs;
 	const eha_power_term *power;
 	int out_position;      /* index of the controlled position among the outputs */
+	int stab_lim_det;      /* ask the solver for BDF stability limit detection (ode.h) */
 	int out_command;       /* index of the command */
 	void (*tolerances)(const eha_system *s, double *atol);
 	/* initial state (and modes) at rest at the command's initial value */

@@ -51,6 +51,7 @@ static int make_gear(eha_pump_gear *p, eha_err *err)
 	memset(p, 0, sizeof *p);
 	eha_params_defaults(&eha_pump_gear_desc, p);
 	yang_values(&eha_pump_gear_desc, p);
+	p->density = 840.0;   /* Yang Table 2; an actuator copies its fluid's */
 	return eha_params_check(&eha_pump_gear_desc, p, err);
 }
 

@@ -1,0 +1,796 @@
+/*
+** cva.c -- the valve-controlled actuator as one ODE (see cva.h).
+**
+** The full state vector is
+**   x, v          rod position and velocity
+**   p_A, p_B      chamber pressures (chamber + dead volume + valve passages)
+**   p_P, p_T      valve port P and port T node pressures
+**   p_S           supply outlet pressure (supply.relief; supply.compensated
+**                 with a volume)
+**   x_v, x_vd     spool position and, for a second-order spool, its rate
+**   z             LuGre bristle deflection
+**   xi            integral of the position error
+** and each actuator keeps the states its components have (eha_layout).
+**
+** Flows, each computed once and used by the node equations and the ledger:
+**   q_line   = eha_line_flow(p_S - p_P)       pressure line, supply -> P
+**   q_return = eha_line_flow(p_T - p_res)     return line, T -> reservoir
+**   valve    q_P, q_T, q_A, q_B per model (servovalve.h), edge losses
+**   cylinder q_cl = C_ip (p_A - p_B), q_e = C_ep p
+**   dp_P/dt = beta/V_P (q_line - q_P),  dp_T/dt = beta/V_T (q_T - q_return)
+**   dp_S/dt = beta/V_S (q_pump - q_relief - q_line)
+**
+** Why the line flow is the inverse of the loss law rather than a state: the
+** lines of Yang's rig (10 m of 10 and 16 mm tube) have a flow time constant
+** rho l / (A R) of well under a millisecond at the resistance their losses
+** give, far below anything the actuator does; a resistive line between two
+** capacitive nodes is the lumping that keeps the loss law exact (Yang eqs
+** 1-10 are steady-flow laws).
+**
+** Energy: every flow carries p q (gauge) across each boundary, so
+**   supply + reservoir = load + losses + d/dt(kinetic + compression + springs)
+** holds term by term: the valve's edge losses sum to p_P q_P - p_T q_T -
+** p_A q_A - p_B q_B, each line's to (p_in - p_out) q, and each node's p q_in
+** is p V/beta dp/dt plus the piston work p A v the rod accounts.
+*/
+#include "system/cva.h"
+
+#include <math.h>
+#include <string.h>
+
+enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, NFULL };
+
+enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_UVALVE, O_XSPOOL,
+       O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, NOUT };
+
+static const eha_channel outputs[NOUT] = {
+	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
+	[O_X] = { "x", "m", "rod position (0 at mid-stroke)" },
+	[O_V] = { "v", "m/s", "rod velocity" },
+	[O_PA] = { "p_A", "Pa", "pressure of chamber A (extends the rod)" },
+	[O_PB] = { "p_B", "Pa", "pressure of chamber B" },
+	[O_DP] = { "dp", "Pa", "load pressure p_A - p_B" },
+	[O_PS] = { "p_S", "Pa", "supply outlet pressure (reservoir + pump pressure rise)" },
+	[O_PP] = { "p_P", "Pa", "servo valve port P pressure (Yang's P_s)" },
+	[O_PT] = { "p_T", "Pa", "servo valve port T pressure (Yang's P_t)" },
+	[O_UCTRL] = { "u_ctrl", "m", "controller output before the output gain" },
+	[O_QDEM] = { "q_demand", "m^3/s", "flow demanded by the controller (flow_gain)" },
+	[O_UVALVE] = { "u_valve", "V", "servo valve command" },
+	[O_XSPOOL] = { "x_spool", "m", "spool position the flow law uses" },
+	[O_XSPOOLCMD] = { "x_spool_cmd", "m", "spool target K_v u after the stroke limit (Yang eq 19)" },
+	[O_QLINE] = { "q_line", "m^3/s", "pressure line flow, supply to port P" },
+	[O_QRETURN] = { "q_return", "m^3/s", "return line flow, port T to the reservoir" },
+	[O_QPUMP] = { "q_pump", "m^3/s", "flow delivered by the supply pump" },
+	[O_QRELIEF] = { "q_relief", "m^3/s", "flow through the supply relief valve" },
+	[O_QVA] = { "q_valve_A", "m^3/s", "valve flow into port A (Yang's q_L when > 0)" },
+	[O_QVB] = { "q_valve_B", "m^3/s", "valve flow into port B" },
+	[O_QVLEAK] = { "q_valve_leak", "m^3/s", "clearance leakage part of the flow from port P" },
+	[O_QCLEAK] = { "q_cyl_leak", "m^3/s", "cylinder internal leakage A to B" },
+	[O_QEXT] = { "q_external", "m^3/s", "external leakage of the cylinder, both chambers" },
+	[O_FFRIC] = { "F_friction", "N", "cylinder friction force" },
+	[O_FLOAD] = { "F_load", "N", "load force (spring, damper, constant, external)" },
+	[O_FEXT] = { "F_external", "N", "external load force (signal or function)" },
+	[O_FDAMP] = { "F_damper", "N", "force of the parallel damping cylinder" },
+	[O_FSTOP] = { "F_stop", "N", "end stop force" },
+	[O_PYANG] = { "P_valve_yang", "W", "valve throttling loss as Yang eq 11 prints it, (P_s - P_t - |p_L|) |q_A|" },
+	[O_Z] = { "z", "m", "LuGre bristle deflection" },
+	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+};
+
+enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEAK, P_CLEAK, P_CEXT,
+       P_FRIC, P_DAMP, P_STOPD, P_KIN, P_HYD, P_BRISTLE, P_STOPK, NPOWER };
+
+static const eha_power_term terms[NPOWER] = {
+	[P_SUP] = { "supply", EHA_PW_INPUT, "supply input: p q of a constant-pressure source, the pump shaft power otherwise" },
+	[P_RES] = { "reservoir", EHA_PW_INPUT, "reservoir pressure times the net flow drawn from it" },
+	[P_LOAD] = { "load", EHA_PW_OUTPUT, "rod output power F_load v" },
+	[P_PUMP] = { "supply_pump", EHA_PW_LOSS, "supply pump loss: shaft power minus dp q_pump (efficiency, leakage)" },
+	[P_RELIEF] = { "supply_relief", EHA_PW_LOSS, "throttling in the supply relief valve" },
+	[P_PLINE] = { "pressure_line", EHA_PW_LOSS, "pressure line loss (Yang eq 8)" },
+	[P_RLINE] = { "return_line", EHA_PW_LOSS, "return line loss (Yang eq 9)" },
+	[P_THROT] = { "valve_throttling", EHA_PW_LOSS, "servo valve throttling, the four edges summed (Yang eq 11)" },
+	[P_VLEAK] = { "valve_leakage", EHA_PW_LOSS, "servo valve clearance leakage P to T" },
+	[P_CLEAK] = { "cylinder_leakage", EHA_PW_LOSS, "cylinder internal leakage (Yang eq 13)" },
+	[P_CEXT] = { "cylinder_external_leakage", EHA_PW_LOSS, "cylinder external leakage to ambient" },
+	[P_FRIC] = { "friction", EHA_PW_LOSS, "cylinder friction dissipation" },
+	[P_DAMP] = { "damper", EHA_PW_LOSS, "parallel damping cylinder k_by |v|^3" },
+	[P_STOPD] = { "end_stop", EHA_PW_LOSS, "end stop damping" },
+	[P_KIN] = { "kinetic", EHA_PW_STORED, "kinetic energy of the moved mass" },
+	[P_HYD] = { "hydraulic", EHA_PW_STORED, "compression energy of the fluid, every pressure node" },
+	[P_BRISTLE] = { "bristle", EHA_PW_STORED, "LuGre bristle spring energy" },
+	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, "end stop contact spring energy" },
+};
+
+const char *eha_cva_supply_name(eha_cva_supply k)
+{
+	switch (k) {
+	case EHA_CVA_SUPPLY_CONSTANT: return "supply.constant";
+	case EHA_CVA_SUPPLY_COMPENSATED: return "supply.compensated";
+	case EHA_CVA_SUPPLY_RELIEF: return "supply.relief";
+	case EHA_CVA_SUPPLY_NONE: break;
+	}
+	return "(none)";
+}
+
+const char *eha_cva_valve_name(eha_cva_valve k)
+{
+	switch (k) {
+	case EHA_CVA_VALVE_LINEAR: return "servovalve.linear";
+	case EHA_CVA_VALVE_ORIFICE: return "servovalve.orifice";
+	case EHA_CVA_VALVE_NONE: break;
+	}
+	return "(none)";
+}
+
+static double clamp(double v, double lim) { return v > lim ? lim : v < -lim ? -lim : v; }
+
+static const eha_spool *spool_of(const eha_cva *a)
+{
+	return a->valve_kind == EHA_CVA_VALVE_LINEAR ? &a->sv_lin.spool : &a->sv_orf.spool;
+}
+
+static int has_supply_state(const eha_cva *a) { return a->vol_s > 0.0; }
+
+/* full-vector helpers */
+static void expand(const eha_cva *a, const double *y, double *full)
+{
+	for (int i = 0; i < NFULL; i++)
+		full[i] = 0.0;
+	for (int k = 0; k < a->layout.nstates; k++)
+		full[a->layout.state[k]] = y[k];
+}
+
+static void compress(const eha_cva *a, const double *full, double *y)
+{
+	for (int k = 0; k < a->layout.nstates; k++)
+		y[k] = full[a->layout.state[k]];
+}
+
+static double pline_dp(const eha_cva *a, double q)
+{
+	return eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, q, NULL);
+}
+
+static double rline_dp(const eha_cva *a, double q)
+{
+	return eha_line_dp(&a->return_line, a->nu, a->fluid.density, q, NULL);
+}
+
+/* ------------------------------------------------------------ the supply */
+
+typedef struct supply_state {
+	double ps;          /* outlet pressure, gauge */
+	double q_line;      /* into the pressure line */
+	double q_pump;      /* delivered by the pump (drawn from the reservoir) */
+	double q_relief;    /* back to the reservoir through the relief valve */
+	double p_in;        /* input power (ledger "supply") */
+	double loss_pump, loss_relief;
+	double dps;         /* dp_S/dt of a supply state */
+} supply_state;
+
+/*
+** The compensated pump without a volume, on its static characteristic
+** p(q) in series with the pressure line: the q where
+**     p_res + p_set - dp_droop q / q_max - dp_line(q) = p_P
+** (the left side falls strictly with q).  At q <= 0 the compensator holds
+** p_set; a demand beyond q_max saturates the pump at q_max and the outlet
+** pressure falls to what the consumer lets it have.  Returns q, *ps the
+** outlet pressure.  Safeguarded Newton, no allocation.
+*/
+static double compensated_static(const eha_cva *a, double pp, double *ps)
+{
+	const eha_supply_compensated *s = &a->sup_comp;
+	double pr = a->res.pressure, head = pr + s->p_set - pp, qm = s->q_max, droop = s->dp_droop;
+	if (head <= 0.0) {
+		*ps = pr + s->p_set;
+		return eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, head);
+	}
+	double dp_qm = pline_dp(a, qm);
+	if (dp_qm + droop <= head) {
+		*ps = pp + dp_qm;
+		return qm;
+	}
+	double lo = 0.0, hi = fmin(qm, head * qm / droop), slope;
+	eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, 0.0, &slope);
+	double x = fmin(hi, head / (slope + droop / qm));
+	for (int it = 0; it < 100; it++) {
+		double g, f = eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, x, &g) + droop * x / qm - head;
+		if (f == 0.0)
+			break;
+		if (f > 0.0)
+			hi = x;
+		else
+			lo = x;
+		double xn = x - f / (g + droop / qm);
+		if (!(xn > lo && xn < hi))
+			xn = 0.5 * (lo + hi);
+		if (fabs(xn - x) <= 1e-14 * xn || hi - lo <= 1e-14 * hi) {
+			x = xn;
+			break;
+		}
+		x = xn;
+	}
+	*ps = pr + s->p_set - droop * x / qm;
+	return x;
+}
+
+static void supply_eval(const eha_cva *a, double ps_state, double pp, supply_state *o)
+{
+	const double pr = a->res.pressure, beta = a->fluid.bulk_modulus;
+	memset(o, 0, sizeof *o);
+	switch (a->supply_kind) {
+	case EHA_CVA_SUPPLY_CONSTANT:
+		o->ps = pr + a->sup_const.pressure;
+		o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
+		o->q_pump = o->q_line;
+		o->p_in = eha_supply_constant_power(&a->sup_const, o->q_line);
+		break;
+	case EHA_CVA_SUPPLY_COMPENSATED:
+		if (has_supply_state(a)) {
+			o->ps = ps_state;
+			o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
+			o->q_pump = eha_supply_compensated_flow(&a->sup_comp, o->ps - pr);
+			o->dps = eha_supply_volume_dpdt(beta, a->vol_s, o->q_pump, 0.0, o->q_line);
+		} else {
+			o->q_line = compensated_static(a, pp, &o->ps);
+			o->q_pump = o->q_line;
+		}
+		o->p_in = eha_supply_compensated_input_power(&a->sup_comp, o->ps - pr, o->q_pump, &o->loss_pump);
+		break;
+	case EHA_CVA_SUPPLY_RELIEF:
+		o->ps = ps_state;
+		o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
+		o->q_pump = a->sup_relief.pump_flow;
+		o->q_relief = eha_supply_relief_flow(&a->sup_relief, o->ps - pr);
+		o->p_in = eha_supply_relief_input_power(&a->sup_relief, o->ps - pr, &o->loss_relief);
+		o->loss_pump = o->p_in - (o->ps - pr) * o->q_pump;
+		o->dps = eha_supply_volume_dpdt(beta, a->vol_s, o->q_pump, o->q_relief, o->q_line);
+		break;
+	case EHA_CVA_SUPPLY_NONE:
+		break;
+	}
+}
+
+/* the supply's steady outlet pressure while the consumers draw q (for the initial state) */
+static double supply_steady(const eha_cva *a, double q)
+{
+	const double pr = a->res.pressure;
+	switch (a->supply_kind) {
+	case EHA_CVA_SUPPLY_CONSTANT:
+		return pr + a->sup_const.pressure;
+	case EHA_CVA_SUPPLY_COMPENSATED: {
+		const eha_supply_compensated *s = &a->sup_comp;
+		return pr + eha_supply_compensated_pressure(s, fmin(q, s->q_max));
+	}
+	case EHA_CVA_SUPPLY_RELIEF: {
+		const eha_supply_relief *s = &a->sup_relief;
+		if (!isnan(s->p_initial))
+			return pr + s->p_initial;
+		double p = eha_supply_relief_steady(s, q);
+		return pr + (isnan(p) ? s->relief.p_open : p);
+	}
+	case EHA_CVA_SUPPLY_NONE:
+		break;
+	}
+	return pr;
+}
+
+/* ------------------------------------------------------------ the valve */
+
+static void valve_eval(const eha_cva *a, double xv, double pp, double pt, double pa, double pb, eha_servovalve_flows *f)
+{
+	if (a->valve_kind == EHA_CVA_VALVE_LINEAR)
+		eha_servovalve_linear_flows(&a->sv_lin, xv, pp, pt, pa, pb, f);
+	else
+		eha_servovalve_orifice_flows(&a->sv_orf, a->fluid.density, xv, pp, pt, pa, pb, f);
+}
+
+/* controller output u (m) -> valve command (V); sets *limited when the spool
+   target is at its stroke */
+static double valve_command(const eha_cva *a, double u, double *q_dem, int *limited)
+{
+	const eha_spool *sp = spool_of(a);
+	double uv;
+	if (a->out_kind == EHA_CTRL_FLOW) {
+		*q_dem = a->out_gain * u;
+		uv = *q_dem / (a->kq0 * sp->command_gain);
+	} else
+		uv = a->out_gain * u;
+	*limited |= fabs(sp->command_gain * uv) > sp->stroke;
+	return uv;
+}
+
+/* ------------------------------------------------------------ the ODE */
+
+static void cva_tolerances(const eha_system *s, double *atol)
+{
+	const eha_cva *a = (const eha_cva *)s;
+	double full[NFULL];
+	double stroke = a->rod.cyl.stroke, xs = spool_of(a)->stroke;
+	full[X] = 1e-7 * stroke;        /* 12 nm on Yang's 120 mm stroke */
+	full[V] = 1e-6;                 /* m/s */
+	full[PA] = full[PB] = 10.0;     /* Pa: < 1e-6 of a 28 MPa supply */
+	full[PP] = full[PT] = full[PS] = 10.0;
+	full[XV] = 1e-7 * xs;           /* of the spool stroke */
+	full[XVD] = 1e-4 * xs;          /* 1/s times the stroke */
+	full[Z] = 1e-10;                /* m: bristles deflect ~1e-4 m */
+	full[XI] = 1e-9 * stroke;       /* m s */
+	compress(a, full, atol);
+}
+
+static int cva_initial(eha_system *s, double *y, eha_err *err)
+{
+	eha_cva *a = (eha_cva *)s;
+	const char *arch = a->cls.architecture;
+	double full[NFULL] = { 0 };
+	if (!s->open_loop && isnan(a->out_gain))
+		return eha_err_set(err, "%s: closed loop needs a control output gain: 'voltage_gain' (valve command V per m) "
+		                   "or 'flow_gain' (m^2/s)", arch);
+	s->fn_failed = 0;
+	double x0 = s->open_loop ? 0.0 : eha_system_command(s, -INFINITY);
+	if (s->open_loop && !(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
+		x0 = 0.5 * (a->rod.cyl.x_min + a->rod.cyl.x_max);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the command function failed", arch);
+	if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
+		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m",
+		                   arch, x0, a->rod.cyl.x_min, a->rod.cyl.x_max);
+	double f_ext = eha_system_load(s, 0.0, x0, 0.0);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
+	full[X] = x0;
+	/*
+	** At rest, spool centred: the valve's leakage flows through both lines.
+	** A few fixed-point steps on (p_S, p_P, p_T) find the steady node
+	** pressures (the line drops are tiny, the map contracts at once); the
+	** chambers carry the load about the mean of p_P and p_T, where a
+	** symmetric critical-centre valve holds them.
+	*/
+	const double pr = a->res.pressure;
+	double ps = supply_steady(a, 0.0), pp = ps, pt = pr, pa, pb;
+	for (int it = 0; it < 30; it++) {
+		eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
+		eha_servovalve_flows vf;
+		valve_eval(a, 0.0, pp, pt, pa, pb, &vf);
+		if (a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED && !has_supply_state(a))
+			compensated_static(a, pp, &ps);
+		else
+			ps = supply_steady(a, vf.q_p);
+		pp = ps - pline_dp(a, vf.q_p);
+		pt = pr + rline_dp(a, vf.q_t);
+	}
+	eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
+	full[PA] = pa;
+	full[PB] = pb;
+	full[PP] = pp;
+	full[PT] = pt;
+	full[PS] = ps;
+	eha_rod_reset(&a->rod);
+	s->u_hold = 0.0;
+	compress(a, full, y);
+	if (s->sample_fn) {
+		double out[EHA_MAX_OUTPUTS];
+		double ydot[EHA_MAX_STATES];
+		s->cls->eval(s, 0.0, y, ydot, out, NULL);
+		if (s->sample_fn(s->fn_user, 0.0, out, &s->u_hold) < 0)
+			return eha_err_set(err, "%s: the controller function failed at t = 0 s", arch);
+	}
+	return 0;
+}
+
+static int cva_eval(eha_system *s, double t, const double *y, double *ydot, double *out, double *pw)
+{
+	eha_cva *a = (eha_cva *)s;
+	double Y[NFULL], D_[NFULL] = { 0 };
+	expand(a, y, Y);
+	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], pp = Y[PP], pt = Y[PT];
+	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
+	const double dp = pa - pb;
+	const eha_spool *sp = spool_of(a);
+
+	/* controller and output stage */
+	double cmd = eha_system_command(s, t);
+	if (s->fn_failed)
+		return -1;
+	double xref = NAN, e = 0.0, u = NAN, q_dem = NAN, uv;
+	int limited = 0;
+	if (s->open_loop) {
+		uv = cmd;                               /* the command is the valve's own input, V */
+	} else {
+		xref = cmd;
+		e = xref - x;
+		if (s->sample_fn)
+			u = s->u_hold;
+		else {
+			double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
+			u = a->ctrl.kp * e + a->ctrl.ki * Y[XI] + a->ctrl.kd * (rate - v) + a->ctrl.feedforward * rate;
+		}
+		double u_lim = isnan(a->ctrl.output_max) ? u : clamp(u, a->ctrl.output_max);
+		limited = u_lim != u;
+		uv = valve_command(a, u_lim, &q_dem, &limited);
+	}
+	int windup = a->ctrl.anti_windup > 0.5 && limited && e * u > 0.0;
+
+	/* the spool */
+	if (eha_spool_order(sp) > 0)
+		eha_spool_rhs(sp, uv, &Y[XV], &D_[XV]);
+	double xv = eha_spool_position(sp, uv, &Y[XV]);
+
+	/* flows (m^3/s) */
+	supply_state ss;
+	supply_eval(a, Y[PS], pp, &ss);
+	double q_ret = eha_line_flow(&a->return_line, a->nu, a->fluid.density, pt - pr);
+	eha_servovalve_flows vf;
+	valve_eval(a, xv, pp, pt, pa, pb, &vf);
+	double qe_a = a->rod.cyl.external_leakage * pa, qe_b = a->rod.cyl.external_leakage * pb;
+	double q_cl = a->rod.cyl.leakage * dp;
+	double q_a = vf.q_a - q_cl - qe_a;
+	double q_b = vf.q_b + q_cl - qe_b;
+
+	double va, vb;
+	eha_cylinder_volumes(&a->rod.cyl, x, &va, &vb);
+	if (!(va > 0.0 && vb > 0.0))
+		return 1;   /* a trial step far through an end stop: let CVODE retry smaller */
+	if (!isfinite(ss.q_line) || !isfinite(q_ret))
+		return 1;
+
+	/* forces (N) */
+	double f_ext = eha_system_load(s, t, x, v);
+	if (s->fn_failed)
+		return -1;
+	eha_rod_forces rf;
+	eha_rod_eval(&a->rod, x, v, Y[Z], pa, pb, f_ext, &rf);
+
+	D_[X] = rf.xdot;
+	D_[V] = rf.acc;
+	D_[PA] = beta / va * (q_a - AA * v);
+	D_[PB] = beta / vb * (q_b + AB * v);
+	D_[PP] = beta / a->vol_p * (ss.q_line - vf.q_p);
+	D_[PT] = beta / a->vol_t * (vf.q_t - q_ret);
+	D_[PS] = ss.dps;
+	D_[Z] = rf.zd;
+	D_[XI] = windup ? 0.0 : e;
+	compress(a, D_, ydot);
+	if (out == NULL && pw == NULL)
+		return 0;
+
+	if (pw != NULL) {
+		double full[NPOWER] = { 0 };
+		eha_rod_power rp;
+		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
+		full[P_SUP] = ss.p_in;
+		full[P_RES] = pr * (ss.q_pump - ss.q_relief - q_ret);
+		full[P_LOAD] = rp.load;
+		full[P_PUMP] = ss.loss_pump;
+		full[P_RELIEF] = ss.loss_relief;
+		full[P_PLINE] = (ss.ps - pp) * ss.q_line;
+		full[P_RLINE] = (pt - pr) * q_ret;
+		full[P_THROT] = vf.loss_throttle;
+		full[P_VLEAK] = vf.loss_leak;
+		full[P_CLEAK] = q_cl * dp;
+		full[P_CEXT] = qe_a * pa + qe_b * pb;
+		full[P_FRIC] = rp.friction;
+		full[P_DAMP] = rp.damper;
+		full[P_STOPD] = rp.end_stop;
+		full[P_KIN] = rp.kinetic;
+		full[P_HYD] = (pa * va * D_[PA] + pb * vb * D_[PB] + pp * a->vol_p * D_[PP] + pt * a->vol_t * D_[PT] +
+		               (has_supply_state(a) ? ss.ps * a->vol_s * D_[PS] : 0.0)) / beta;
+		full[P_BRISTLE] = rp.bristle;
+		full[P_STOPK] = rp.end_stop_spring;
+		for (int k = 0; k < a->layout.npower; k++)
+			pw[k] = full[a->layout.pw[k]];
+	}
+	if (out != NULL) {
+		double full[NOUT];
+		full[O_XREF] = xref;
+		full[O_X] = x;
+		full[O_V] = v;
+		full[O_PA] = pa;
+		full[O_PB] = pb;
+		full[O_DP] = dp;
+		full[O_PS] = ss.ps;
+		full[O_PP] = pp;
+		full[O_PT] = pt;
+		full[O_UCTRL] = u;
+		full[O_QDEM] = q_dem;
+		full[O_UVALVE] = uv;
+		full[O_XSPOOL] = xv;
+		full[O_XSPOOLCMD] = eha_spool_target(sp, uv);
+		full[O_QLINE] = ss.q_line;
+		full[O_QRETURN] = q_ret;
+		full[O_QPUMP] = ss.q_pump;
+		full[O_QRELIEF] = ss.q_relief;
+		full[O_QVA] = vf.q_a;
+		full[O_QVB] = vf.q_b;
+		full[O_QVLEAK] = vf.q_leak;
+		full[O_QCLEAK] = q_cl;
+		full[O_QEXT] = qe_a + qe_b;
+		full[O_FFRIC] = rf.f_fric;
+		full[O_FLOAD] = rf.f_load;
+		full[O_FEXT] = f_ext;
+		full[O_FDAMP] = rf.f_damp;
+		full[O_FSTOP] = rf.f_stop;
+		full[O_PYANG] = eha_servovalve_yang_loss(pp, pt, pa, pb, vf.q_a);
+		full[O_Z] = Y[Z];
+		full[O_XI] = Y[XI];
+		for (int k = 0; k < a->layout.noutputs; k++)
+			out[k] = full[a->layout.out[k]];
+	}
+	return 0;
+}
+
+static double drive_at_rest(eha_cva *a, double t, const double *Y)
+{
+	double x = Y[X];
+	return eha_rod_drive_at_rest(&a->rod, x, Y[PA], Y[PB], eha_system_load(&a->base, t, x, 0.0));
+}
+
+static int cva_roots(eha_system *s, double t, const double *y, double *g)
+{
+	eha_cva *a = (eha_cva *)s;
+	double Y[NFULL];
+	expand(a, y, Y);
+	double f_rest = a->rod.hybrid ? drive_at_rest(a, t, Y) : 0.0;
+	eha_rod_roots(&a->rod, Y[X], Y[V], f_rest, g);
+	return 0;
+}
+
+static int cva_event(eha_system *s, double t, double *y, const int *dir)
+{
+	eha_cva *a = (eha_cva *)s;
+	if (dir == NULL) {
+		/* a stop time: a break of a signal, or a sample of a discrete controller */
+		if (s->sample_fn && s->sample_period > 0.0) {
+			double k = t / s->sample_period;
+			if (fabs(k - nearbyint(k)) < 1e-6) {
+				double out[EHA_MAX_OUTPUTS], ydot[EHA_MAX_STATES];
+				if (s->cls->eval(s, t, y, ydot, out, NULL) < 0 ||
+				    s->sample_fn(s->fn_user, t, out, &s->u_hold) < 0) {
+					s->fn_failed = 1;
+					return -1;
+				}
+			}
+		}
+		return 0;
+	}
+	double Y[NFULL];
+	expand(a, y, Y);
+	double f_rest = a->rod.hybrid ? drive_at_rest(a, t, Y) : 0.0;
+	eha_rod_event(&a->rod, dir, f_rest, &Y[V]);
+	compress(a, Y, y);
+	return 0;
+}
+
+static void cva_stored_energy(const eha_system *s, const double *y, double *E)
+{
+	const eha_cva *a = (const eha_cva *)s;
+	double Y[NFULL], full[NPOWER];
+	expand(a, y, Y);
+	for (int i = 0; i < NPOWER; i++)
+		full[i] = NAN;      /* hydraulic: the integral of its rate (system.h) */
+	eha_rod_stored(&a->rod, Y[X], Y[V], Y[Z], &full[P_KIN], &full[P_BRISTLE], &full[P_STOPK]);
+	for (int k = 0; k < a->layout.npower; k++)
+		E[k] = full[a->layout.pw[k]];
+}
+
+/* ------------------------------------------------------------ assembly */
+
+static int check_spool(const char *valve, const eha_spool *sp, eha_err *err)
+{
+	if (!(sp->stroke > 0.0) || !isfinite(sp->stroke))
+		return eha_err_set(err, "cva: %s parameter 'stroke' = %g m is out of range (accepted: > 0 m, the spool travel limit)",
+		                   valve, sp->stroke);
+	if (!(sp->command_gain > 0.0) || !isfinite(sp->command_gain))
+		return eha_err_set(err, "cva: %s parameter 'command_gain' = %g m/V is out of range (accepted: > 0 m/V, Yang eq 19)",
+		                   valve, sp->command_gain);
+	int order = eha_spool_order(sp);
+	if (order == 1 && !(sp->time_constant > 0.0 && isfinite(sp->time_constant)))
+		return eha_err_set(err, "cva: %s parameter 'time_constant' = %g s is out of range (accepted: > 0 s)",
+		                   valve, sp->time_constant);
+	if (order == 2 && !(sp->natural_freq > 0.0 && isfinite(sp->natural_freq)))
+		return eha_err_set(err, "cva: %s parameter 'natural_freq' = %g rad/s is out of range (accepted: > 0 rad/s)",
+		                   valve, sp->natural_freq);
+	if (order == 2 && !(sp->damping > 0.0 && isfinite(sp->damping)))
+		return eha_err_set(err, "cva: %s parameter 'damping' = %g is out of range (accepted: > 0, with natural_freq)",
+		                   valve, sp->damping);
+	return 0;
+}
+
+static int check_line(const char *name, const eha_line *l, eha_err *err)
+{
+	if (!(l->diameter > 0.0) || !isfinite(l->diameter))
+		return eha_err_set(err, "cva: %s parameter 'diameter' = %g m is out of range (accepted: > 0 m)", name, l->diameter);
+	if (!(l->length > 0.0) || !isfinite(l->length))
+		return eha_err_set(err, "cva: %s parameter 'length' = %g m is out of range (accepted: > 0 m)", name, l->length);
+	if (!(l->re_turbulent > l->re_laminar))
+		return eha_err_set(err, "cva: %s parameter 're_turbulent' = %g is out of range (accepted: > re_laminar = %g)",
+		                   name, l->re_turbulent, l->re_laminar);
+	if (l->n_adaptors > 0.0 && isnan(l->adaptor_diameter) && (isnan(l->xi_contraction) || isnan(l->xi_expansion)))
+		return eha_err_set(err, "cva: %s: %g adaptors need 'adaptor_diameter' (in m), or both 'xi_contraction' and "
+		                   "'xi_expansion'", name, l->n_adaptors);
+	if (l->n_filters > 0.0 && !isnan(l->filter_dp) && !(l->filter_flow > 0.0))
+		return eha_err_set(err, "cva: %s parameter 'filter_flow' = %g m^3/s is out of range (accepted: > 0, the flow of "
+		                   "the rated filter_dp)", name, l->filter_flow);
+	return 0;
+}
+
+static int check_combination(eha_cva *a, eha_err *err)
+{
+	const double pr = a->res.pressure;
+	if (!(pr >= 0.0) || !isfinite(pr))
+		return eha_err_set(err, "cva: reservoir parameter 'pressure' = %g Pa is out of range (accepted: >= 0 Pa, gauge)", pr);
+	switch (a->supply_kind) {
+	case EHA_CVA_SUPPLY_CONSTANT:
+		if (!(a->sup_const.pressure > 0.0) || !isfinite(a->sup_const.pressure))
+			return eha_err_set(err, "cva: supply.constant parameter 'pressure' = %g Pa is out of range (accepted: > 0 Pa "
+			                   "above the reservoir pressure %g Pa)", a->sup_const.pressure, pr);
+		a->p_nominal = a->sup_const.pressure;
+		break;
+	case EHA_CVA_SUPPLY_COMPENSATED: {
+		const eha_supply_compensated *s = &a->sup_comp;
+		if (!(s->p_set > 0.0) || !isfinite(s->p_set))
+			return eha_err_set(err, "cva: supply.compensated parameter 'p_set' = %g Pa is out of range (accepted: > 0 Pa "
+			                   "above the reservoir pressure %g Pa)", s->p_set, pr);
+		if (!(s->q_max > 0.0) || !isfinite(s->q_max))
+			return eha_err_set(err, "cva: supply.compensated parameter 'q_max' = %g m^3/s is out of range (accepted: > 0)", s->q_max);
+		if (!(s->dp_droop > 0.0 && s->dp_droop < s->p_set))
+			return eha_err_set(err, "cva: supply.compensated parameter 'dp_droop' = %g Pa is out of range (accepted: > 0 .. "
+			                   "< p_set = %g Pa)", s->dp_droop, s->p_set);
+		if (!(s->efficiency > 0.0 && s->efficiency <= s->volumetric_efficiency && s->volumetric_efficiency <= 1.0))
+			return eha_err_set(err, "cva: supply.compensated parameter 'efficiency' = %g is out of range (accepted: > 0 .. <= "
+			                   "volumetric_efficiency = %g <= 1)", s->efficiency, s->volumetric_efficiency);
+		if (!isnan(s->volume) && !(s->volume > 0.0))
+			return eha_err_set(err, "cva: supply.compensated parameter 'volume' = %g m^3 is out of range (accepted: > 0 m^3, "
+			                   "or not given for the static characteristic)", s->volume);
+		a->p_nominal = s->p_set;
+		break;
+	}
+	case EHA_CVA_SUPPLY_RELIEF: {
+		const eha_supply_relief *s = &a->sup_relief;
+		if (!(s->relief.p_open > 0.0) || !isfinite(s->relief.p_open))
+			return eha_err_set(err, "cva: supply.relief parameter 'p_open' = %g Pa is out of range (accepted: > 0 Pa "
+			                   "above the reservoir pressure %g Pa)", s->relief.p_open, pr);
+		if (!(s->pump_flow > 0.0) || !isfinite(s->pump_flow))
+			return eha_err_set(err, "cva: supply.relief parameter 'pump_flow' = %g m^3/s is out of range (accepted: > 0)", s->pump_flow);
+		if (!(s->volume > 0.0) || !isfinite(s->volume))
+			return eha_err_set(err, "cva: supply.relief parameter 'volume' = %g m^3 is out of range (accepted: > 0 m^3: "
+			                   "the supply pressure is a state)", s->volume);
+		if (!(s->relief.q_nom > 0.0 && s->relief.p_override > 0.0))
+			return eha_err_set(err, "cva: supply.relief parameters 'q_nom' = %g m^3/s and 'p_override' = %g Pa must be > 0",
+			                   s->relief.q_nom, s->relief.p_override);
+		if (!(s->efficiency > 0.0 && s->efficiency <= 1.0))
+			return eha_err_set(err, "cva: supply.relief parameter 'efficiency' = %g is out of range (accepted: > 0 .. <= 1)",
+			                   s->efficiency);
+		a->p_nominal = s->relief.p_open;
+		break;
+	}
+	case EHA_CVA_SUPPLY_NONE:
+	default:
+		return eha_err_set(err, "cva: parameter 'supply' is required: supply.constant, supply.compensated or supply.relief");
+	}
+	const char *valve = eha_cva_valve_name(a->valve_kind);
+	switch (a->valve_kind) {
+	case EHA_CVA_VALVE_LINEAR:
+		if (check_spool(valve, &a->sv_lin.spool, err) < 0)
+			return -1;
+		if (!(a->sv_lin.flow_gain > 0.0) || !isfinite(a->sv_lin.flow_gain))
+			return eha_err_set(err, "cva: %s parameter 'flow_gain' = %g m^2/s is out of range (accepted: > 0, Yang eq 16)",
+			                   valve, a->sv_lin.flow_gain);
+		/* q_L = K_q x_v - K_c p_L into A and out of B (Yang eq 16) conserves volume only when both
+		   sides move the same: on a single-rod cylinder the mean pressure would run away */
+		if (a->rod.cyl.area_b != a->rod.cyl.area)
+			return eha_err_set(err, "cva: %s (the load flow q_L of Yang eq 16) needs a symmetric cylinder, 'area_b' = 'area' "
+			                   "(here %g and %g m^2); use servovalve.orifice for a single-rod cylinder",
+			                   valve, a->rod.cyl.area_b, a->rod.cyl.area);
+		a->kq0 = a->sv_lin.flow_gain;
+		break;
+	case EHA_CVA_VALVE_ORIFICE: {
+		if (check_spool(valve, &a->sv_orf.spool, err) < 0)
+			return -1;
+		double k = eha_servovalve_orifice_gain(&a->sv_orf, a->fluid.density);
+		if (!(k > 0.0) || !isfinite(k))
+			return eha_err_set(err, "cva: %s needs 'area_gradient' (> 0 m) or 'rated_flow' (> 0 m^3/s at rated_dp > 0 Pa)", valve);
+		/* no load, each of the two open edges takes half the supply drop */
+		a->kq0 = k * sqrt(0.5 * a->p_nominal);
+		break;
+	}
+	case EHA_CVA_VALVE_NONE:
+	default:
+		return eha_err_set(err, "cva: parameter 'valve' is required: servovalve.linear or servovalve.orifice");
+	}
+	if (!(a->fluid.bulk_modulus > 0.0) || !isfinite(a->fluid.bulk_modulus))
+		return eha_err_set(err, "cva: fluid parameter 'bulk_modulus' = %g Pa is out of range (accepted: > 0 Pa)", a->fluid.bulk_modulus);
+	if (!(a->fluid.density > 0.0) || !isfinite(a->fluid.density))
+		return eha_err_set(err, "cva: fluid parameter 'density' = %g kg/m^3 is out of range (accepted: > 0 kg/m^3)", a->fluid.density);
+	if (eha_viscosity_check_temperature(&a->viscosity, a->viscosity.temperature, err) < 0)
+		return -1;
+	eha_viscosity_eval(&a->viscosity, a->viscosity.temperature, a->fluid.density, &a->nu);
+	if (!(a->nu > 0.0) || !isfinite(a->nu))
+		return eha_err_set(err, "cva: the kinematic viscosity at %g K is %g m^2/s (accepted: > 0)", a->viscosity.temperature, a->nu);
+	if (check_line("pressure_line", &a->pressure_line, err) < 0 || check_line("return_line", &a->return_line, err) < 0)
+		return -1;
+	if (!(a->port_volume >= 0.0) || !isfinite(a->port_volume))
+		return eha_err_set(err, "cva: parameter 'port_volume' = %g m^3 is out of range (accepted: >= 0 m^3)", a->port_volume);
+	a->out_kind = eha_pid_output(&a->ctrl, &a->out_gain);
+	if (a->out_kind == EHA_CTRL_SPEED || a->out_kind == EHA_CTRL_DISPLACEMENT)
+		return eha_err_set(err, "cva: control.%s has no meaning for a servo valve; use voltage_gain (valve command V per m) "
+		                   "or flow_gain (m^2/s)", eha_ctrl_output_name(a->out_kind));
+	if (!isnan(a->out_gain) && !(a->out_gain > 0.0 && isfinite(a->out_gain)))
+		return eha_err_set(err, "cva: control.%s = %g is out of range (accepted: > 0)", eha_ctrl_output_name(a->out_kind),
+		                   a->out_gain);
+	if (!(a->rod.load.mass > 0.0))
+		return eha_err_set(err, "cva: the moved mass must be > 0 kg");
+	if (!(a->rod.cyl.area > 0.0 && a->rod.cyl.area_b > 0.0))
+		return eha_err_set(err, "cva: cylinder parameters 'area' = %g m^2 and 'area_b' = %g m^2 must be > 0",
+		                   a->rod.cyl.area, a->rod.cyl.area_b);
+	return 0;
+}
+
+int eha_cva_init(eha_cva *a, eha_err *err)
+{
+	if (check_combination(a, err) < 0)
+		return -1;
+	/* the port nodes: each line's volume split between its ends (pi-section) */
+	a->vol_p = a->port_volume + 0.5 * eha_line_volume(&a->pressure_line);
+	a->vol_t = a->port_volume + 0.5 * eha_line_volume(&a->return_line);
+	a->vol_s = 0.0;
+	if (a->supply_kind == EHA_CVA_SUPPLY_RELIEF)
+		a->vol_s = a->sup_relief.volume + 0.5 * eha_line_volume(&a->pressure_line);
+	else if (a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED && !isnan(a->sup_comp.volume))
+		a->vol_s = a->sup_comp.volume + 0.5 * eha_line_volume(&a->pressure_line);
+	eha_rod_setup(&a->rod);
+	int order = eha_spool_order(spool_of(a));
+	int comp = a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED, relief = a->supply_kind == EHA_CVA_SUPPLY_RELIEF;
+
+	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [PP] = 1, [PT] = 1 };
+	keep_s[PS] = has_supply_state(a);
+	keep_s[XV] = order >= 1;
+	keep_s[XVD] = order >= 2;
+	keep_s[Z] = a->rod.friction_type == EHA_FRICTION_LUGRE;
+	keep_s[XI] = a->ctrl.ki > 0.0;
+
+	int keep_o[NOUT];
+	for (int i = 0; i < NOUT; i++)
+		keep_o[i] = 1;
+	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW && !isnan(a->out_gain);
+	keep_o[O_QPUMP] = comp || relief;
+	keep_o[O_QRELIEF] = relief;
+	keep_o[O_QEXT] = a->rod.cyl.external_leakage > 0.0;
+	keep_o[O_FDAMP] = a->rod.has_damper;
+	keep_o[O_Z] = keep_s[Z];
+	keep_o[O_XI] = keep_s[XI];
+
+	int keep_p[NPOWER];
+	for (int i = 0; i < NPOWER; i++)
+		keep_p[i] = 1;
+	keep_p[P_PUMP] = comp || relief;
+	keep_p[P_RELIEF] = relief;
+	keep_p[P_CEXT] = a->rod.cyl.external_leakage > 0.0;
+	keep_p[P_DAMP] = a->rod.has_damper;
+	keep_p[P_BRISTLE] = keep_s[Z];
+
+	memset(&a->cls, 0, sizeof a->cls);
+	a->cls.architecture = "cva";
+	a->cls.stab_lim_det = 1;   /* the hydraulic mode of the valve-controlled cylinder (ode.h) */
+	a->cls.nroots = eha_rod_nroots(&a->rod);
+	a->cls.tolerances = cva_tolerances;
+	a->cls.initial = cva_initial;
+	a->cls.eval = cva_eval;
+	a->cls.roots = cva_roots;
+	a->cls.event = cva_event;
+	a->cls.stored_energy = cva_stored_energy;
+	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
+	a->cls.out_position = eha_cva_output(a, "x");
+	a->cls.out_command = eha_cva_output(a, "x_ref");
+	a->base.cls = &a->cls;
+	return 0;
+}
+
+int eha_cva_output(const eha_cva *a, const char *name)
+{
+	for (int k = 0; k < a->layout.noutputs; k++)
+		if (strcmp(a->layout.outputs[k].name, name) == 0)
+			return k;
+	return -1;
+}
