@@ -294,11 +294,20 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 			}
 			stats->events++;
 			add_stats(mem, stats);
+			sunrealtype h_last = 0.0;
+			CVodeGetLastStep(mem, &h_last);
 			if (CVodeReInit(mem, tcur, yv) < 0) {
 				eha_err_set(err, "CVODE could not restart after the event at t = %.9g s", (double)tcur);
 				status = EHA_ODE_FAILED;
 				break;
 			}
+			/* restart with a fraction of the step that led here rather than
+			   CVODE's estimate from scratch: after a mode switch the
+			   solution is smooth again at the scale it had (an event every
+			   few milliseconds, stick/slip or samples, otherwise costs a
+			   dozen tiny order-1 steps each); the error test still governs */
+			if (h_last > 0.0)
+				CVodeSetInitStep(mem, 0.1 * h_last);
 			stats->restarts++;
 		}
 	}

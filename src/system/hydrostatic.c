@@ -210,7 +210,13 @@ typedef struct drive_cmd {
 /* the motor's speed limit for a speed command */
 static double speed_limit(const eha_hydrostatic *a)
 {
-	return a->motor_type == EHA_MOTOR_LAG2 ? a->lag2.speed_max : INFINITY;
+	if (a->motor_type == EHA_MOTOR_LAG2)
+		return a->lag2.speed_max;
+	/* the PMSM's drive cannot turn faster than the bus voltage allows: a
+	   command above it only winds up the position controller's integral */
+	if (a->motor_type == EHA_MOTOR_PMSM)
+		return eha_pmsm_no_load_speed(&a->pmsm);
+	return INFINITY;
 }
 
 /* a speed request as the motor's command; sets limited */

@@ -1,0 +1,48 @@
+-- Benchmark (make bench): a 10 s closed-loop position step of every example
+-- actuator.  Wall time of the simulation alone (r.stats.wall_time: CVODE,
+-- the model, sampling and the power ledger; not Lua or start-up): the first
+-- run and the minimum and median of `runs` runs, with the solver's work.
+-- Under `ehalab test` each case runs once, as a smoke test with checks.
+--
+--   ehalab run examples/bench.lua [RUNS]
+local eha = require "ehalab"
+local test = require "ehalab.test"
+local core = require "ehalab.core"
+
+local runs = tonumber((...)) or 20
+if core._testing() then runs = 1 end
+
+local cases = {
+  { "EHA study 20 kN (fpvs, lag2 motor, pump maps, LuGre)", function() return require "eha_study_20kN" end, "50 mm" },
+  { "Frischemeier EHA-SM (fpvs, DC motor, P control)", function() return (require "frischemeier_eha_sm").actuator end, "12.5 mm" },
+  { "Frischemeier EHA-SP (vpfs, induction motor, servopump)", function() return (require "frischemeier_eha_sp").actuator end, "12.5 mm" },
+  { "Yang 2024 EHA (fpvs, PMSM, gear pump)", function() return (require "yang2024_eha").actuator end, "15 mm" },
+  { "Yang 2024 CVA (cva, 28 MPa supply, lines, servo valve)", function() return (require "yang2024_cva").actuator end, "15 mm" },
+}
+
+local results = {}
+for i, c in ipairs(cases) do
+  local act = c[2]()
+  local times, first = {}, nil
+  for k = 1, runs do
+    local r = assert(act:step { to = c[3], duration = "10 s" })
+    times[k] = r.stats.wall_time
+    first = first or r
+  end
+  table.sort(times)
+  local s = first.stats
+  results[i] = { name = c[1], step = c[3], first = first.stats.wall_time, min = times[1],
+                 median = times[(runs + 1) // 2], s = s, balance = first.balance.relative }
+  print(string.format("bench: %s, 10 s, %s step (%d samples at 1 ms)", c[1], c[3], s.samples))
+  print(string.format("  wall time      first %.2f ms, min %.2f ms, median %.2f ms (of %d runs)",
+    first.stats.wall_time * 1e3, times[1] * 1e3, times[(runs + 1) // 2] * 1e3, runs))
+  print(string.format("  solver work    %d steps, %d RHS calls, %d Jacobians, %d error-test failures, %d events",
+    s.steps, s.rhs_calls, s.jac_evals, s.err_test_fails, s.events))
+  print(string.format("  energy balance residual %.2g of the input energy", first.balance.relative))
+end
+
+test.procedure("bench cases run and close their ledger", function(t)
+  for i, r in ipairs(results) do
+    t:max(string.format("BENCH-%d", i), r.name .. ": energy balance residual", math.abs(r.balance), 0.005)
+  end
+end)
