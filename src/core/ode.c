@@ -247,12 +247,19 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 				status = EHA_ODE_FAILED;
 				goto done;
 			}
-			if (p->sample && p->sample(tout[kout], ys, qint, p->user) < 0) {
+			int src = p->sample ? p->sample(tout[kout], ys, qint, p->user) : 0;
+			if (src < 0) {
 				eha_err_set(err, "output buffer refused the sample at t = %.9g s", tout[kout]);
 				status = EHA_ODE_FAILED;
 				goto done;
 			}
 			kout++;
+			if (src > 0) {
+				eha_err_set(err, "stopped at t = %.9g s on request", tout[kout - 1]);
+				status = EHA_ODE_STOPPED;
+				t = tcur;      /* state, quadratures and t_reached agree: the ledger closes */
+				goto done;
+			}
 		}
 		t = tcur;
 		if (p->abort_flag && *p->abort_flag) {

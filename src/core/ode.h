@@ -31,7 +31,8 @@ typedef int (*eha_ode_root_fn)(double t, const double *y, double *g, void *user)
 typedef int (*eha_ode_event_fn)(double t, double *y, const int *dir, void *user);
 /* q[nquad] = integrands at (t, y) */
 typedef int (*eha_ode_quad_fn)(double t, const double *y, double *q, void *user);
-/* one output sample: the state at an output time and the quadratures so far */
+/* one output sample: the state at an output time and the quadratures so far;
+   < 0 fails the run, > 0 stops it cleanly (EHA_ODE_STOPPED) */
 typedef int (*eha_ode_sample_fn)(double t, const double *y, const double *qint, void *user);
 /* polled every few steps; non-zero stops the run (deadline, UI key) */
 typedef int (*eha_ode_stop_fn)(void *user);
@@ -72,7 +73,8 @@ typedef enum eha_ode_status {
 	EHA_ODE_OK = 0,
 	EHA_ODE_FAILED = -1,       /* CVODE or the model gave up: err says when and why */
 	EHA_ODE_INTERRUPTED = -2,  /* abort flag or should_stop */
-	EHA_ODE_BADINPUT = -3      /* the problem itself was malformed */
+	EHA_ODE_BADINPUT = -3,     /* the problem itself was malformed */
+	EHA_ODE_STOPPED = -4       /* the sample hook asked to stop (a UI key): the samples so far stand */
 } eha_ode_status;
 
 /*

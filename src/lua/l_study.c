@@ -158,6 +158,9 @@ static int run_actuator(lua_State *L, lx_actuator *a, run_fns *fns, eha_run_opts
 	o->abort_flag = c->abort_flag;
 	o->should_stop = lx_should_stop;
 	o->stop_user = c;
+	o->progress = c->opts.progress;
+	o->progress_user = c->opts.ui_user;
+	o->progress_every = c->opts.progress_every;
 	fns->L = L;
 	fns->cls = sys->cls;
 	lua_pushcfunction(L, traceback_handler);
@@ -190,6 +193,8 @@ static int run_actuator(lua_State *L, lx_actuator *a, run_fns *fns, eha_run_opts
 	}
 	if (rc == 0)
 		return 1;
+	if (res->r.status == EHA_ODE_STOPPED)
+		return 0;                      /* nil, "stopped at ...", the partial result; not a failure */
 	if (res->r.status == EHA_ODE_BADINPUT)
 		lx_error(L, "%s", err.msg);
 	if (c->opts.sim_failures)

@@ -27,6 +27,8 @@ typedef struct eha_tap {
 	double file_start;         /* for the JUnit time attribute */
 } eha_tap;
 
+struct eha_result;
+
 typedef struct eha_lua_opts {
 	int trust;                 /* full standard library, no sandbox */
 	double time_limit;         /* s of wall time, 0 = none */
@@ -37,6 +39,12 @@ typedef struct eha_lua_opts {
 	const char *script_dir;    /* folder of the main script (for require) */
 	eha_tap *tap;              /* test mode: TAP report; print() lines become TAP comments */
 	int *sim_failures;         /* counts simulations the solver could not finish (may be NULL) */
+	/* the workbench: print() lines go to print_fn; runs report their
+	   partial result to progress every progress_every s (non-zero: stop) */
+	void (*print_fn)(void *user, const char *line);
+	int (*progress)(void *user, const struct eha_result *r);
+	void *ui_user;
+	double progress_every;
 } eha_lua_opts;
 
 typedef struct eha_lua_ctx {

@@ -154,6 +154,24 @@ void lx_kill(lua_State *L, const char *reason)
 	kill_ctx(lx_ctx(L), L, reason);
 }
 
+/* print() in the workbench: the console shows the text */
+static int ui_print(lua_State *L)
+{
+	eha_lua_ctx *c = lx_ctx(L);
+	int n = lua_gettop(L);
+	luaL_Buffer b;
+	luaL_buffinit(L, &b);
+	for (int i = 1; i <= n; i++) {
+		if (i > 1)
+			luaL_addchar(&b, '\t');
+		luaL_tolstring(L, i, NULL);
+		luaL_addvalue(&b);
+	}
+	luaL_pushresult(&b);
+	c->opts.print_fn(c->opts.ui_user, lua_tostring(L, -1));
+	return 0;
+}
+
 /* print() in test mode: every line becomes a TAP comment */
 static int tap_print(lua_State *L)
 {
@@ -393,6 +411,9 @@ lua_State *eha_lua_new(const eha_lua_opts *o, volatile sig_atomic_t *abort_flag,
 	lua_pop(L, 1);
 	if (o->tap) {
 		lua_pushcfunction(L, tap_print);
+		lua_setglobal(L, "print");
+	} else if (o->print_fn) {
+		lua_pushcfunction(L, ui_print);
 		lua_setglobal(L, "print");
 	}
 	if (o->time_limit > 0.0)

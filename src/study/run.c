@@ -16,6 +16,7 @@ typedef struct run_ctx {
 	double ydot[EHA_MAX_STATES];
 	double out[EHA_MAX_OUTPUTS];
 	double pw[EHA_MAX_POWER];
+	double last_progress;          /* monotonic s of the last progress call (0: none yet) */
 } run_ctx;
 
 int eha_run_samples(const eha_run_opts *o)
@@ -114,6 +115,16 @@ static int cb_sample(double t, const double *y, const double *qint, void *user)
 	for (int i = 0; i < cls->npower; i++) {
 		r->data[(size_t)(1 + cls->noutputs + i) * cap + (size_t)k] = c->pw[i];
 		r->data[(size_t)(1 + cls->noutputs + cls->npower + i) * cap + (size_t)k] = qint[i];
+	}
+	if (c->o->progress) {
+		struct timespec now;
+		clock_gettime(CLOCK_MONOTONIC, &now);
+		double w = (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+		if (w - c->last_progress >= c->o->progress_every) {
+			c->last_progress = w;
+			if (c->o->progress(c->o->progress_user, r))
+				return 1;      /* stop: the samples so far are the result */
+		}
 	}
 	return 0;
 }

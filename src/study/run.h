@@ -19,6 +19,8 @@
 #include "core/ode.h"
 #include "system/system.h"
 
+struct eha_result;
+
 typedef struct eha_run_opts {
 	double duration;       /* s, > 0 */
 	double dt_out;         /* output interval, s, > 0 */
@@ -27,6 +29,11 @@ typedef struct eha_run_opts {
 	volatile sig_atomic_t *abort_flag;
 	eha_ode_stop_fn should_stop;
 	void *stop_user;
+	/* called with the partial result every progress_every s of wall time
+	   (a live plot); non-zero stops the run and keeps what was computed */
+	int (*progress)(void *user, const struct eha_result *r);
+	void *progress_user;
+	double progress_every;
 } eha_run_opts;
 
 typedef struct eha_balance {

@@ -28,6 +28,7 @@ typedef struct rec {
 	double qlast;
 	double fail_after;  /* the rhs fails after this time */
 	volatile sig_atomic_t *abort_at_half;
+	double stop_at;     /* the sample hook asks to stop from this time on */
 } rec;
 
 static int sample(double t, const double *y, const double *q, void *u)
@@ -41,7 +42,7 @@ static int sample(double t, const double *y, const double *q, void *u)
 	r->qlast = q ? q[0] : 0.0;
 	if (r->abort_at_half && t >= 0.5)
 		*r->abort_at_half = 1;
-	return 0;
+	return t >= r->stop_at ? 1 : 0;
 }
 
 /* y' = -y; quadrature q = y */
@@ -100,7 +101,7 @@ int main(void)
 	double tr, q[1];
 	int n = 1001;
 	double *tout = grid(n, 1e-3);
-	rec r = { 0, n, malloc(sizeof(double) * (size_t)n), malloc(sizeof(double) * (size_t)n), 0, 0, INFINITY, NULL };
+	rec r = { 0, n, malloc(sizeof(double) * (size_t)n), malloc(sizeof(double) * (size_t)n), 0, 0, INFINITY, NULL, INFINITY };
 	double atol[3] = { 1e-12, 1e-12, 1e-12 };
 
 	/* 1. exponential decay and its integral */
@@ -162,6 +163,18 @@ int main(void)
 	r.abort_at_half = NULL;
 	p.abort_flag = NULL;
 
+	/* 5b. the sample hook asks to stop (a workbench key): clean stop, samples kept */
+	r.n = 0;
+	r.stop_at = 0.3;
+	y[0] = 1.0;
+	s = eha_ode_solve(&p, 0.0, y, tout, n, NULL, 0, q, &st, &tr, &err);
+	tap_ok(s == EHA_ODE_STOPPED, "stop request: EHA_ODE_STOPPED (%d)", s);
+	tap_ok(r.n > 0 && fabs(r.t[r.n - 1] - 0.3) < 1e-9, "stop request: the last sample is the one that asked (%.4f s)",
+	       r.n ? r.t[r.n - 1] : -1.0);
+	tap_near(y[0], exp(-tr), 1e-5, "stop request: the state is the one at the time reached");
+	tap_contains(err.msg, "stopped at t = 0.3", "stop request: message");
+	r.stop_at = INFINITY;
+
 	/* 6. bad problems are refused */
 	double bad_atol[1] = { 0.0 };
 	eha_ode_problem p6 = p;
@@ -176,7 +189,7 @@ int main(void)
 	/* 7. stepinfo on the reference system, simulated over 10 s at 0.1 ms */
 	int m = 100001;
 	double *t7 = grid(m, 1e-4);
-	rec r7 = { 0, m, malloc(sizeof(double) * (size_t)m), malloc(sizeof(double) * (size_t)m), -1, 0, INFINITY, NULL };
+	rec r7 = { 0, m, malloc(sizeof(double) * (size_t)m), malloc(sizeof(double) * (size_t)m), -1, 0, INFINITY, NULL, INFINITY };
 	eha_ode_problem p7 = { .n = 3, .rhs = tf, .sample = sample, .user = &r7, .rtol = 1e-10, .atol = atol };
 	double x[3] = { 0, 0, 0 };
 	s = eha_ode_solve(&p7, 0.0, x, t7, m, NULL, 0, NULL, &st, &tr, &err);
