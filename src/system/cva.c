@@ -123,7 +123,6 @@ const char *eha_cva_valve_name(eha_cva_valve k)
 	return "(none)";
 }
 
-static double clamp(double v, double lim) { return v > lim ? lim : v < -lim ? -lim : v; }
 
 static const eha_spool *spool_of(const eha_cva *a)
 {
@@ -135,16 +134,12 @@ static int has_supply_state(const eha_cva *a) { return a->vol_s > 0.0; }
 /* full-vector helpers */
 static void expand(const eha_cva *a, const double *y, double *full)
 {
-	for (int i = 0; i < NFULL; i++)
-		full[i] = 0.0;
-	for (int k = 0; k < a->layout.nstates; k++)
-		full[a->layout.state[k]] = y[k];
+	eha_layout_expand(&a->layout, NFULL, y, full);
 }
 
 static void compress(const eha_cva *a, const double *full, double *y)
 {
-	for (int k = 0; k < a->layout.nstates; k++)
-		y[k] = full[a->layout.state[k]];
+	eha_layout_compress(&a->layout, full, y);
 }
 
 static double pline_dp(const eha_cva *a, double q)
@@ -369,13 +364,8 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	eha_rod_reset(&a->rod);
 	s->u_hold = 0.0;
 	compress(a, full, y);
-	if (s->sample_fn) {
-		double out[EHA_MAX_OUTPUTS];
-		double ydot[EHA_MAX_STATES];
-		s->cls->eval(s, 0.0, y, ydot, out, NULL);
-		if (s->sample_fn(s->fn_user, 0.0, out, &s->u_hold) < 0)
-			return eha_err_set(err, "%s: the controller function failed at t = 0 s", arch);
-	}
+	if (eha_system_sample(s, 0.0, y, 1) < 0)
+		return eha_err_set(err, "%s: the controller function failed at t = 0 s", arch);
 	return 0;
 }
 
@@ -400,14 +390,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	} else {
 		xref = cmd;
 		e = xref - x;
-		if (s->sample_fn)
-			u = s->u_hold;
-		else {
-			double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
-			u = a->ctrl.kp * e + a->ctrl.ki * Y[XI] + a->ctrl.kd * (rate - v) + a->ctrl.feedforward * rate;
-		}
-		double u_lim = isnan(a->ctrl.output_max) ? u : clamp(u, a->ctrl.output_max);
-		limited = u_lim != u;
+		double u_lim = eha_system_control(s, &a->ctrl, t, e, Y[XI], v, &u, &limited);
 		uv = valve_command(a, u_lim, &q_dem, &limited);
 	}
 	int windup = a->ctrl.anti_windup > 0.5 && limited && e * u > 0.0;
@@ -541,18 +524,7 @@ static int cva_event(eha_system *s, double t, double *y, const int *dir)
 	eha_cva *a = (eha_cva *)s;
 	if (dir == NULL) {
 		/* a stop time: a break of a signal, or a sample of a discrete controller */
-		if (s->sample_fn && s->sample_period > 0.0) {
-			double k = t / s->sample_period;
-			if (fabs(k - nearbyint(k)) < 1e-6) {
-				double out[EHA_MAX_OUTPUTS], ydot[EHA_MAX_STATES];
-				if (s->cls->eval(s, t, y, ydot, out, NULL) < 0 ||
-				    s->sample_fn(s->fn_user, t, out, &s->u_hold) < 0) {
-					s->fn_failed = 1;
-					return -1;
-				}
-			}
-		}
-		return 0;
+		return eha_system_sample(s, t, y, 0);
 	}
 	double Y[NFULL];
 	expand(a, y, Y);
@@ -789,8 +761,5 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 
 int eha_cva_output(const eha_cva *a, const char *name)
 {
-	for (int k = 0; k < a->layout.noutputs; k++)
-		if (strcmp(a->layout.outputs[k].name, name) == 0)
-			return k;
-	return -1;
+	return eha_layout_output(&a->layout, name);
 }

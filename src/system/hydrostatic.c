@@ -135,16 +135,12 @@ static double shaft_breakaway(const eha_hydrostatic *a)
 /* full-vector helpers */
 static void expand(const eha_hydrostatic *a, const double *y, double *full)
 {
-	for (int i = 0; i < NFULL; i++)
-		full[i] = 0.0;
-	for (int k = 0; k < a->layout.nstates; k++)
-		full[a->layout.state[k]] = y[k];
+	eha_layout_expand(&a->layout, NFULL, y, full);
 }
 
 static void compress(const eha_hydrostatic *a, const double *full, double *y)
 {
-	for (int k = 0; k < a->layout.nstates; k++)
-		y[k] = full[a->layout.state[k]];
+	eha_layout_compress(&a->layout, full, y);
 }
 
 /* ------------------------------------------------------------ the pump */
@@ -359,13 +355,8 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	s->u_hold = 0.0;
 	s->fn_failed = 0;
 	compress(a, full, y);
-	if (s->sample_fn) {
-		double out[EHA_MAX_OUTPUTS];
-		double ydot[EHA_MAX_STATES];
-		s->cls->eval(s, 0.0, y, ydot, out, NULL);
-		if (s->sample_fn(s->fn_user, 0.0, out, &s->u_hold) < 0)
-			return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);
-	}
+	if (eha_system_sample(s, 0.0, y, 1) < 0)
+		return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);
 	return 0;
 }
 
@@ -397,15 +388,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	} else {
 		xref = cmd;
 		e = xref - x;
-		if (s->sample_fn)
-			u = s->u_hold;
-		else {
-			double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
-			u = a->ctrl.kp * e + a->ctrl.ki * Y[XI] + a->ctrl.kd * (rate - v) + a->ctrl.feedforward * rate;
-		}
-		/* output_max: NAN or 0 (a kind without the parameter) is no limit */
-		double u_lim = a->ctrl.output_max > 0.0 ? clamp(u, a->ctrl.output_max) : u;
-		dc.limited = u_lim != u;
+		double u_lim = eha_system_control(s, &a->ctrl, t, e, Y[XI], v, &u, &dc.limited);
 		output_stage(a, u_lim, w, dp, &dc);
 	}
 	int windup = a->ctrl.anti_windup > 0.5 && dc.limited && e * u > 0.0;
@@ -636,18 +619,7 @@ static int hyd_event(eha_system *s, double t, double *y, const int *dir)
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
 	if (dir == NULL) {
 		/* a stop time: a break of a signal, or a sample of a discrete controller */
-		if (s->sample_fn && s->sample_period > 0.0) {
-			double k = t / s->sample_period;
-			if (fabs(k - nearbyint(k)) < 1e-6) {
-				double out[EHA_MAX_OUTPUTS], ydot[EHA_MAX_STATES];
-				if (s->cls->eval(s, t, y, ydot, out, NULL) < 0 ||
-				    s->sample_fn(s->fn_user, t, out, &s->u_hold) < 0) {
-					s->fn_failed = 1;
-					return -1;
-				}
-			}
-		}
-		return 0;
+		return eha_system_sample(s, t, y, 0);
 	}
 	double Y[NFULL], f_rest = 0.0, t_rest = 0.0;
 	expand(a, y, Y);
@@ -793,8 +765,5 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 
 int eha_hydrostatic_output(const eha_hydrostatic *a, const char *name)
 {
-	for (int k = 0; k < a->layout.noutputs; k++)
-		if (strcmp(a->layout.outputs[k].name, name) == 0)
-			return k;
-	return -1;
+	return eha_layout_output(&a->layout, name);
 }

@@ -4,6 +4,7 @@
 #include "system/system.h"
 
 #include <math.h>
+#include <string.h>
 
 const char *eha_pw_kind_name(eha_pw_kind k)
 {
@@ -64,4 +65,60 @@ void eha_layout_build(eha_layout *l, eha_system_class *cls,
 	cls->npower = l->npower;
 	cls->outputs = l->outputs;
 	cls->power = l->power;
+}
+
+void eha_layout_expand(const eha_layout *l, int nfull, const double *y, double *full)
+{
+	for (int i = 0; i < nfull; i++)
+		full[i] = 0.0;
+	for (int k = 0; k < l->nstates; k++)
+		full[l->state[k]] = y[k];
+}
+
+void eha_layout_compress(const eha_layout *l, const double *full, double *y)
+{
+	for (int k = 0; k < l->nstates; k++)
+		y[k] = full[l->state[k]];
+}
+
+double eha_system_control(eha_system *s, const eha_pid *c, double t, double e, double integral, double v,
+                          double *u_raw, int *limited)
+{
+	double u;
+	if (s->sample_fn)
+		u = s->u_hold;
+	else {
+		/* de/dt = dx_ref/dt - v: the measured velocity, no filter state */
+		double rate = s->command_fn ? 0.0 : eha_signal_rate(&s->command, t);
+		u = c->kp * e + c->ki * integral + c->kd * (rate - v) + c->feedforward * rate;
+	}
+	*u_raw = u;
+	/* output_max: NAN or 0 (a kind without the parameter) is no limit */
+	double m = c->output_max;
+	double lim = m > 0.0 ? (u > m ? m : u < -m ? -m : u) : u;
+	*limited = lim != u;
+	return lim;
+}
+
+int eha_system_sample(eha_system *s, double t, const double *y, int at_start)
+{
+	if (!s->sample_fn || !(s->sample_period > 0.0))
+		return 0;
+	double k = t / s->sample_period;
+	if (!at_start && fabs(k - nearbyint(k)) >= 1e-6)
+		return 0;          /* a stop time of a signal, not a sample */
+	double out[EHA_MAX_OUTPUTS], ydot[EHA_MAX_STATES];
+	if (s->cls->eval(s, t, y, ydot, out, NULL) < 0 || s->sample_fn(s->fn_user, t, out, &s->u_hold) < 0) {
+		s->fn_failed = 1;
+		return -1;
+	}
+	return 0;
+}
+
+int eha_layout_output(const eha_layout *l, const char *name)
+{
+	for (int k = 0; k < l->noutputs; k++)
+		if (strcmp(l->outputs[k].name, name) == 0)
+			return k;
+	return -1;
 }

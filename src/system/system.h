@@ -22,6 +22,7 @@
 
 #include "core/err.h"
 #include "core/signal.h"
+#include "model/controller.h"
 
 #define EHA_MAX_STATES 32
 #define EHA_MAX_OUTPUTS 48
@@ -111,6 +112,29 @@ typedef struct eha_layout {
 	eha_channel outputs[EHA_MAX_OUTPUTS];
 	eha_power_term power[EHA_MAX_POWER];
 } eha_layout;
+
+/* the full vector (nfull entries, absent ones 0) from the kept states, and back */
+void eha_layout_expand(const eha_layout *l, int nfull, const double *y, double *full);
+void eha_layout_compress(const eha_layout *l, const double *full, double *y);
+
+/*
+** The position controller's output u (m), before the output gain: the
+** discrete controller's held value, or the P/PI/PID law of c on the error e
+** with its integral, the command's rate and the rod velocity v; then
+** output_max (*limited set when it clips).  Shared by every architecture.
+*/
+double eha_system_control(eha_system *s, const eha_pid *c, double t, double e, double integral, double v,
+                          double *u_raw, int *limited);
+
+/*
+** A discrete controller at a stop time t: when t is one of its samples, call
+** it with the outputs at y (u_hold changes).  At t = 0 call it once at the
+** start.  0, or -1 when it failed (fn_failed set).
+*/
+int eha_system_sample(eha_system *s, double t, const double *y, int at_start);
+
+/* the kept output called name, -1 if absent */
+int eha_layout_output(const eha_layout *l, const char *name);
 
 /* keep the full entries whose flag is set; fill cls's counts and arrays */
 void eha_layout_build(eha_layout *l, eha_system_class *cls,
