@@ -17,12 +17,14 @@
 
 #include "lua/sandbox.h"
 #include "plot/outfile.h"
+#include "tui/tui.h"
 
 static volatile sig_atomic_t g_abort;
 static lua_State *volatile g_L;
 
 static const char usage_text[] =
-	"usage: ehalab [OPTIONS] run FILE.lua [ARGS...]\n"
+	"usage: ehalab [OPTIONS] [tui [FILE.lua]]\n"
+	"       ehalab [OPTIONS] run FILE.lua [ARGS...]\n"
 	"       ehalab [OPTIONS] test FILE.lua... [--junit FILE]\n"
 	"       ehalab --help | --version\n"
 	"\n"
@@ -30,6 +32,9 @@ static const char usage_text[] =
 	"test procedures are Lua scripts; models are integrated by SUNDIALS CVODE.\n"
 	"\n"
 	"commands:\n"
+	"  tui [FILE]          the interactive workbench on the actuators FILE defines\n"
+	"                      (default: the example eha_study_20kN.lua); also what\n"
+	"                      ehalab does without a command on a terminal\n"
 	"  run FILE [ARGS]     run a script; ARGS become the script's arg table and ...;\n"
 	"                      procedures it registers run at its end (PASS/FAIL lines)\n"
 	"  test FILE...        run the test procedures of each file; TAP on stdout\n"
@@ -55,8 +60,12 @@ static void on_sigint(int sig)
 		eha_lua_interrupt(g_L);
 }
 
-/* ehalab's Lua library: next to the binary (build tree or installed prefix), else the compiled-in path */
-static void find_lib_dir(char *out, size_t n)
+/*
+** A folder of ehalab's data next to the binary (build tree: ../lua,
+** ../examples; installed prefix: ../share/ehalab/lua, .../examples), found
+** by a file it must hold; else the compiled-in path.
+*/
+static void find_data_dir(char *out, size_t n, const char *name, const char *probe_file, const char *fallback)
 {
 	char exe[PATH_MAX];
 	ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
@@ -65,12 +74,12 @@ static void find_lib_dir(char *out, size_t n)
 		char *slash = strrchr(exe, '/');
 		if (slash) {
 			*slash = '\0';
-			static const char *const rel[] = { "../lua", "../share/ehalab/lua" };
+			static const char *const rel[] = { "..", "../share/ehalab" };
 			for (int i = 0; i < 2; i++) {
-				char probe[PATH_MAX + 64];
-				snprintf(probe, sizeof probe, "%s/%s/ehalab/init.lua", exe, rel[i]);
+				char probe[PATH_MAX + 128];
+				snprintf(probe, sizeof probe, "%s/%s/%s/%s", exe, rel[i], name, probe_file);
 				if (access(probe, R_OK) == 0) {
-					snprintf(probe, sizeof probe, "%s/%s", exe, rel[i]);
+					snprintf(probe, sizeof probe, "%s/%s/%s", exe, rel[i], name);
 					char full[PATH_MAX];
 					const char *best = realpath(probe, full) ? full : probe;
 					size_t len2 = strlen(best);
@@ -82,8 +91,14 @@ static void find_lib_dir(char *out, size_t n)
 			}
 		}
 	}
-	snprintf(out, n, "%s", EHALAB_LUADIR);
+	snprintf(out, n, "%s", fallback);
 }
+
+static void find_lib_dir(char *out, size_t n)
+{
+	find_data_dir(out, n, "lua", "ehalab/init.lua", EHALAB_LUADIR);
+}
+
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -298,6 +313,28 @@ static int cmd_test(cli *c, int nfiles, char **files)
 	return worst;
 }
 
+/*
+** `ehalab tui [FILE]`, and `ehalab` alone on a terminal: the workbench.
+** The default script is the example actuator, found like the library.
+*/
+static int cmd_tui(cli *c, const char *script)
+{
+	char dir[PATH_MAX], def[PATH_MAX + 32];
+	if (script == NULL) {
+		find_data_dir(dir, sizeof dir, "examples", "eha_study_20kN.lua", EHALAB_LUADIR "/../examples");
+		snprintf(def, sizeof def, "%s/eha_study_20kN.lua", dir);
+		script = def;
+	}
+	char sdir[PATH_MAX];
+	script_dir(script, sdir, sizeof sdir);
+	c->lua.script_dir = sdir;
+	eha_err err;
+	if (eha_mkdir_p(c->lua.out_dir, &err) < 0)
+		return report_error(err.msg), 2;
+	tui_opts o = { .script = script, .lua = c->lua };
+	return tui_main(&o);
+}
+
 int main(int argc, char **argv)
 {
 	cli c = { 0 };
@@ -324,10 +361,29 @@ int main(int argc, char **argv)
 			break;
 	}
 	if (i >= argc) {
+		/* no command: the workbench on a terminal, the usage elsewhere */
+		if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO))
+			return cmd_tui(&c, NULL);
 		fputs(usage_text, stderr);
 		return 2;
 	}
 	const char *cmd = argv[i++];
+	if (strcmp(cmd, "tui") == 0) {
+		const char *script = NULL;
+		for (; i < argc; i++) {
+			int r = parse_option(&c, argc, argv, &i);
+			if (r < 0)
+				return 2;
+			if (r == 0) {
+				if (script)
+					return usage_error("tui takes one script, got a second one: '%s'", argv[i]);
+				script = argv[i];
+			}
+		}
+		if (script && access(script, R_OK) != 0)
+			return usage_error("tui: cannot read the script '%s'", script);
+		return cmd_tui(&c, script);
+	}
 
 	struct sigaction sa = { 0 };
 	sa.sa_handler = on_sigint;
@@ -363,5 +419,5 @@ int main(int argc, char **argv)
 		int st = cmd_test(&c, nfiles, files);
 		return g_abort ? 130 : st;
 	}
-	return usage_error("unknown command '%s' (commands: run, test)", cmd);
+	return usage_error("unknown command '%s' (commands: tui, run, test)", cmd);
 }

@@ -116,4 +116,23 @@ bad "motor speed in Hz" \
 bad "gear pump geometry against its displacement" \
 	'eha.pump.gear { displacement = "9.94 cm3/rev", teeth = 11, module = "2 mm", width = "7 mm", r_addendum = "13 mm", r_dedendum = "8.5 mm", r_shaft = "7 mm", tip_thickness = "0.64 mm" }' \
 	"disagrees with the tooth geometry"
+
+# 5. act:spec() builds the same actuator again, also as a plain copy (the
+#    workbench edits a copy): map pump, servopump with motor_speed, CVA
+cp "$TOP/examples/eha_study_20kN.lua" "$TOP/examples/frischemeier_eha_sp.lua" "$TOP/examples/yang2024_cva.lua" "$T/"
+cat > "$T/respec.lua" <<'LUA'
+local eha = require "ehalab"
+local function copy(t) if type(t) ~= "table" then return t end local c = {} for k, v in pairs(t) do c[k] = copy(v) end return c end
+for _, a in ipairs { require "eha_study_20kN", (require "frischemeier_eha_sp").actuator, (require "yang2024_cva").actuator } do
+  local b = eha.actuator(copy(a:spec()))
+  local r1 = assert(a:step { to = "5 mm", duration = "0.3 s" })
+  local r2 = assert(b:step { to = "5 mm", duration = "0.3 s" })
+  print(a.architecture, r1:final("x") == r2:final("x") and "same" or "differs")
+end
+LUA
+run "$EHALAB" run respec.lua
+ok $RC "rebuilding from copies of act:spec() runs${ERR:+: $ERR}"
+like "$OUT" "fpvs	same" "fpvs with pump maps: the same result"
+like "$OUT" "vpfs	same" "vpfs: the same result"
+like "$OUT" "cva	same" "cva: the same result"
 done_testing

@@ -204,12 +204,18 @@ eha_ode_status eha_ode_solve(const eha_ode_problem *p, double t0, double *y,
 	while (kstop < nstops && !(tstops[kstop] > t0))
 		kstop++;
 	if (tout[0] == t0 && p->sample) {
-		if (p->sample(t0, y, qint, p->user) < 0) {
+		int src = p->sample(t0, y, qint, p->user);
+		if (src < 0) {
 			status = EHA_ODE_FAILED;
 			eha_err_set(err, "output buffer refused the sample at t = %g s", t0);
 			goto fail;
 		}
 		kout = 1;
+		if (src > 0) {            /* stopped before the first step */
+			eha_err_set(err, "stopped at t = %.9g s on request", t0);
+			status = EHA_ODE_STOPPED;
+			goto done;
+		}
 	}
 
 	while (kout < nout) {

@@ -446,6 +446,15 @@ static void read_map(lua_State *L, int src, int dst, const map_axes *m, int requ
 	if (!lua_istable(L, -1))
 		lx_error(L, "%s must be a table { %s = {...}, %s = {...}, %s = {{...}, ...} }", where, m->xname, m->yname, m->zname);
 	int map = lua_gettop(L);
+	/* a map already normalised (x, y, z in SI, as act:spec() gives it): kept
+	   as it is; load_pump checks it with the rest */
+	if (lua_getfield(L, map, "x") == LUA_TTABLE && lua_getfield(L, map, "z") == LUA_TTABLE &&
+	    lua_getfield(L, map, m->xname) == LUA_TNIL) {
+		lua_pop(L, 3);
+		lua_setfield(L, dst, m->map);
+		return;
+	}
+	lua_settop(L, map);
 	lua_pushnil(L);
 	while (lua_next(L, map)) {
 		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
@@ -639,12 +648,12 @@ static const slot_spec slots[] = {
 	{ "motor", k_motor, "eha.motor.lag2{...}, .dc{...}, .induction{...} or .pmsm{...}", 1, 0 },
 	{ "pump", k_pump, "eha.pump.map{...}, .linear{...}, .servo{...} or .gear{...}", 1, 0 },
 	{ "cylinder", k_cyl, "eha.cylinder{...}", 1, 1 },
-	{ "load", k_load, "eha.rod.load{...} or { mass = ..., spring = ... }", 1, 1 },
+	{ "load", k_load, "eha.load{...} or { mass = ..., spring = ... }", 1, 1 },
 	{ "relief", k_relief, "eha.valve.relief{...}", 0, 1 },
 	{ "check", k_check, "eha.valve.check{...}", 0, 1 },
 	{ "shuttle", k_shuttle, "eha.valve.shuttle{...}", 0, 1 },
 	{ "reservoir", k_res, "eha.reservoir{...}", 1, 1 },
-	{ "damper", k_damper, "eha.rod.damper{...}", 0, 1 },
+	{ "damper", k_damper, "eha.damper{...}", 0, 1 },
 	{ "control", k_ctrl, "eha.control.p{...}, .pi{...}, .pid{...} or .lua{...}", 1, 0 },
 };
 
@@ -850,8 +859,10 @@ static int hydrostatic_actuator(lua_State *L, int ai)
 			lx_error(L, "actuator: 'motor_speed' = %g rad/s must be > 0", motor_speed);
 	}
 	lua_pop(L, 1);
-	lua_pushnumber(L, motor_speed);
-	lua_setfield(L, norm, "motor_speed");
+	if (motor_speed > 0.0) {            /* only when given: the spec must build again as it is */
+		lua_pushnumber(L, motor_speed);
+		lua_setfield(L, norm, "motor_speed");
+	}
 
 	lx_actuator *a = new_actuator(L);
 	eha_hydrostatic *s = &a->hyd;

@@ -113,11 +113,11 @@ int eha_viscosity_check_temperature(const eha_viscosity *v, double T, eha_err *e
 {
 	double lo, hi;
 	if (!isfinite(T))
-		return eha_err_set(err, "fluid.viscosity: parameter 'temperature' = %g must be a finite number (in K)", T);
+		return eha_err_set(err, "fluid: parameter 'temperature' = %g must be a finite number (in K)", T);
 	eha_viscosity_range(v, &lo, &hi);
 	if (T >= lo && T <= hi)
 		return 0;
-	return eha_err_set(err, "fluid.viscosity: parameter 'temperature' = %g degC (%g K) is outside the viscosity %s "
+	return eha_err_set(err, "fluid: parameter 'temperature' = %g degC (%g K) is outside the viscosity %s "
 	                   "(accepted: %g .. %g degC = %g .. %g K); extend the table or give a constant viscosity",
 	                   T - 273.15, T, v->table.n > 0 ? "table given" : "table (Yang 2024 Table 22)",
 	                   lo - 273.15, hi - 273.15, lo, hi);
@@ -127,18 +127,18 @@ static int visc_check(void *obj, eha_err *err)
 {
 	eha_viscosity *v = obj;
 	if (!isnan(v->viscosity) && !isnan(v->kinematic))
-		return eha_err_set(err, "fluid.viscosity: give 'viscosity' (dynamic) or 'kinematic_viscosity', not both");
+		return eha_err_set(err, "fluid: give 'viscosity' (dynamic) or 'kinematic_viscosity', not both");
 	if (v->table.n != 0) {
 		if (has_constant(v))
-			return eha_err_set(err, "fluid.viscosity: give a constant viscosity or a table, not both");
-		if (eha_table1_check("fluid.viscosity table", &v->table, err) < 0)
+			return eha_err_set(err, "fluid: give a constant viscosity or a table, not both");
+		if (eha_table1_check("fluid viscosity_table", &v->table, err) < 0)
 			return -1;
 		if (!(v->table.x[0] > 0.0))
-			return eha_err_set(err, "fluid.viscosity: table temperature %g K is not above absolute zero "
+			return eha_err_set(err, "fluid: table temperature %g K is not above absolute zero "
 			                   "(the table is in K: \"40 degC\" = 313.15 K)", v->table.x[0]);
 		for (int i = 0; i < v->table.n; i++)
 			if (!(v->table.y[i] > 0.0))
-				return eha_err_set(err, "fluid.viscosity: table viscosity at %g K is %g Pa s, must be > 0 Pa s",
+				return eha_err_set(err, "fluid: table viscosity at %g K is %g Pa s, must be > 0 Pa s",
 				                   v->table.x[i], v->table.y[i]);
 	}
 	return eha_viscosity_check_temperature(v, v->temperature, err);

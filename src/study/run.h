@@ -55,7 +55,7 @@ typedef struct eha_result {
 	double wall_time;     /* s */
 	eha_ode_status status;
 	double t_reached;
-	char message[EHA_ERR_MSG];   /* why the run stopped early, "" when complete */
+	char message[EHA_ERR_MSG + 32];   /* why the run stopped early, "" when complete: "<architecture>: <reason>" */
 } eha_result;
 
 /* number of samples and channels a run will produce */

@@ -323,7 +323,8 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 		return eha_err_set(err, "%s: closed loop needs a control output gain: 'voltage_gain' (valve command V per m) "
 		                   "or 'flow_gain' (m^2/s)", arch);
 	s->fn_failed = 0;
-	double x0 = s->open_loop ? 0.0 : eha_system_command(s, -INFINITY);
+	/* the rest position: the command before it starts (a function is asked at t = 0) */
+	double x0 = s->open_loop ? 0.0 : eha_system_command(s, s->command_fn ? 0.0 : -INFINITY);
 	if (s->open_loop && !(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
 		x0 = 0.5 * (a->rod.cyl.x_min + a->rod.cyl.x_max);
 	if (s->fn_failed)

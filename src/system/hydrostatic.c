@@ -664,6 +664,9 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 	if (!servo && a->motor_type == EHA_MOTOR_INDUCTION)
 		return eha_err_set(err, "%s: motor.induction runs at a fixed speed; with a fixed pump use architecture \"vpfs\" "
 		                   "and pump.servo", arch);
+	if (a->arch == EHA_ARCH_VPVS && a->motor_type == EHA_MOTOR_INDUCTION)
+		return eha_err_set(err, "%s: motor.induction cannot vary its speed; use \"vpfs\", or a speed-controlled "
+		                   "motor (motor.lag2, motor.pmsm)", arch);
 	if (a->motor_type == EHA_MOTOR_INDUCTION && !(a->motor_speed > 0.0))
 		a->motor_speed = a->im.w_syn;   /* the speed the displacement command is scaled with */
 	if (servo && a->motor_type == EHA_MOTOR_DC)

@@ -1,13 +1,304 @@
 /*
-** screen_oppoints.c -- the Operating points screen (placeholder until it is written).
+** screen_oppoints.c -- the Operating points screen (issue 4).
+**
+** Two planes, side by side (stacked when the terminal is narrow):
+**   the motor's torque over speed: the run's trajectory (T_motor, or the
+**   shaft torque of a speed-source motor, over w), the motor's peak limit
+**   curves from its parameters (limits.c), and the operating points OP0..OP2
+**   of the script's requirements mapped through the pump and the cylinder
+**   (T = D F/A, w = A v/D);
+**   the actuator's force over velocity: the trajectory (F_load, v) and the
+**   requirement envelope (0, F0) - (v1, F1) - (v2, F2) - (v2, 0) through the
+**   points the script states, Frischemeier Fig. 3 b).
+** Both trajectories grow while a run goes; the previous run is drawn too.
+** The models carry no thermal rating, so no continuous curve is drawn: the
+** caption says "continuous: not rated".
 */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <lauxlib.h>
+
+#include "tui/canvas.h"
+#include "tui/limits.h"
 #include "tui/tui.h"
+
+#define PI 3.14159265358979323846
+#define RPM (60.0 / (2.0 * PI))
+#define NCURVE 400
+
+/* the limits of the selected actuator, read again whenever no run is going */
+static eha_motor_limits lim;
+static int lim_ok;                /* the motor's curves are known */
+static char lim_msg[EHA_ERR_MSG]; /* why not */
+
+/* act:spec() of the actuator at 1 (protected: the spec may be anything) */
+static int push_spec(lua_State *L)
+{
+	if (lua_isnil(L, 1))
+		return luaL_error(L, "no actuator");
+	lua_getfield(L, 1, "spec");
+	lua_pushvalue(L, 1);
+	lua_call(L, 1, 1);
+	return 1;
+}
+
+static void read_limits(tui_session *s)
+{
+	lua_State *L = s->L;
+	lim_ok = 0;
+	lim_msg[0] = '\0';
+	memset(&lim, 0, sizeof lim);
+	lim.displacement = lim.area = NAN;
+	if (L == NULL || s->nact <= 0) {
+		snprintf(lim_msg, sizeof lim_msg, "no actuator loaded");
+		return;
+	}
+	int top = lua_gettop(L);
+	lua_pushcfunction(L, push_spec);
+	tui_session_push_actuator(s);
+	if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
+		snprintf(lim_msg, sizeof lim_msg, "spec: %s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
+	} else {
+		eha_err err;
+		if (eha_limits_from_spec(L, -1, &lim, &err) == 0)
+			lim_ok = 1;
+		else
+			snprintf(lim_msg, sizeof lim_msg, "%s", err.msg);
+	}
+	lua_settop(L, top);
+}
+
+/* the channel named, else the other one */
+static const double *series2(const eha_result *r, const char *a, const char *b, int *n)
+{
+	const double *y = r ? tui_series(r, a, n) : NULL;
+	if (y == NULL && r && b)
+		y = tui_series(r, b, n);
+	return y;
+}
+
+static const char *const op_label[3] = { "OP0", "OP1", "OP2" };
+
+/* the motor plane in the rectangle; returns 0 or -1 (message drawn) */
+static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
+{
+	const tui_session *s = t->s;
+	const eha_result *r = tui_result(t, 0), *pr = tui_result(t, 1);
+	char buf[EHA_ERR_MSG + 64];
+	int caption = 1;
+	eha_canvas_clip(cv, x, y, w, h);
+	if (lim_ok) {
+		eha_limits_describe(&lim, buf, sizeof buf);
+		size_t l = strlen(buf);
+		const char *cont = "continuous: not rated";
+		if ((int)(l + 2 + strlen(cont)) <= w) {
+			snprintf(buf + l, sizeof buf - l, "; %s", cont);
+		} else {
+			/* a second caption row rather than a cut */
+			eha_canvas_text(cv, x, y + 1, cont, EHA_ROLE_LABEL);
+			caption = 2;
+		}
+	} else {
+		snprintf(buf, sizeof buf, "motor limits: %s", lim_msg);
+	}
+	eha_canvas_text(cv, x, y, buf, lim_ok ? EHA_ROLE_LABEL : EHA_ROLE_WARNING);
+	eha_canvas_noclip(cv);
+	y += caption - 1;
+	h -= caption - 1;
+
+	int n = 0, nt = 0, pn = 0, pnt = 0;
+	const double *ws = r ? tui_series(r, "w", &n) : NULL;
+	const double *ts = series2(r, "T_motor", "T_shaft", &nt);
+	const double *pws = pr ? tui_series(pr, "w", &pn) : NULL;
+	const double *pts = series2(pr, "T_motor", "T_shaft", &pnt);
+	if (nt < n)
+		n = nt;
+	if (pnt < pn)
+		pn = pnt;
+	if (!lim_ok && ws == NULL && r != NULL) {
+		eha_canvas_text(cv, x, y + 2, "this architecture has no motor: nothing to show in the torque-speed plane",
+		                EHA_ROLE_TEXT);
+		return;
+	}
+
+	eha_chart p;
+	eha_chart_init(&p, cv, x, y + 1, w, h - 1);
+	eha_chart_xaxis(&p, "n [rpm]", RPM);
+	eha_chart_yaxis(&p, "T [N m]", 1.0);
+	/* the range: the trajectory, the OPs, and the motor's reach on the sides the trajectory uses */
+	double wmin = 0.0, tmin = 0.0;
+	if (ws && ts) {
+		eha_chart_fit(&p, ws, ts, n);
+		for (int k = 0; k < n; k++) {
+			if (ws[k] < wmin) wmin = ws[k];
+			if (ts[k] < tmin) tmin = ts[k];
+		}
+	}
+	if (pws && pts)
+		eha_chart_fit(&p, pws, pts, pn);
+	double opT[3], opW[3];
+	int opn = 0;
+	for (int i = 0; i < 3; i++) {
+		opT[i] = opW[i] = NAN;
+		if (s->req.op[i].given && lim_ok &&
+		    eha_limits_op_motor(&lim, s->req.op[i].force, s->req.op[i].velocity, &opT[i], &opW[i]) == 0)
+			opn++;
+	}
+	eha_chart_fit(&p, opW, opT, 3);
+	if (lim_ok) {
+		double wm = eha_limits_speed_max(&lim), tp = eha_limits_peak_torque(&lim);
+		double fx[4] = { 0.0, isfinite(wm) ? 1.05 * wm : 0.0, wmin < 0 && isfinite(wm) ? -1.05 * wm : 0.0, 0.0 };
+		double fy[4] = { 0.0, isfinite(tp) ? 1.1 * tp : 0.0, tmin < 0 && isfinite(tp) ? -1.1 * tp : 0.0, 0.0 };
+		eha_chart_fit(&p, fx, fy, 4);
+	}
+	eha_err err;
+	if (eha_chart_layout(&p, &err) != 0) {
+		eha_canvas_text(cv, x, y + 1, err.msg, EHA_ROLE_WARNING);
+		return;
+	}
+
+	if (lim_ok) {
+		/* the curves across the drawn speed range (display rpm back to rad/s) */
+		static double cw[NCURVE], clo[NCURVE], chi[NCURVE];
+		double w0 = p.x.lo / RPM, w1 = p.x.hi / RPM;
+		for (int k = 0; k < NCURVE; k++) {
+			cw[k] = w0 + (w1 - w0) * k / (NCURVE - 1);
+			int rc = eha_limits_torque_range(&lim, cw[k], &clo[k], &chi[k]);
+			if (rc != 0 || !isfinite(clo[k]) || !isfinite(chi[k]))
+				clo[k] = chi[k] = NAN;
+		}
+		if (lim.kind == EHA_LIM_INDUCTION) {
+			eha_chart_line(&p, cw, chi, NCURVE, lim.im.curve.n > 0 ? "stationary M(n)" : "Kloss M(n)", 1);
+			double mk = eha_induction_breakdown_torque(&lim.im);
+			eha_chart_hline(&p, mk, EHA_ROLE_GRID);
+			eha_chart_text(&p, p.x.lo / RPM, mk, "M_k", EHA_ROLE_LABEL);
+		} else if (lim.kind == EHA_LIM_LAG2) {
+			eha_chart_vline(&p, lim.lag2.speed_max, EHA_ROLE_WARNING);
+			eha_chart_vline(&p, -lim.lag2.speed_max, EHA_ROLE_WARNING);
+			eha_chart_text(&p, lim.lag2.speed_max, p.y.hi, "speed limit", EHA_ROLE_WARNING);
+		} else {
+			eha_chart_line(&p, cw, chi, NCURVE, "peak limit", 1);
+			eha_chart_line(&p, cw, clo, NCURVE, NULL, 1);
+		}
+	}
+	if (pws && pts)
+		eha_chart_line(&p, pws, pts, pn, "previous run", 3);
+	if (ws && ts)
+		eha_chart_line(&p, ws, ts, n, "trajectory", 0);
+	for (int i = 0; i < 3; i++)
+		if (isfinite(opT[i]))
+			eha_chart_marker(&p, opW[i], opT[i], op_label[i]);
+	eha_chart_legend(&p, EHA_LEGEND_AUTO);
+}
+
+static void force_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
+{
+	const tui_session *s = t->s;
+	const eha_result *r = tui_result(t, 0), *pr = tui_result(t, 1);
+	char buf[256];
+	int nop = 0;
+	size_t l = 0;
+	buf[0] = '\0';
+	for (int i = 0; i < 3; i++)
+		if (s->req.op[i].given) {
+			l += (size_t)snprintf(buf + l, sizeof buf - l, "%s%s %.4g kN at %.4g mm/s", nop ? ", " : "requirement: ",
+			                      op_label[i], s->req.op[i].force / 1e3, s->req.op[i].velocity * 1e3);
+			nop++;
+			if (l >= sizeof buf)
+				break;
+		}
+	if (nop == 0)
+		snprintf(buf, sizeof buf, "no operating points stated (requirements.op0 .. op2)");
+	eha_canvas_clip(cv, x, y, w, 1);
+	eha_canvas_text(cv, x, y, buf, EHA_ROLE_LABEL);
+	eha_canvas_noclip(cv);
+
+	int n = 0, nf = 0, pn = 0, pnf = 0;
+	const double *vs = r ? tui_series(r, "v", &n) : NULL;
+	const double *fs = r ? tui_series(r, "F_load", &nf) : NULL;
+	const double *pvs = pr ? tui_series(pr, "v", &pn) : NULL;
+	const double *pfs = pr ? tui_series(pr, "F_load", &pnf) : NULL;
+	if (nf < n)
+		n = nf;
+	if (pnf < pn)
+		pn = pnf;
+
+	/* the envelope through the stated points in velocity order, closed down to F = 0 */
+	double ev[5], ef[5];
+	int ne = 0;
+	for (int i = 0; i < 3; i++)
+		if (s->req.op[i].given) {
+			if (ne == 0 && s->req.op[i].velocity > 0.0) {
+				ev[ne] = 0.0;
+				ef[ne++] = s->req.op[i].force;
+			}
+			ev[ne] = s->req.op[i].velocity;
+			ef[ne++] = s->req.op[i].force;
+		}
+	if (ne > 0 && ef[ne - 1] != 0.0) {
+		ev[ne] = ev[ne - 1];
+		ef[ne++] = 0.0;
+	}
+
+	eha_chart p;
+	eha_chart_init(&p, cv, x, y + 1, w, h - 1);
+	eha_chart_xaxis(&p, "v [mm/s]", 1e3);
+	eha_chart_yaxis(&p, "F [kN]", 1e-3);
+	if (vs && fs)
+		eha_chart_fit(&p, vs, fs, n);
+	if (pvs && pfs)
+		eha_chart_fit(&p, pvs, pfs, pn);
+	double zero[2] = { 0.0, 0.0 };
+	eha_chart_fit(&p, zero, zero, 1);
+	eha_chart_fit(&p, ev, ef, ne);
+	eha_err err;
+	if (eha_chart_layout(&p, &err) != 0) {
+		eha_canvas_text(cv, x, y + 1, err.msg, EHA_ROLE_WARNING);
+		return;
+	}
+	if (ne > 1)
+		eha_chart_line(&p, ev, ef, ne, "requirement", 1);
+	if (pvs && pfs)
+		eha_chart_line(&p, pvs, pfs, pn, "previous run", 3);
+	if (vs && fs)
+		eha_chart_line(&p, vs, fs, n, "trajectory", 0);
+	for (int i = 0; i < 3; i++)
+		if (s->req.op[i].given)
+			eha_chart_marker(&p, s->req.op[i].velocity, s->req.op[i].force, op_label[i]);
+	eha_chart_legend(&p, EHA_LEGEND_AUTO);
+}
 
 static void draw(tui *t, int rows, int cols)
 {
-	(void)rows;
-	(void)cols;
-	tui_text(t, 0, 0, 0, "Operating points");
+	if (!t->s->running)
+		read_limits(t->s);
+	eha_err err;
+	eha_canvas *cv = eha_canvas_new(cols, rows, (eha_pixmode)tui_pixmode(t), &err);
+	if (cv == NULL) {
+		tui_text(t, 0, 0, TUI_ROLE_ERROR, err.msg);
+		return;
+	}
+	if (tui_result(t, 0) == NULL)
+		eha_canvas_text(cv, 0, rows - 1, "no run yet: press r to run the step test and draw its trajectory",
+		                EHA_ROLE_GRID);
+	int body = tui_result(t, 0) == NULL ? rows - 1 : rows;
+	if (cols >= 110) {
+		int w1 = cols / 2;
+		motor_plane(t, cv, 0, 0, w1 - 1, body);
+		force_plane(t, cv, w1 + 1, 0, cols - w1 - 1, body);
+	} else {
+		int h1 = body / 2;
+		motor_plane(t, cv, 0, 0, cols, h1);
+		force_plane(t, cv, 0, h1, cols, body - h1);
+	}
+	tui_blit(t, cv, 0, 0);
+	eha_canvas_free(cv);
 }
 
-const tui_screen tui_screen_oppoints = { "Operating points", '3', NULL, draw, NULL, NULL };
+const tui_screen tui_screen_oppoints = {
+	"Operating points", '3',
+	NULL,   /* no keys of its own: r runs, and the trajectories grow while it runs */
+	draw, NULL, NULL
+};

@@ -28,6 +28,7 @@
 #define TUI_LOG_LINES 400
 #define TUI_LOG_WIDTH 240
 #define TUI_HISTORY 100
+#define TUI_MAX_PROCS 32
 
 typedef struct tui_actuator {
 	char name[64];          /* the field name in the script's table ("actuator", "damped") */
@@ -45,9 +46,14 @@ typedef struct tui_requirements {
 	double step_duration;   /* s (default 1 s) */
 	double settling_max;    /* s, NAN: no requirement */
 	double band;            /* settling band fraction (default 0.02) */
+	int step_to_given;      /* step_to came from the script (else the default, per actuator) */
 } tui_requirements;
 
-typedef struct tui_session {
+/* what a console log line is, for its colour */
+enum { TUI_LOG_TEXT = 0, TUI_LOG_INPUT, TUI_LOG_ERROR };
+
+typedef struct tui_session tui_session;
+struct tui_session {
 	lua_State *L;           /* the script's state (sandboxed unless trusted) */
 	eha_lua_opts opts;      /* limits, out dir, the print and progress hooks */
 	char script[1024];      /* path of the loaded script ("" before one is loaded) */
@@ -68,9 +74,32 @@ typedef struct tui_session {
 	int hist_count;
 	/* the last error (load, edit, run) for the status line */
 	char error[512];
-} tui_session;
+	/* --- additions (session.c) --- */
+	/* the UI's hook while a run goes: called every opts.progress_every s
+	   (default 0.04 s) with s->run pointing at the partial result; non-zero
+	   (or stop_request) stops the run, keeping what was computed.  The
+	   session owns opts.progress, opts.print_fn and opts.ui_user. */
+	int (*on_progress)(void *ui, tui_session *s);
+	void *ui;
+	/* the abort flag of the state: a SIGINT handler may set it (and call
+	   eha_lua_interrupt(s->L)) to stop a runaway console line; the session
+	   clears it when a load, run, edit or console line begins, and revives
+	   a state that it stopped */
+	volatile sig_atomic_t interrupt;
+	unsigned char log_role[TUI_LOG_LINES];  /* TUI_LOG_* of each ring slot */
+	/* procedures the script registered with ehalab.test (listed, not run) */
+	char procs[TUI_MAX_PROCS][80];
+	int nproc;
+	/* copies of the paths the state's options point at */
+	char script_dir[1024], lib_dir[1024], out_dir[1024];
+	int loads;              /* successful loads so far */
+};
 
-/* a new session with the CLI's options (trust, limits, out dir); 0 or -1 with err */
+/* a new session with the CLI's options (trust, limits, out dir); 0 or -1 with err.
+   The paths are copied; opts.print_fn, progress and ui_user are the
+   session's own (ui_user is s: the session must not move after init);
+   progress_every 0 means 0.04 s.  The time limit applies to each call into
+   Lua (a load, a run, an edit, a console line), not to the whole session. */
 int tui_session_init(tui_session *s, const eha_lua_opts *opts, eha_err *err);
 void tui_session_free(tui_session *s);
 
@@ -86,12 +115,16 @@ int tui_session_load(tui_session *s, const char *path, eha_err *err);
 void tui_session_push_actuator(tui_session *s);
 
 /*
-** Run the step test of the requirements on the selected actuator: the
-** current result becomes the previous one (the overlay), the new one is
-** reported through opts.progress while it runs (the caller's live redraw,
-** which may set stop_request), and is kept when stopped.  0 when the run
+** Run the step test of the requirements on the selected actuator (act:step
+** { to = req.step_to, duration = req.step_duration, settling = req.band }):
+** the current result becomes the previous one (the overlay); while it runs,
+** s->running is set and every opts.progress_every s s->run points at the
+** partial result (the userdata being filled, alive on the Lua stack) and
+** s->on_progress(s->ui, s) is called -- the caller's live redraw, which may
+** set stop_request.  The result is kept when stopped.  0 when the run
 ** finished, 1 when it was stopped or the solver failed (partial result kept,
-** run_message says why), -1 on a script error (err, logged).
+** run_message says why), -1 on a script error (err, logged; run and prev
+** are as before).  A summary line with the metrics goes to the log.
 */
 int tui_session_run(tui_session *s, eha_err *err);
 
@@ -99,10 +132,20 @@ int tui_session_run(tui_session *s, eha_err *err);
 ** Parameters of the selected actuator, from its spec (act:spec()) and
 ** eha.describe: component slot (e.g. "cylinder"), kind ("cylinder"),
 ** parameter name, SI value, unit, doc.  Returns the count; fills at most max.
+** Order: the architecture (read-only), then the components source to load
+** (fluid, supply, motor, pump, lines, valves, reservoir, cylinder, damper,
+** load, control).  A nested component is its own slot ("cylinder.friction"),
+** as are LuGre parameter sets ("cylinder.friction.positive"); tables (pump
+** maps) and functions are one read-only row each (editable 0, text
+** "(table)").  0 rows while a run is in progress.
 */
 typedef struct tui_param {
 	char slot[32], kind[40], name[40], unit[24], doc[120];
 	double value;           /* SI, NAN when not set (optional and absent) */
+	/* additions */
+	char range[64];         /* accepted range, "> 0 m^2" (eha.describe) */
+	int editable;           /* 0: a table, a function or text, shown only */
+	char text[48];          /* what a read-only row holds: "(table)", "(function)", "fpvs" */
 } tui_param;
 int tui_session_params(tui_session *s, tui_param *out, int max);
 
@@ -110,7 +153,11 @@ int tui_session_params(tui_session *s, tui_param *out, int max);
 ** Edit one parameter: `text` is a value with units ("25 MPa") or a bare SI
 ** number.  The actuator is rebuilt from its spec with the new value; a wrong
 ** unit, an out-of-range value or a failed rebuild is refused with the reason
-** (err) and nothing changes.  0 or -1.
+** (err) and nothing changes.  0 or -1.  slot is a tui_param slot
+** ("cylinder", "cylinder.friction.positive", "actuator" for motor_speed).
+** Values the spec derived from the edited one follow it: a symmetric
+** cylinder's area_b follows area, x_min/x_max follow the stroke.  The
+** default step target follows the stroke.
 */
 int tui_session_edit(tui_session *s, const char *slot, const char *name, const char *text, eha_err *err);
 
@@ -125,5 +172,23 @@ const char *tui_session_log_line(const tui_session *s, int k);
 
 /* series of the latest (which = 0) or previous (1) result by channel name, NULL if absent */
 const double *tui_session_series(const tui_session *s, int which, const char *channel, int *n);
+
+/* --- additions --- */
+
+/* select actuator i (0 <= i < nact): the default step target follows its stroke; 0 or -1 */
+int tui_session_select(tui_session *s, int i);
+/* the role (TUI_LOG_*) of the k-th most recent log line */
+int tui_session_log_role(const tui_session *s, int k);
+/* append text as a line of the given role */
+void tui_session_log_as(tui_session *s, int role, const char *text);
+/* the k-th most recent history entry (k = 0 is the newest), NULL past the end */
+const char *tui_session_history(const tui_session *s, int k);
+/* the step metrics of the latest (0) or previous (1) result: NULL while it
+   runs, when there is none, or when they could not be computed */
+struct eha_stepinfo;
+const struct eha_stepinfo *tui_session_stepinfo(const tui_session *s, int which);
+/* a value in SI written for the Parameters screen in a readable unit of
+   the parameter's SI unit (4.5e-3 "m^2" is "45 cm^2", which the units parser reads back); buf returned */
+const char *tui_session_format(double value, const char *unit, char *buf, size_t n);
 
 #endif

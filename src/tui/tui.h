@@ -57,7 +57,35 @@ struct tui {
 	/* live drawing and its rate */
 	double frame_time;                 /* s per frame of the last run (the bench's fps) */
 	long frames;
+	/* added by tui.c: the partial result while a run is in progress (the
+	   progress callback's argument; valid only while s->running), else NULL.
+	   Screens read results through tui_result(). */
+	const struct eha_result *live;
+	double speed;                      /* playback: simulated s per wall s (0: as fast as it computes) */
+	double run_start;                  /* monotonic s when the run began */
+	double run_waited;                 /* s of the run spent pacing and drawing (not solving) */
+	double draw_time;                  /* s spent drawing frames during the last run */
+	long frames_drawn;                 /* frames of the last run */
+	int redraw;                        /* something changed: draw the next frame */
+	int min_rows, min_cols;            /* the smallest usable terminal */
 };
+
+/* extra colour roles of the workbench, after the canvas roles (canvas.h
+   EHA_ROLE_COUNT = 16); tui_text takes either kind */
+enum {
+	TUI_ROLE_TITLE = 16,               /* screen titles, bold */
+	TUI_ROLE_STATUS,                   /* the status bar */
+	TUI_ROLE_ERROR,                    /* error messages */
+	TUI_ROLE_KEY,                      /* key names in help texts */
+	TUI_ROLE_DIM,                      /* values not yet known, hints */
+	TUI_ROLE_GOOD,                     /* a requirement that holds */
+	TUI_ROLE_BAD,                      /* a requirement that fails */
+	TUI_ROLE_SELECT,                   /* a selected row (reverse) */
+	TUI_ROLE_COUNT
+};
+#define TUI_ROLE_NONE 0                /* the terminal's own colours (EHA_ROLE_NONE) */
+#define TUI_MIN_ROWS 16
+#define TUI_MIN_COLS 60
 
 /* options of `ehalab tui FILE`, or of `ehalab` with no command */
 typedef struct tui_opts {
@@ -74,6 +102,18 @@ void tui_blit(tui *t, const struct eha_canvas *c, int y, int x);
 /* text at (y, x) in a colour role (canvas.h roles), clipped to the terminal */
 void tui_text(tui *t, int y, int x, int role, const char *text);
 /* the status line message (error: shown as an error until the next key) */
-void tui_status(tui *t, int error, const char *fmt, ...);
+void tui_status(tui *t, int error, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* a key for a line being edited (Parameters value, Console prompt; screen_params.c):
+   1 when it was a line-editing key; bytes >= 0x20 are inserted */
+int tui_line_key(char *e, size_t cap, int *pos, int ch);
+
+/* added by tui.c: the latest result (which = 0; while a run is in progress,
+   the partial result that grows as it runs) or the previous one (which = 1,
+   the overlay); NULL when there is none */
+const struct eha_result *tui_result(const tui *t, int which);
+/* the samples of a channel of a result ("x", "x_ref", "P_shaft"), NULL if absent */
+const double *tui_series(const struct eha_result *r, const char *channel, int *n);
+/* the canvas pixel mode for this terminal: braille with UTF-8, else ASCII */
+int tui_pixmode(const tui *t);
 
 #endif

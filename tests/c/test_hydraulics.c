@@ -86,7 +86,7 @@ static void test_fluid(void)
 	       "viscosity: -60 degC refused: %s", err.msg);
 	v.temperature = 423.15;
 	tap_ok(eha_params_check(&eha_viscosity_desc, &v, &err) < 0, "viscosity: the component check refuses 150 degC");
-	tap_contains(err.msg, "fluid.viscosity", "viscosity: message names the component");
+	tap_contains(err.msg, "fluid: ", "viscosity: message names the component");
 	v.temperature = -10.0;
 	tap_ok(eha_params_check(&eha_viscosity_desc, &v, &err) < 0, "viscosity: negative kelvin refused by the range");
 	tap_contains(err.msg, "(accepted: > 0 K)", "viscosity: message gives the range of 'temperature'");
