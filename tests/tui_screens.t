@@ -92,6 +92,22 @@ else
 	like "$S" "no operating points stated" "Operating points: says that none are stated"
 fi
 
+# g: both planes to gnuplot (a PNG under --out without a display)
+if command -v gnuplot >/dev/null 2>&1; then
+	tm send-keys -t w g
+	wait_for "ehalab-operating-points-1.png" 15; ok $? "Operating points: g writes the plot and says where"
+	[ "$(head -c 4 "$T/ehalab-operating-points-1.png" 2>/dev/null | tail -c 3)" = PNG ]; ok $? "... a PNG file"
+	tm send-keys -t w 2
+	wait_for "Power flow" 5
+	tm send-keys -t w g
+	wait_for "ehalab-power-1.png" 15; ok $? "Power: g writes the power terms over time"
+	[ "$(head -c 4 "$T/ehalab-power-1.png" 2>/dev/null | tail -c 3)" = PNG ]; ok $? "... a PNG file"
+	tm send-keys -t w 3
+	wait_for "rpm" 5
+else
+	ok 0 "# skip gnuplot is not installed"
+fi
+
 # a narrow terminal stacks the planes
 tm resize-window -t w -x 90 -y 50
 sleep 0.5

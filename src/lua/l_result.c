@@ -321,7 +321,7 @@ static int r_plot(lua_State *L)
 				ys[k] = y[k] * scale[p];
 			series[p][s] = (eha_plot_series){ labels[p][s], eha_result_series(r, 0), ys, r->n };
 		}
-		panels[p] = (eha_plot_panel){ ylabel[p], nser[p], series[p] };
+		panels[p] = (eha_plot_panel){ ylabel[p], nser[p], series[p], NULL };
 	}
 	eha_plot plot = { title, xlabel, npanels, panels, output, width, height };
 	eha_err err;

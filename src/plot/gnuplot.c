@@ -203,8 +203,10 @@ static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 	block = 0;
 	for (i = 0; i < p->npanels; i++) {
 		const eha_plot_panel *pa = &p->panels[i];
-		/* stacked panels share x: label only the bottom one */
-		if (gp_set_text(f, "xlabel", i == p->npanels - 1 ? p->xlabel : NULL, err) != 0 ||
+		/* stacked panels share x: label only the bottom one, unless a
+		   panel has its own x axis */
+		const char *xl = pa->xlabel ? pa->xlabel : i == p->npanels - 1 ? p->xlabel : NULL;
+		if (gp_set_text(f, "xlabel", xl, err) != 0 ||
 		    gp_set_text(f, "ylabel", pa->ylabel, err) != 0)
 			return -1;
 		fputs("plot ", f);

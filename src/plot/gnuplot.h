@@ -24,6 +24,7 @@ typedef struct eha_plot_panel {
 	const char *ylabel;		/* NULL: none */
 	int nseries;			/* >= 1 */
 	const eha_plot_series *series;
+	const char *xlabel;		/* a panel with its own x axis (NULL: the figure's, on the bottom panel) */
 } eha_plot_panel;
 
 typedef struct eha_plot {

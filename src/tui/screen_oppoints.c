@@ -16,10 +16,12 @@
 */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <lauxlib.h>
 
+#include "plot/gnuplot.h"
 #include "tui/canvas.h"
 #include "tui/limits.h"
 #include "tui/tui.h"
@@ -297,8 +299,107 @@ static void draw(tui *t, int rows, int cols)
 	eha_canvas_free(cv);
 }
 
+/*
+** 'g': both planes to gnuplot, one panel each with its own x axis: torque
+** over speed (trajectory, peak limit or stationary curve, OP points) and
+** force over velocity (trajectory, the requirement envelope).
+*/
+static int export_plot(tui *t, const char *path, eha_err *err)
+{
+	const tui_session *s = t->s;
+	const eha_result *r = tui_result(t, 0);
+	int n = 0, nt = 0, nf = 0;
+	const double *ws = r ? tui_series(r, "w", &n) : NULL;
+	const double *ts = series2(r, "T_motor", "T_shaft", &nt);
+	const double *vs = r ? tui_series(r, "v", &nf) : NULL;
+	const double *fs = r ? tui_series(r, "F_load", &nf) : NULL;
+	if (r == NULL || vs == NULL || fs == NULL)
+		return eha_err_set(err, "no run to plot yet (r runs the step test)");
+	if (nt < n)
+		n = nt;
+	double *buf = malloc(sizeof(double) * (size_t)(2 * n + 2 * nf + 4 * NCURVE + 64));
+	if (buf == NULL)
+		return eha_err_set(err, "out of memory for the plot");
+	double *rpm = buf, *tq = buf + n, *vmm = buf + 2 * n, *fkn = vmm + nf, *cw = fkn + nf, *chi = cw + NCURVE,
+	       *clo = chi + NCURVE, *ex = clo + NCURVE, *ey = ex + 8, *ox = ey + 8, *oy = ox + 4, *cx = oy + 4, *cy = cx + 15;
+	for (int k = 0; ws && ts && k < n; k++) {
+		rpm[k] = ws[k] * RPM;
+		tq[k] = ts[k];
+	}
+	for (int k = 0; k < nf; k++) {
+		vmm[k] = vs[k] * 1e3;
+		fkn[k] = fs[k] / 1e3;
+	}
+	eha_plot_series ms[4], fsr[3];
+	int nm = 0, nfs = 0;
+	if (ws && ts)
+		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n };
+	if (lim_ok) {
+		double wm = eha_limits_speed_max(&lim);
+		if (!isfinite(wm))
+			wm = 1.2 * (n ? fabs(ws[n - 1]) : 1.0);
+		for (int k = 0; k < NCURVE; k++) {
+			double w = -wm + 2.0 * wm * k / (NCURVE - 1), lo, hi;
+			cw[k] = w * RPM;
+			if (eha_limits_torque_range(&lim, w, &lo, &hi) != 0 || !isfinite(lo) || !isfinite(hi))
+				lo = hi = NAN;
+			chi[k] = hi;
+			clo[k] = lo;
+		}
+		ms[nm++] = (eha_plot_series){ lim.kind == EHA_LIM_INDUCTION ? "stationary curve" : "peak limit", cw, chi, NCURVE };
+		if (lim.kind != EHA_LIM_INDUCTION)
+			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE };
+	}
+	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf };
+	/* the envelope through the stated points, in velocity order, closed to F = 0 */
+	int ne = 0, no = 0;
+	for (int i = 0; i < 3; i++)
+		if (s->req.op[i].given) {
+			ex[ne] = s->req.op[i].velocity * 1e3;
+			ey[ne++] = s->req.op[i].force / 1e3;
+			if (lim_ok && eha_limits_op_motor(&lim, s->req.op[i].force, s->req.op[i].velocity, &oy[no], &ox[no]) == 0)
+				ox[no] *= RPM, no++;
+		}
+	for (int i = 1; i < ne; i++)
+		for (int j = i; j > 0 && ex[j] < ex[j - 1]; j--) {
+			double a = ex[j], b = ey[j];
+			ex[j] = ex[j - 1], ey[j] = ey[j - 1];
+			ex[j - 1] = a, ey[j - 1] = b;
+		}
+	if (ne > 0) {
+		ex[ne] = ex[ne - 1];
+		ey[ne++] = 0.0;
+		fsr[nfs++] = (eha_plot_series){ "requirement envelope (OP0-OP2)", ex, ey, ne };
+	}
+	/* each operating point as a small cross (the writer draws lines; a
+	   non-finite point separates the strokes) */
+	if (no > 0) {
+		double dx = 0.02 * (fabs(ox[0]) + 1000.0), dy = 0.03 * (fabs(oy[0]) + 1.0);
+		int m = 0;
+		for (int i = 0; i < no; i++) {
+			double px[5] = { ox[i] - dx, ox[i] + dx, NAN, ox[i], ox[i] };
+			double py[5] = { oy[i], oy[i], NAN, oy[i] - dy, oy[i] + dy };
+			for (int k = 0; k < 5; k++, m++) {
+				cx[m] = px[k];
+				cy[m] = py[k];
+			}
+		}
+		ms[nm++] = (eha_plot_series){ "OP0-OP2 through the pump (T = D F/A, n = A v/D)", cx, cy, m };
+	}
+	eha_plot_panel panels[2] = {
+		{ "T [N m]", nm, ms, "n [rpm]" },
+		{ "F [kN]", nfs, fsr, "v [mm/s]" },
+	};
+	char title[160];
+	snprintf(title, sizeof title, "Operating points: %s", s->nact > 0 ? s->act[s->cur].name : "actuator");
+	eha_plot gp = { .title = title, .npanels = nm > 0 ? 2 : 1, .panels = nm > 0 ? panels : panels + 1, .output = path };
+	int rc = eha_plot_run(&gp, NULL, err);
+	free(buf);
+	return rc;
+}
+
 const tui_screen tui_screen_oppoints = {
 	"Operating points", '3',
 	NULL,   /* no keys of its own: r runs, and the trajectories grow while it runs */
-	draw, NULL, NULL
+	draw, NULL, export_plot
 };

@@ -22,6 +22,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "plot/gnuplot.h"
+#include "study/run.h"
 #include "tui/canvas.h"
 #include "tui/powerflow.h"
 #include "tui/tui.h"
@@ -311,11 +313,41 @@ static int on_key(tui *t, int ch)
 	}
 }
 
+/*
+** 'g': the power terms over the run to gnuplot, W against t: the inputs and
+** the output in one panel, every loss in the other (the stored terms are
+** the difference, and the balance residual is in the status line).
+*/
+static int export_plot(tui *t, const char *path, eha_err *err)
+{
+	const eha_result *r = tui_result(t, 0);
+	if (r == NULL || r->n < 2)
+		return eha_err_set(err, "no run to plot yet (r runs the step test)");
+	const eha_system_class *cls = r->cls;
+	eha_plot_series io[EHA_MAX_POWER], loss[EHA_MAX_POWER];
+	int nio = 0, nloss = 0;
+	const double *ts = eha_result_series(r, 0);
+	for (int i = 0; i < cls->npower; i++) {
+		const eha_power_term *pt = &cls->power[i];
+		const double *y = eha_result_series(r, 1 + cls->noutputs + i);
+		eha_plot_series sr = { pt->name, ts, y, r->n };
+		if (pt->kind == EHA_PW_LOSS)
+			loss[nloss++] = sr;
+		else if (pt->kind != EHA_PW_STORED)
+			io[nio++] = sr;
+	}
+	eha_plot_panel panels[2] = { { "input, output [W]", nio, io, NULL }, { "losses [W]", nloss, loss, NULL } };
+	char title[160];
+	snprintf(title, sizeof title, "Power flow: %s", t->s->nact > 0 ? t->s->act[t->s->cur].name : "actuator");
+	eha_plot gp = { .title = title, .xlabel = "t [s]", .npanels = nloss > 0 ? 2 : 1, .panels = panels, .output = path };
+	return eha_plot_run(&gp, NULL, err);
+}
+
 const tui_screen tui_screen_power = {
 	"Power", '2',
 	"i           bars: instantaneous / average over 0..t\n"
 	"Left Right  move the time cursor by 1 % of the run (Shift, PgUp PgDn: 10 %)\n"
 	"Home End    the start / the end of the run (the end follows a live run)\n"
 	"Up Down     scroll the stages when they do not fit\n",
-	draw, on_key, NULL
+	draw, on_key, export_plot
 };

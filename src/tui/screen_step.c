@@ -311,7 +311,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2 };
 		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2 };
 	}
-	eha_plot_panel panel = { "x [mm]", ns, ser };
+	eha_plot_panel panel = { "x [mm]", ns, ser, NULL };
 	char title[160];
 	snprintf(title, sizeof title, "Step response: %s", s->nact > 0 ? s->act[s->cur].name : "actuator");
 	eha_plot gp = { .title = title, .xlabel = "t [s]", .npanels = 1, .panels = &panel, .output = path };

@@ -154,7 +154,7 @@ static void test_stream(void)
 	static const double x[] = { 0.1, 0.5, 1.0 }, y[] = { 1.0 / 3.0, 0.0 / 0.0, -2.5e-7 };
 	eha_plot_series s1[] = { { "MARKp_1 it's", x, y, 3 }, { NULL, x, x, 3 } };
 	eha_plot_series s2[] = { { "MARKq^2", x, y, 2 } };
-	eha_plot_panel pa[] = { { "MARKy [Pa]", 2, s1 }, { "MARKz", 1, s2 } };
+	eha_plot_panel pa[] = { { "MARKy [Pa]", 2, s1, NULL }, { "MARKz", 1, s2, NULL } };
 	eha_plot p = { "MARK title `x` system('id')", "MARK t [s]", 2, pa, "out/step.png", 0, 0 };
 	eha_err err;
 	char *s, *bare;
@@ -229,7 +229,7 @@ static int run_txt(const char *out, const char *title, const char *xlabel, const
 {
 	static double x[50], y[50];
 	eha_plot_series s = { legend, x, y, 50 };
-	eha_plot_panel pa = { "p [MPa]", 1, &s };
+	eha_plot_panel pa = { "p [MPa]", 1, &s, NULL };
 	eha_plot p = { title, xlabel, 1, &pa, out, 0, 0 };
 	for (int i = 0; i < 50; i++) {
 		x[i] = i * 0.02;
@@ -251,7 +251,7 @@ static void test_run(void)
 	{
 		double x[2] = { 0, 1 };
 		eha_plot_series s = { "a", x, x, 2 };
-		eha_plot_panel pa = { NULL, 1, &s };
+		eha_plot_panel pa = { NULL, 1, &s, NULL };
 		eha_plot p = { "t", NULL, 1, &pa, path_in("never.png"), 0, 0 };
 		FILE *f = tmpfile();
 		tap_ok(eha_plot_run(&p, f, &err) == 0 && ftell(f) > 0 && !exists(p.output),
@@ -300,7 +300,7 @@ static void test_run(void)
 	/* a real gnuplot error: nothing to plot */
 	{
 		eha_plot_series s = { "empty", NULL, NULL, 0 };
-		eha_plot_panel pa = { NULL, 1, &s };
+		eha_plot_panel pa = { NULL, 1, &s, NULL };
 		eha_plot p = { "t", NULL, 1, &pa, path_in("empty.txt"), 0, 0 };
 		rc = eha_plot_run(&p, NULL, &err);
 		tap_ok(rc == -1, "empty series: real gnuplot fails");
@@ -336,7 +336,7 @@ static void test_png_svg(void)
 {
 	static double x[100], y[100];
 	eha_plot_series s = { "Q [L/min]", x, y, 100 };
-	eha_plot_panel pa[2] = { { "Q", 1, &s }, { "p", 1, &s } };
+	eha_plot_panel pa[2] = { { "Q", 1, &s, NULL }, { "p", 1, &s, NULL } };
 	eha_plot p = { "pump", "t [s]", 2, pa, NULL, 400, 300 };
 	char terms[4096] = "";
 	size_t len;
@@ -376,7 +376,7 @@ static void test_fail(void)
 {
 	static double x[200000];
 	eha_plot_series s = { "a", x, x, 200000 };
-	eha_plot_panel pa = { NULL, 1, &s };
+	eha_plot_panel pa = { NULL, 1, &s, NULL };
 	eha_plot p = { "t", NULL, 1, &pa, NULL, 0, 0 };
 	char *stub = path_in("stub.sh");
 	eha_err err;
