@@ -322,19 +322,9 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	if (!s->open_loop && isnan(a->out_gain))
 		return eha_err_set(err, "%s: closed loop needs a control output gain: 'voltage_gain' (valve command V per m) "
 		                   "or 'flow_gain' (m^2/s)", arch);
-	s->fn_failed = 0;
-	/* the rest position: the command before it starts (a function is asked at t = 0) */
-	double x0 = s->open_loop ? 0.0 : eha_system_command(s, s->command_fn ? 0.0 : -INFINITY);
-	if (s->open_loop && !(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
-		x0 = 0.5 * (a->rod.cyl.x_min + a->rod.cyl.x_max);
-	if (s->fn_failed)
-		return eha_err_set(err, "%s: the command function failed", arch);
-	if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
-		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m",
-		                   arch, x0, a->rod.cyl.x_min, a->rod.cyl.x_max);
-	double f_ext = eha_system_load(s, 0.0, x0, 0.0);
-	if (s->fn_failed)
-		return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
+	double x0, f_ext;
+	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &x0, &f_ext, err) < 0)
+		return -1;
 	full[X] = x0;
 	/*
 	** At rest, spool centred: the valve's leakage flows through both lines.

@@ -304,19 +304,9 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 {
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
 	double full[NFULL] = { 0 };
-	s->fn_failed = 0;
-	/* the rest position: the command before it starts (a function is asked at t = 0) */
-	double x0 = s->open_loop ? 0.0 : eha_system_command(s, s->command_fn ? 0.0 : -INFINITY);
-	if (s->fn_failed)
-		return eha_err_set(err, "%s: the command function failed at t = 0 s", a->cls.architecture);
-	if (s->open_loop && !(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
-		x0 = 0.5 * (a->rod.cyl.x_min + a->rod.cyl.x_max);
-	if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
-		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m",
-		                   a->cls.architecture, x0, a->rod.cyl.x_min, a->rod.cyl.x_max);
-	double f_ext = eha_system_load(s, 0.0, x0, 0.0);
-	if (s->fn_failed)
-		return eha_err_set(err, "%s: the load function failed at t = 0 s", a->cls.architecture);
+	double x0, f_ext;
+	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &x0, &f_ext, err) < 0)
+		return -1;
 	full[X] = x0;
 	eha_rod_rest_pressures(&a->rod, x0, f_ext, a->res.pressure, &full[PA], &full[PB]);
 	double dp = full[PA] - full[PB];
@@ -353,7 +343,6 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	if (a->shaft_hybrid && fabs(full[W]) > 0.0)
 		a->shaft = full[W] > 0 ? 1 : -1;
 	s->u_hold = 0.0;
-	s->fn_failed = 0;
 	compress(a, full, y);
 	if (eha_system_sample(s, 0.0, y, 1) < 0)
 		return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);

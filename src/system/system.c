@@ -122,3 +122,21 @@ int eha_layout_output(const eha_layout *l, const char *name)
 			return k;
 	return -1;
 }
+
+int eha_system_rest(eha_system *s, double x_min, double x_max, double *x0, double *f_ext, eha_err *err)
+{
+	const char *arch = s->cls->architecture;
+	s->fn_failed = 0;
+	double x = s->open_loop ? 0.0 : eha_system_command(s, s->command_fn ? 0.0 : -INFINITY);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the command function failed at t = 0 s", arch);
+	if (s->open_loop && !(x >= x_min && x <= x_max))
+		x = 0.5 * (x_min + x_max);
+	if (!(x >= x_min && x <= x_max))
+		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m", arch, x, x_min, x_max);
+	*f_ext = eha_system_load(s, 0.0, x, 0.0);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
+	*x0 = x;
+	return 0;
+}

@@ -133,6 +133,14 @@ double eha_system_control(eha_system *s, const eha_pid *c, double t, double e, d
 */
 int eha_system_sample(eha_system *s, double t, const double *y, int at_start);
 
+/*
+** The rest state at the start of a run on the stroke [x_min, x_max]: the
+** position (the command before it starts; a command function is asked at
+** t = 0; open loop: mid-stroke unless 0 is on the stroke) and the external
+** load there.  0, or -1 with a message naming the architecture.
+*/
+int eha_system_rest(eha_system *s, double x_min, double x_max, double *x0, double *f_ext, eha_err *err);
+
 /* the kept output called name, -1 if absent */
 int eha_layout_output(const eha_layout *l, const char *name);
 

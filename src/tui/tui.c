@@ -647,6 +647,35 @@ static void show_screen(tui *t, int k)
 	t->redraw = 1;
 }
 
+/* the keys that act the same whether a run plays or not: playback speed,
+   help, and the screens; 1 when ch was one of them */
+static int view_key(tui *t, int ch)
+{
+	switch (ch) {
+	case '+': case '=':
+		set_speed(t, 1);
+		return 1;
+	case '-': case '_':
+		set_speed(t, -1);
+		return 1;
+	case '?': case KEY_F(1):
+		t->help = 1;
+		return 1;
+	case '\t':
+		show_screen(t, (t->screen + 1) % nscreens());
+		return 1;
+	case KEY_BTAB:
+		show_screen(t, (t->screen + nscreens() - 1) % nscreens());
+		return 1;
+	}
+	for (int k = 0; tui_screens[k]; k++)
+		if (ch == tui_screens[k]->key || ch == KEY_F(2 + k)) {
+			show_screen(t, k);
+			return 1;
+		}
+	return 0;
+}
+
 /* keys while a run plays: screens, help, speed, resize, stop, quit */
 static void run_key(tui *t, int ch)
 {
@@ -668,25 +697,8 @@ static void run_key(tui *t, int ch)
 		s->stop_request = 1;
 		t->quit = 1;
 		break;
-	case '+': case '=':
-		set_speed(t, 1);
-		break;
-	case '-': case '_':
-		set_speed(t, -1);
-		break;
-	case '?': case KEY_F(1):
-		t->help = 1;
-		break;
-	case '\t':
-		show_screen(t, (t->screen + 1) % nscreens());
-		break;
-	case KEY_BTAB:
-		show_screen(t, (t->screen + nscreens() - 1) % nscreens());
-		break;
 	default:
-		for (int k = 0; tui_screens[k]; k++)
-			if (ch == tui_screens[k]->key || ch == KEY_F(2 + k))
-				show_screen(t, k);
+		view_key(t, ch);
 		break;
 	}
 	t->redraw = 1;
@@ -931,12 +943,6 @@ static void on_key(tui *t, int ch)
 	case 'x': case 'X': case 27:
 		tui_status(t, 0, "no run in progress");
 		break;
-	case '+': case '=':
-		set_speed(t, 1);
-		break;
-	case '-': case '_':
-		set_speed(t, -1);
-		break;
 	case 'a':
 		next_actuator(t, 1);
 		break;
@@ -954,21 +960,9 @@ static void on_key(tui *t, int ch)
 	case 'g': case 'G':
 		do_export(t);
 		break;
-	case '?': case KEY_F(1):
-		t->help = 1;
-		break;
-	case '\t':
-		show_screen(t, (t->screen + 1) % nscreens());
-		break;
-	case KEY_BTAB:
-		show_screen(t, (t->screen + nscreens() - 1) % nscreens());
-		break;
 	default:
-		for (int k = 0; tui_screens[k]; k++)
-			if (ch == tui_screens[k]->key || ch == KEY_F(2 + k)) {
-				show_screen(t, k);
-				return;
-			}
+		if (view_key(t, ch))
+			return;
 		if (ch >= 0x20 && ch < 0x7f)
 			tui_status(t, 0, "key '%c' does nothing here (? lists the keys)", ch);
 		break;
