@@ -70,7 +70,8 @@ local function build(opts)
     -- Position PI to the valve command (Table 5's gains have no units):
     -- K_loop = voltage_gain K_v K_q / A = 80 1/s, as the EHA example, far
     -- below the hydraulic mode's stability limit 2 zeta_h w_h ~ 590 1/s
-    control = eha.control.pi { kp = 1, ki = 5, voltage_gain = K_loop * A / (K_v * K_q) },
+    -- deadband: the position sensor's accuracy (Table 10: 0.05 mm), as the EHA
+    control = eha.control.pi { kp = 1, ki = 5, voltage_gain = K_loop * A / (K_v * K_q), deadband = "0.05 mm" },
   }
 end
 

@@ -73,7 +73,10 @@ local act = eha.actuator {
   -- a quarter of the speed loop's ~50 Hz (314 rad/s) and far below the
   -- 600 Hz hydraulic mode, and an integral that removes the load-dependent
   -- error within ~0.2 s.
-  control = eha.control.pi { kp = 1, ki = 5, speed_gain = K_v * A / D },
+  -- The deadband is the position sensor's accuracy (Table 11: 0.05 mm): a
+  -- real controller cannot act on less, and without it the PI and the
+  -- speed loop hunt against the 377 N break-away force (stick-slip).
+  control = eha.control.pi { kp = 1, ki = 5, speed_gain = K_v * A / D, deadband = "0.05 mm" },
 }
 
 -- Table 3, load amplitudes x 10 (NOTES.md); the force leads the displacement

@@ -53,6 +53,8 @@ static int pid_check(void *obj, eha_err *err)
 #define COMMON \
 	{ "kp", &EHA_DIM_NONE, offsetof(eha_pid, kp), 0, 0, INFINITY, \
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "", "proportional gain" }, \
+	{ "deadband", &EHA_DIM_LENGTH, offsetof(eha_pid, deadband), 0.0, 0, INFINITY, \
+	  0, "m", "position errors within +-deadband count as zero (e.g. the sensor resolution)" }, \
 	{ "feedforward", &EHA_DIM_TIME, offsetof(eha_pid, feedforward), 0.0, 0, INFINITY, \
 	  0, "s", "command-velocity feedforward k_ff: adds k_ff dx_ref/dt" }, \
 	{ "output_max", &EHA_DIM_LENGTH, offsetof(eha_pid, output_max), 0, 0, INFINITY, \

@@ -33,6 +33,7 @@ typedef struct eha_pid {
 	double voltage_gain;      /* V/m     } */
 	double displacement_gain; /* m^2/rad } */
 	double sample_rate;       /* Hz, discrete (Lua) controllers only */
+	double deadband;          /* m: errors within it count as zero (0: none) */
 } eha_pid;
 
 typedef enum eha_ctrl_output {
@@ -40,6 +41,21 @@ typedef enum eha_ctrl_output {
 } eha_ctrl_output;
 
 extern const eha_component_desc eha_p_desc, eha_pi_desc, eha_pid_desc, eha_ctrl_lua_desc;
+
+/*
+** The error the law acts on: zero within +-deadband, e -+ deadband outside
+** (continuous, so the solver sees no jump).  A deadband of the order of the
+** position sensor's resolution stops the limit cycle a PI loop hunts in
+** against static friction, as a real controller's quantised measurement
+** does.
+*/
+static inline double eha_pid_error(const eha_pid *c, double e)
+{
+	double d = c->deadband;
+	if (!(d > 0.0))
+		return e;
+	return e > d ? e - d : e < -d ? e + d : 0.0;
+}
 
 /* which output gain is given, and its value */
 eha_ctrl_output eha_pid_output(const eha_pid *c, double *gain);

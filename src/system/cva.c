@@ -424,7 +424,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	D_[PT] = beta / a->vol_t * (vf.q_t - q_ret);
 	D_[PS] = ss.dps;
 	D_[Z] = rf.zd;
-	D_[XI] = windup ? 0.0 : e;
+	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
 	compress(a, D_, ydot);
 	if (out == NULL && pw == NULL)
 		return 0;

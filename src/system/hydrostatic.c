@@ -485,7 +485,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	D_[PA] = beta / va * (q_a - AA * v);
 	D_[PB] = beta / vb * (q_b + AB * v);
 	D_[Z] = rf.zd;
-	D_[XI] = windup ? 0.0 : e;
+	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
 	compress(a, D_, ydot);
 	if (out == NULL && pw == NULL)
 		return 0;

@@ -85,6 +85,7 @@ double eha_system_control(eha_system *s, const eha_pid *c, double t, double e, d
                           double *u_raw, int *limited)
 {
 	double u;
+	e = eha_pid_error(c, e);
 	if (s->sample_fn)
 		u = s->u_hold;
 	else {

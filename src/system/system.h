@@ -120,8 +120,9 @@ void eha_layout_compress(const eha_layout *l, const double *full, double *y);
 /*
 ** The position controller's output u (m), before the output gain: the
 ** discrete controller's held value, or the P/PI/PID law of c on the error e
-** with its integral, the command's rate and the rod velocity v; then
-** output_max (*limited set when it clips).  Shared by every architecture.
+** (after its deadband) with its integral, the command's rate and the rod
+** velocity v; then output_max (*limited set when it clips).  Shared by
+** every architecture.
 */
 double eha_system_control(eha_system *s, const eha_pid *c, double t, double e, double integral, double v,
                           double *u_raw, int *limited);

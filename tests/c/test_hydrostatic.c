@@ -212,6 +212,14 @@ int main(void)
 	tap_ok(E_damp > 0.0, "damper: dissipates %.3g J", E_damp);
 	free(R.r.data);
 
+	/* the controller's deadband: zero inside, continuous outside */
+	eha_pid db = { .deadband = 1e-3 };
+	tap_ok(eha_pid_error(&db, 0.5e-3) == 0.0 && eha_pid_error(&db, -1e-3) == 0.0, "deadband: errors within it are 0");
+	tap_near(eha_pid_error(&db, 2.5e-3), 1.5e-3, 1e-15, "deadband: e - d outside");
+	tap_near(eha_pid_error(&db, -2.5e-3), -1.5e-3, 1e-15, "deadband: e + d below");
+	db.deadband = 0.0;
+	tap_ok(eha_pid_error(&db, 0.5e-3) == 0.5e-3, "deadband 0: the error as it is");
+
 	/* impossible combinations */
 	eha_err err;
 	make_sm(&a);
