@@ -127,14 +127,6 @@ if ... == "yang2024_cva" then return M end
 
 -- ------------------------------------------------------------ procedures
 
-local function mean_over(r, name, t0, t1)
-  local ts, ys = r:series("t"), r:series(name)
-  local acc, n = 0, 0
-  for k = 1, r.n do
-    if ts[k] >= t0 and ts[k] <= t1 then acc = acc + ys[k]; n = n + 1 end
-  end
-  return acc / n
-end
 
 test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", function(t)
   local rows = {}
@@ -149,14 +141,14 @@ test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", 
     local lag = w / math.sqrt(w * w + K_loop * K_loop)   -- the first-order loop's |e/x|
     t:max("CVA-LS-TRK-" .. c.id, "tracking error, test (" .. c.id .. ")", err / c.x0, 1.5 * lag + 0.02)
     t:max("CVA-LS-BAL-" .. c.id, "energy balance residual, test (" .. c.id .. ")", math.abs(r.balance.relative), 0.005)
-    local P_out, P_in = mean_over(r, "P_load", T, 3 * T), mean_over(r, "P_supply", T, 3 * T)
+    local P_out, P_in = r:mean("P_load", T, 3 * T), r:mean("P_supply", T, 3 * T)
     local P_expect = 0.5 * c.F0 * c.x0 * w
     t:near("CVA-LS-POUT-" .. c.id, "mean output power, test (" .. c.id .. ")", P_out, P_expect, 0.1 * P_expect)
     t:within("CVA-LS-EFF-" .. c.id, "efficiency P_out/P_supply, test (" .. c.id .. ")", P_out / P_in, 0.0, 1.0)
     rows[#rows + 1] = { c.id, P_in, P_out,
-      mean_over(r, "P_pressure_line", T, 3 * T) + mean_over(r, "P_return_line", T, 3 * T),
-      mean_over(r, "P_valve_throttling", T, 3 * T), mean_over(r, "P_valve_leakage", T, 3 * T),
-      mean_over(r, "P_friction", T, 3 * T) + mean_over(r, "P_cylinder_leakage", T, 3 * T) }
+      r:mean("P_pressure_line", T, 3 * T) + r:mean("P_return_line", T, 3 * T),
+      r:mean("P_valve_throttling", T, 3 * T), r:mean("P_valve_leakage", T, 3 * T),
+      r:mean("P_friction", T, 3 * T) + r:mean("P_cylinder_leakage", T, 3 * T) }
   end
   print("load-spectrum tests, mean over two periods (predictions):")
   print("test  P_supply    P_out     lines     throttling  valve leak  cylinder  efficiency")
@@ -167,7 +159,7 @@ test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", 
   -- the engine-driven pump behind the same actuator (4.3): 85 % more to pay
   local r = assert(spectrum(tests[1], with_edp))
   local T = 1 / tests[1].f
-  local P_shaft, P_out = mean_over(r, "P_supply", T, 3 * T), mean_over(r, "P_load", T, 3 * T)
+  local P_shaft, P_out = r:mean("P_supply", T, 3 * T), r:mean("P_load", T, 3 * T)
   t:max("CVA-EDP-BAL", "energy balance with the EDP, test (a)", math.abs(r.balance.relative), 0.005)
   print(string.format("with the EDP (85 %%), test (a): %.1f W at the pump shaft, efficiency %.1f %%",
     P_shaft, 100 * P_out / P_shaft))

@@ -127,15 +127,6 @@ if ... == "yang2024_eha" then return M end
 
 -- ------------------------------------------------------------ procedures
 
--- average of a power channel over the last two periods
-local function mean_over(r, name, t0, t1)
-  local ts, ys = r:series("t"), r:series(name)
-  local acc, n = 0, 0
-  for k = 1, r.n do
-    if ts[k] >= t0 and ts[k] <= t1 then acc = acc + ys[k]; n = n + 1 end
-  end
-  return acc / n
-end
 
 test.procedure("Yang 2024 EHA: five load-spectrum tests (Table 3, loads x 10)", function(t)
   local rows = {}
@@ -153,13 +144,13 @@ test.procedure("Yang 2024 EHA: five load-spectrum tests (Table 3, loads x 10)", 
     for k = 1, r.n do if ts[k] >= 2 * T then err = math.max(err, math.abs(xs[k] - xr[k])) end end
     t:max("EHA-LS-TRK-" .. c.id, "tracking error, test (" .. c.id .. ")", err / c.x0, 1.5 * lag + 0.02)
     t:max("EHA-LS-BAL-" .. c.id, "energy balance residual, test (" .. c.id .. ")", math.abs(r.balance.relative), 0.005)
-    local P_out = mean_over(r, "P_load", T, 3 * T)
-    local P_in = mean_over(r, "P_electrical", T, 3 * T)
+    local P_out = r:mean("P_load", T, 3 * T)
+    local P_in = r:mean("P_electrical", T, 3 * T)
     local row = { c.id, P_in, P_out,
-      mean_over(r, "P_pump_leakage", T, 3 * T) + mean_over(r, "P_pump_friction", T, 3 * T),
-      mean_over(r, "P_motor_copper", T, 3 * T) + mean_over(r, "P_motor_iron", T, 3 * T),
-      mean_over(r, "P_driver_switching", T, 3 * T) + mean_over(r, "P_driver_conduction", T, 3 * T),
-      mean_over(r, "P_friction", T, 3 * T) + mean_over(r, "P_cylinder_leakage", T, 3 * T) }
+      r:mean("P_pump_leakage", T, 3 * T) + r:mean("P_pump_friction", T, 3 * T),
+      r:mean("P_motor_copper", T, 3 * T) + r:mean("P_motor_iron", T, 3 * T),
+      r:mean("P_driver_switching", T, 3 * T) + r:mean("P_driver_conduction", T, 3 * T),
+      r:mean("P_friction", T, 3 * T) + r:mean("P_cylinder_leakage", T, 3 * T) }
     rows[#rows + 1] = row
     -- the work done on the load, (1/2) F0 x0 w per unit time for F in phase with v
     local P_expect = 0.5 * c.F0 * c.x0 * 2 * math.pi * c.f
