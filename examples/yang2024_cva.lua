@@ -78,22 +78,9 @@ end
 local act = build()
 local with_edp = build { edp = true }
 
--- Table 3 with loads x 10 (NOTES.md), F in phase with the velocity
-local tests = {
-  { id = "a", f = 0.1, x0 = 37.5e-3, F0 = 50e3 },
-  { id = "b", f = 0.2, x0 = 25e-3, F0 = 30e3 },
-  { id = "c", f = 0.5, x0 = 5e-3, F0 = 20e3 },
-  { id = "d", f = 1.0, x0 = 5e-3, F0 = 20e3 },
-  { id = "e", f = 3.0, x0 = 2.5e-3, F0 = 10e3 },
-}
-
--- Table 4: open-loop velocity steps against a constant load
-local steps = {
-  { id = "a", v0 = 0, v1 = 20e-3, F = 50e3 },
-  { id = "b", v0 = 0, v1 = 30e-3, F = 100e3 },
-  { id = "c", v0 = 20e-3, v1 = 0, F = 50e3 },
-  { id = "d", v0 = 30e-3, v1 = 0, F = 100e3 },
-}
+-- the paper's tests, shared with the other prototype's example
+local yt = require "yang2024_tests"
+local tests, steps = yt.spectrum, yt.steps
 
 local function spectrum(c, a)
   local w, T = 2 * math.pi * c.f, 1 / c.f
@@ -115,7 +102,7 @@ end
 
 local function velocity_step(s)
   return act:run {
-    mode = "open", command = eha.signal.step { from = valve_command(s.v0, s.F), to = valve_command(s.v1, s.F), at = "0.1 s" },
+    mode = "open", command = eha.signal.step { from = valve_command(s.v0, s.F), to = valve_command(s.v1, s.F), at = yt.step_at },
     load = function(t, x, v) return s.F end,
     duration = "0.4 s", dt = "0.1 ms",
   }
@@ -134,9 +121,7 @@ test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", 
     local r, msg, T = spectrum(c)
     t:truth("CVA-LS-RUN-" .. c.id, "load spectrum (" .. c.id .. ") simulated", r ~= nil, msg)
     if not r then return end
-    local err = 0
-    local ts, xs, xr = r:series("t"), r:series("x"), r:series("x_ref")
-    for k = 1, r.n do if ts[k] >= 2 * T then err = math.max(err, math.abs(xs[k] - xr[k])) end end
+    local err = yt.tracking_error(r, 2 * T)
     local w = 2 * math.pi * c.f
     local lag = w / math.sqrt(w * w + K_loop * K_loop)   -- the first-order loop's |e/x|
     t:max("CVA-LS-TRK-" .. c.id, "tracking error, test (" .. c.id .. ")", err / c.x0, 1.5 * lag + 0.02)
@@ -171,15 +156,8 @@ test.procedure("Yang 2024 CVA: four open-loop velocity steps (Table 4)", functio
     local r, msg = velocity_step(s)
     t:truth("CVA-VS-RUN-" .. s.id, "velocity step (" .. s.id .. ") simulated", r ~= nil, msg)
     if not r then return end
-    local ts, vs = r:series("t"), r:series("v")
-    local v_start, v_end = r:value("v", 0.099), r:final("v")
-    local t90
-    for k = 1, r.n do
-      if ts[k] > 0.1 then
-        local f = (vs[k] - v_start) / (v_end - v_start)
-        if not t90 and f >= 0.9 then t90 = ts[k] end
-      end
-    end
+    local v_end = r:final("v")
+    local t90 = yt.response_time(r)
     -- open loop: the command is sized for the load pressure at the valve;
     -- the lines and the return side take the rest, which matters most at
     -- 100 kN (26.5 MPa of the 28 MPa supply)
@@ -187,7 +165,7 @@ test.procedure("Yang 2024 CVA: four open-loop velocity steps (Table 4)", functio
     t:max("CVA-VS-BAL-" .. s.id, "energy balance residual, step (" .. s.id .. ")", math.abs(r.balance.relative), 0.005)
     t:truth("CVA-VS-RISE-" .. s.id, "velocity step (" .. s.id .. ") reaches 90 % of its velocity change", t90 ~= nil)
     print(string.format("(%s) %2.0f -> %2.0f mm/s against %3.0f kN: reached %.2f mm/s, response %.1f ms, %.0f W from the supply",
-      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t90 and (t90 - 0.1) * 1e3 or -1, r:final("P_supply")))
+      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t90 and t90 * 1e3 or -1, r:final("P_supply")))
   end
 end)
 

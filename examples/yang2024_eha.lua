@@ -79,25 +79,9 @@ local act = eha.actuator {
   control = eha.control.pi { kp = 1, ki = 5, speed_gain = K_v * A / D, deadband = "0.05 mm" },
 }
 
--- Table 3, load amplitudes x 10 (NOTES.md); the force leads the displacement
--- by 90 degrees, F = F0 cos(2 pi f t), in phase with the velocity: the
--- cylinder always works against it.
-local tests = {
-  { id = "a", f = 0.1, x0 = 37.5e-3, F0 = 50e3 },
-  { id = "b", f = 0.2, x0 = 25e-3, F0 = 30e3 },
-  { id = "c", f = 0.5, x0 = 5e-3, F0 = 20e3 },
-  { id = "d", f = 1.0, x0 = 5e-3, F0 = 20e3 },
-  { id = "e", f = 3.0, x0 = 2.5e-3, F0 = 10e3 },
-}
-
--- Table 4: open-loop velocity steps against a constant load (the force
--- opposes the motion): initial and terminal velocities, load
-local steps = {
-  { id = "a", v0 = 0, v1 = 20e-3, F = 50e3 },
-  { id = "b", v0 = 0, v1 = 30e-3, F = 100e3 },
-  { id = "c", v0 = 20e-3, v1 = 0, F = 50e3 },
-  { id = "d", v0 = 30e-3, v1 = 0, F = 100e3 },
-}
+-- the paper's tests, shared with the other prototype's example
+local yt = require "yang2024_tests"
+local tests, steps = yt.spectrum, yt.steps
 
 -- one load-spectrum test: two periods after one settling period
 local function spectrum(t_)
@@ -116,7 +100,7 @@ end
 local function velocity_step(s)
   local w0, w1 = A * s.v0 / D, A * s.v1 / D
   return act:run {
-    mode = "open", command = eha.signal.step { from = w0, to = w1, at = "0.1 s" },
+    mode = "open", command = eha.signal.step { from = w0, to = w1, at = yt.step_at },
     load = function(t, x, v) return s.F end,
     duration = "0.6 s", dt = "0.1 ms",
   }
@@ -139,9 +123,7 @@ test.procedure("Yang 2024 EHA: five load-spectrum tests (Table 3, loads x 10)", 
     -- amplitude and phase lag in (e)); allowed: 1.5 times that plus 2 %
     local w = 2 * math.pi * c.f
     local lag = w / math.sqrt(w * w + K_v * K_v)
-    local err = 0
-    local ts, xs, xr = r:series("t"), r:series("x"), r:series("x_ref")
-    for k = 1, r.n do if ts[k] >= 2 * T then err = math.max(err, math.abs(xs[k] - xr[k])) end end
+    local err = yt.tracking_error(r, 2 * T)
     t:max("EHA-LS-TRK-" .. c.id, "tracking error, test (" .. c.id .. ")", err / c.x0, 1.5 * lag + 0.02)
     t:max("EHA-LS-BAL-" .. c.id, "energy balance residual, test (" .. c.id .. ")", math.abs(r.balance.relative), 0.005)
     local P_out = r:mean("P_load", T, 3 * T)
@@ -171,16 +153,8 @@ test.procedure("Yang 2024 EHA: four open-loop velocity steps (Table 4)", functio
     local r, msg = velocity_step(s)
     t:truth("EHA-VS-RUN-" .. s.id, "velocity step (" .. s.id .. ") simulated", r ~= nil, msg)
     if not r then return end
-    local ts, vs = r:series("t"), r:series("v")
     local v_end = r:final("v")
-    local dv = v_end - r:value("v", 0.099)
-    local t90
-    for k = 1, r.n do
-      if ts[k] > 0.1 then
-        local f = (vs[k] - r:value("v", 0.099)) / dv
-        if not t90 and f >= 0.9 then t90 = ts[k] end
-      end
-    end
+    local t90 = yt.response_time(r)
     -- open loop: the gear pump's leakage at the load pressure makes the rod
     -- slower than A v / D asks, and sink while the motor holds zero speed
     t:near("EHA-VS-V-" .. s.id, "terminal velocity, step (" .. s.id .. ")", v_end, s.v1, "6 mm/s")
@@ -190,7 +164,7 @@ test.procedure("Yang 2024 EHA: four open-loop velocity steps (Table 4)", functio
     t:max("EHA-VS-BAL-" .. s.id, "energy balance residual, step (" .. s.id .. ")", math.abs(r.balance.relative), 0.005)
     t:truth("EHA-VS-RISE-" .. s.id, "velocity step (" .. s.id .. ") reaches 90 % of its velocity change", t90 ~= nil)
     print(string.format("(%s) %2.0f -> %2.0f mm/s against %3.0f kN: reached %.2f mm/s, response %.1f ms, %.0f W electrical at the end",
-      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t90 and (t90 - 0.1) * 1e3 or -1, r:final("P_electrical")))
+      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t90 and t90 * 1e3 or -1, r:final("P_electrical")))
   end
 end)
 
