@@ -119,7 +119,8 @@ bad "gear pump geometry against its displacement" \
 
 # 5. act:spec() builds the same actuator again, also as a plain copy (the
 #    workbench edits a copy): map pump, servopump with motor_speed, CVA
-cp "$TOP/examples/eha_study_20kN.lua" "$TOP/examples/frischemeier_eha_sp.lua" "$TOP/examples/yang2024_cva.lua" "$T/"
+cp "$TOP/examples/eha_study_20kN.lua" "$TOP/examples/frischemeier_eha_sp.lua" "$TOP/examples/yang2024_cva.lua" \
+	"$TOP/examples/yang2024_tests.lua" "$T/"
 cat > "$T/respec.lua" <<'LUA'
 local eha = require "ehalab"
 local function copy(t) if type(t) ~= "table" then return t end local c = {} for k, v in pairs(t) do c[k] = copy(v) end return c end
