@@ -26,7 +26,7 @@ local discrete = sm { control = eha.control.lua { sample_rate = "5 kHz", voltage
 local r1 = assert(builtin:step { to = "5 mm", duration = "0.6 s" })
 local r2 = assert(discrete:step { to = "5 mm", duration = "0.6 s" })
 print(string.format("final %.6f %.6f mm", r1:final("x") * 1e3, r2:final("x") * 1e3))
-print(string.format("settling %.4f %.4f s", r1.metrics.settling_time, r2.metrics.settling_time))
+print(string.format("settling %.4f %.4f s", r1.metrics.stepinfo.settling_time, r2.metrics.stepinfo.settling_time))
 print(string.format("rise %.4f %.4f s", r1.metrics.rise_time, r2.metrics.rise_time))
 print(string.format("calls %d", calls))
 print(string.format("balance %.2e %.2e", r1.balance.relative, r2.balance.relative))

@@ -7,10 +7,10 @@ EX=$TOP/examples/eha_study_20kN_steps.lua
 
 run timeout 120 "$EHALAB" --plot-dump --out "$T/dump" test "$EX"
 is "$RC" 0 "ehalab --plot-dump test examples/eha_study_20kN_steps.lua exits 0"
-is "$(printf '%s\n' "$OUT" | grep -c '^ok ')" 9 "9 ok lines"
+is "$(printf '%s\n' "$OUT" | grep -c '^ok ')" 12 "12 ok lines (per step: run, settling, settled to the command, balance)"
 is "$(printf '%s\n' "$OUT" | grep -c '^not ok')" 0 "no 'not ok' line"
 like "$OUT" "
-1..9" "the plan 1..9"
+1..12" "the plan 1..12"
 like "$OUT" "set encoding utf8" "--plot-dump: the figures went to stdout as gnuplot streams"
 
 # settling times of the three steps, as the TAP lines print them (in s)

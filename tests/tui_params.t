@@ -97,7 +97,7 @@ like "$SCREEN" "cylinder: parameter 'area': '45 cm' is a length" "the status lin
 like "$SCREEN" "now 49.2754 cm^2" "the value is unchanged"
 keys Escape
 wait_for "edit cancelled"; ok $? "Esc cancels the edit" || show
-like "$SCREEN" "area                 49.2754 cm^2" "the list still shows 49.2754 cm^2"
+like "$SCREEN" "area                  49.2754 cm^2" "the list still shows 49.2754 cm^2"
 
 # out of range: refused
 keys Enter
@@ -115,7 +115,7 @@ wait_for "Enter applies, Esc cancels"
 type_text "45 cm2"
 keys Enter
 wait_for "cylinder.area = 45 cm^2; r re-runs"; ok $? "45 cm2 is applied" || show
-like "$SCREEN" "area                 45 cm^2  *" "the list shows the new value, marked edited"
+like "$SCREEN" "area                  45 cm^2  *" "the list shows the new value, marked edited"
 before=$SCREEN
 keys Down
 wait_for "cylinder.area_b (cylinder) = 45 cm^2"; ok $? "area_b follows (a symmetric cylinder)" || show

@@ -345,10 +345,29 @@ static void set_num(lua_State *L, const char *k, double v)
 	lua_setfield(L, -2, k);
 }
 
+static void push_stepinfo(lua_State *L, const eha_stepinfo *s)
+{
+	set_num(L, "rise_time", s->rise_time);
+	set_num(L, "settling_time", s->settling_time);
+	set_num(L, "settling_min", s->settling_min);
+	set_num(L, "settling_max", s->settling_max);
+	set_num(L, "overshoot", s->overshoot);
+	set_num(L, "undershoot", s->undershoot);
+	set_num(L, "peak", s->peak);
+	set_num(L, "peak_time", s->peak_time);
+	set_num(L, "initial_value", s->initial_value);
+	set_num(L, "final_value", s->final_value);
+	set_num(L, "steady_state_error", s->steady_state_error);
+}
+
 static void push_metrics(lua_State *L, const lx_result *res)
 {
 	const eha_stepinfo *s = &res->step;
 	lua_createtable(L, 0, 20);
+	/* MATLAB stepinfo relative to the last sample */
+	lua_createtable(L, 0, 12);
+	push_stepinfo(L, &res->stepinfo);
+	lua_setfield(L, -2, "stepinfo");
 	set_num(L, "rise_time", s->rise_time);
 	set_num(L, "settling_time", s->settling_time);
 	set_num(L, "settling_min", s->settling_min);
@@ -445,6 +464,20 @@ static int r_index(lua_State *L)
 			set_num(L, "energy", cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
 			lua_pushstring(L, cls->power[i].doc);
 			lua_setfield(L, -2, "doc");
+			lua_rawseti(L, -2, i + 1);
+		}
+	} else if (strcmp(key, "cavitation") == 0) {
+		eha_cavitation cv[8];
+		int n = eha_result_cavitation(r, cv, 8);
+		lua_createtable(L, n, 0);
+		for (int i = 0; i < n; i++) {
+			lua_createtable(L, 0, 5);
+			lua_pushstring(L, cv[i].node);
+			lua_setfield(L, -2, "node");
+			set_num(L, "t_first", cv[i].t_first);
+			set_num(L, "t_last", cv[i].t_last);
+			set_num(L, "gas_max", cv[i].gas_max);
+			set_num(L, "p_min", cv[i].p_min);
 			lua_rawseti(L, -2, i + 1);
 		}
 	} else if (strcmp(key, "channels") == 0) {

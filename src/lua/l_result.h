@@ -12,7 +12,8 @@
 typedef struct lx_result {
 	eha_result r;
 	int has_step;               /* a step test: the metrics below are valid */
-	eha_stepinfo step;
+	eha_stepinfo step;          /* relative to the command: what requirements read */
+	eha_stepinfo stepinfo;      /* MATLAB stepinfo, relative to the last sample (metrics.stepinfo) */
 	double step_from, step_to, step_at;
 	eha_stepinfo_opts step_opts;
 	char step_error[EHA_ERR_MSG];   /* why the metrics could not be computed */

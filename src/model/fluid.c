@@ -34,10 +34,35 @@ static const eha_param fluid_params[] = {
 	  EHA_P_LO_OPEN, "Pa", "effective bulk modulus" },
 	{ "density", &EHA_DIM_DENSITY, offsetof(eha_fluid, density), 850.0, 0, INFINITY,
 	  EHA_P_LO_OPEN, "kg/m^3", "density" },
+	/* standard sea-level atmosphere */
+	{ "ambient_pressure", &EHA_DIM_PRESSURE, offsetof(eha_fluid, ambient), 101325.0, 0, INFINITY,
+	  EHA_P_LO_OPEN, "Pa", "absolute pressure the gauge pressures are measured from" },
+	/* mineral (MIL-PRF-5606/83282) and phosphate-ester aircraft fluids have
+	   vapour pressures of order 0.1-1 kPa at 40 degC: 1 kPa, the upper end;
+	   the floor's place, not the results, depends on it */
+	{ "vapour_pressure", &EHA_DIM_PRESSURE, offsetof(eha_fluid, vapour), 1000.0, 0, INFINITY,
+	  0, "Pa", "absolute vapour pressure: no volume falls to it (cavitation floor)" },
+	/* oil saturated with air at the ambient pressure releases it below that */
+	{ "gas_release_pressure", &EHA_DIM_PRESSURE, offsetof(eha_fluid, gas_release), 101325.0, 0, INFINITY,
+	  EHA_P_LO_OPEN, "Pa", "absolute pressure below which dissolved air comes out of solution" },
+	/* the Bunsen coefficient of air in mineral oil is about 0.09; within a
+	   transient of milliseconds to seconds only part of it is released:
+	   0.01, a ninth of it */
+	{ "gas_fraction", &EHA_DIM_NONE, offsetof(eha_fluid, gas_fraction), 0.01, 0, 1,
+	  EHA_P_LO_OPEN, "", "free gas per liquid volume released on the way to the vapour pressure" },
 };
 
+static int fluid_check(void *obj, eha_err *err)
+{
+	const eha_fluid *f = obj;
+	if (!(f->vapour < f->gas_release))
+		return eha_err_set(err, "fluid: 'vapour_pressure' = %g Pa must be below 'gas_release_pressure' = %g Pa "
+		                   "(both absolute)", f->vapour, f->gas_release);
+	return 0;
+}
+
 const eha_component_desc eha_fluid_desc = {
-	"fluid", fluid_params, EHA_NPARAMS(fluid_params), sizeof(eha_fluid), NULL
+	"fluid", fluid_params, EHA_NPARAMS(fluid_params), sizeof(eha_fluid), fluid_check
 };
 
 /* ------------------------------------------------------ Yang Table 22 */

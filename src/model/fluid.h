@@ -3,10 +3,8 @@
 ** its viscosity as a function of temperature ("fluid.viscosity").
 **
 ** The viscosity model is a struct of its own rather than more fields of
-** eha_fluid: eha_fluid is initialised positionally elsewhere ({ beta, rho }),
-** and any added member would make those initialisers incomplete (an error
-** under -Wextra -Werror).  The two structs travel together: the loss models
-** take the kinematic viscosity and the density as plain numbers.
+** eha_fluid.  The two structs travel together: the loss models take the
+** kinematic viscosity and the density as plain numbers.
 **
 ** Temperature is stored in kelvin (the units parser turns "40 degC" into
 ** 313.15 K).  The viscosity comes, in order of precedence, from
@@ -26,11 +24,55 @@
 #include "model/param.h"
 
 typedef struct eha_fluid {
-	double bulk_modulus;   /* effective bulk modulus, Pa */
+	double bulk_modulus;   /* effective bulk modulus of the liquid, Pa */
 	double density;        /* kg/m^3 */
+	/* cavitation (see eha_fluid_gas_compliance); pressures absolute */
+	double ambient;        /* Pa: the pressure ehalab's gauge pressures are measured from */
+	double vapour;         /* Pa: vapour pressure, the floor no volume can pass */
+	double gas_release;    /* Pa: below it dissolved air comes out of solution */
+	double gas_fraction;   /* free gas per liquid volume released towards the vapour pressure */
 } eha_fluid;
 
 extern const eha_component_desc eha_fluid_desc;   /* "fluid" */
+
+/*
+** Cavitation as a physical floor, not a clamp.  Below the gas-release
+** pressure p_rel the liquid gives up dissolved air, and near the vapour
+** pressure p_vap it vaporises: a volume V of liquid then holds a free gas
+** and vapour volume phi V with
+**     phi(p) = a u^2 / (K w),   u = p_rel - p_abs, w = p_abs - p_vap, K = p_rel - p_vap
+** (zero with zero slope at p_rel, so the right-hand side stays smooth; it
+** grows without bound as p_abs falls to p_vap, so no volume can reach it).
+** The volume equation of every pressure node becomes
+**     V (1/beta + C(p)) dp/dt = net inflow,   C = -dphi/dp_abs = a u (2w + u) / (K w^2),
+** the part V C dp/dt of the inflow fills or empties the free gas ("the flow
+** it implies"), and the ledger carries its p q as the stored term "gas".
+** Above p_rel both are exactly zero: a run that never cavitates is unchanged.
+*/
+static inline double eha_fluid_gas_compliance(const eha_fluid *f, double p, double *phi)
+{
+	double pa = p + f->ambient;
+	if (!(pa < f->gas_release)) {
+		if (phi)
+			*phi = 0.0;
+		return 0.0;
+	}
+	double K = f->gas_release - f->vapour, u = f->gas_release - pa, w = pa - f->vapour;
+	/* a trial state at or below the vapour pressure: the compliance of the
+	   floor (w of 1e-9 K), so that the solver's Newton step is turned back */
+	if (w < 1e-9 * K)
+		w = 1e-9 * K;
+	if (phi)
+		*phi = f->gas_fraction * u * u / (K * w);
+	return f->gas_fraction * u * (2.0 * w + u) / (K * w * w);
+}
+
+/* the node stiffness beta_eff = 1 / (1/beta + C(p)), Pa */
+static inline double eha_fluid_stiffness(const eha_fluid *f, double p)
+{
+	double c = eha_fluid_gas_compliance(f, p, NULL);
+	return c > 0.0 ? 1.0 / (1.0 / f->bulk_modulus + c) : f->bulk_modulus;
+}
 
 typedef struct eha_viscosity {
 	double temperature;    /* oil temperature of the run, K (default 313.15 K = 40 degC) */

@@ -60,6 +60,36 @@ int eha_result_find(const eha_system_class *cls, const char *name)
 	return -1;
 }
 
+int eha_result_cavitation(const eha_result *r, eha_cavitation *out, int max)
+{
+	int n = 0;
+	for (int c = 0; c < r->nch && n < max; c++) {
+		char name[64], pname[80];
+		eha_result_channel(r->cls, c, name, sizeof name, NULL);
+		if (strncmp(name, "gas_", 4) != 0 || strlen(name + 4) >= sizeof out->node)
+			continue;
+		snprintf(pname, sizeof pname, "p_%s", name + 4);
+		int pc = eha_result_find(r->cls, pname);
+		const double *g = eha_result_series(r, c), *t = eha_result_series(r, 0);
+		const double *p = pc >= 0 ? eha_result_series(r, pc) : NULL;
+		eha_cavitation cv = { .t_first = NAN, .t_last = NAN, .gas_max = 0.0, .p_min = NAN };
+		snprintf(cv.node, sizeof cv.node, "%s", name + 4);
+		for (int k = 0; k < r->n; k++) {
+			if (!(g[k] > EHA_CAVITATION_MIN))
+				continue;
+			if (isnan(cv.t_first))
+				cv.t_first = t[k];
+			cv.t_last = t[k];
+			cv.gas_max = fmax(cv.gas_max, g[k]);
+			if (p && !(p[k] >= cv.p_min))
+				cv.p_min = p[k];
+		}
+		if (!isnan(cv.t_first))
+			out[n++] = cv;
+	}
+	return n;
+}
+
 int eha_run_check_opts(const eha_run_opts *o, eha_err *err)
 {
 	if (!(o->duration > 0.0) || !isfinite(o->duration))
@@ -223,7 +253,11 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	if (cls->initial(s, y0, err) < 0)
 		return -1;
 	memcpy(y, y0, sizeof(double) * (size_t)cls->nstates);
+	/* absolute tolerances scale with rtol: each state's nominal size times
+	   rtol, so that a tighter rtol tightens every state, not only the large ones */
 	cls->tolerances(s, atol);
+	for (int i = 0; i < cls->nstates; i++)
+		atol[i] *= o->rtol;
 	/* stored energy at the start, in the initial modes */
 	double e0[EHA_MAX_POWER];
 	cls->stored_energy(s, y0, e0);

@@ -68,6 +68,20 @@ int eha_result_find(const eha_system_class *cls, const char *name);
 static inline const double *eha_result_series(const eha_result *r, int c) { return r->data + (size_t)c * (size_t)r->cap; }
 
 int eha_run_check_opts(const eha_run_opts *o, eha_err *err);
+
+/*
+** Where a run cavitated: each pressure node with a channel gas_<node> whose
+** free-gas fraction exceeded EHA_CAVITATION_MIN at a sample, with the first
+** and last such sample times, the largest fraction and the least gauge
+** pressure p_<node> (NAN when the result has no such channel).  Returns the
+** number of nodes written to out (at most max).
+*/
+#define EHA_CAVITATION_MIN 1e-6
+typedef struct eha_cavitation {
+	char node[8];
+	double t_first, t_last, gas_max, p_min;
+} eha_cavitation;
+int eha_result_cavitation(const eha_result *r, eha_cavitation *out, int max);
 /*
 ** Run.  r->data must point at eha_result_channels(cls) * eha_run_samples(o)
 ** doubles and r->cap be set.  Returns 0 when the run completed; otherwise -1

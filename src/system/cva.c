@@ -42,7 +42,7 @@ enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, NFULL };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_UVALVE, O_XSPOOL,
        O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, NOUT };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, O_GASA, O_GASB, O_GASP, O_GAST, O_GASS, NOUT };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
@@ -76,10 +76,15 @@ static const eha_channel outputs[NOUT] = {
 	[O_PYANG] = { "P_valve_yang", "W", "valve throttling loss as Yang eq 11 prints it, (P_s - P_t - |p_L|) |q_A|" },
 	[O_Z] = { "z", "m", "LuGre bristle deflection" },
 	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+	[O_GASA] = { "gas_A", "1", "free gas and vapour per liquid volume of chamber A (cavitation, fluid.h)" },
+	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of chamber B" },
+	[O_GASP] = { "gas_P", "1", "free gas and vapour per liquid volume at valve port P" },
+	[O_GAST] = { "gas_T", "1", "free gas and vapour per liquid volume at valve port T" },
+	[O_GASS] = { "gas_S", "1", "free gas and vapour per liquid volume of the supply volume" },
 };
 
 enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEAK, P_CLEAK, P_CEXT,
-       P_FRIC, P_DAMP, P_STOPD, P_KIN, P_HYD, P_BRISTLE, P_STOPK, NPOWER };
+       P_FRIC, P_DAMP, P_STOPD, P_KIN, P_HYD, P_GAS, P_BRISTLE, P_STOPK, NPOWER };
 
 static const eha_power_term terms[NPOWER] = {
 	[P_SUP] = { "supply", EHA_PW_INPUT, "supply input: p q of a constant-pressure source, the pump shaft power otherwise" },
@@ -98,6 +103,7 @@ static const eha_power_term terms[NPOWER] = {
 	[P_STOPD] = { "end_stop", EHA_PW_LOSS, "end stop damping" },
 	[P_KIN] = { "kinetic", EHA_PW_STORED, "kinetic energy of the moved mass" },
 	[P_HYD] = { "hydraulic", EHA_PW_STORED, "compression energy of the fluid, every pressure node" },
+	[P_GAS] = { "gas", EHA_PW_STORED, "p q of the flow that fills or empties free gas and vapour (cavitation)" },
 	[P_BRISTLE] = { "bristle", EHA_PW_STORED, "LuGre bristle spring energy" },
 	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, "end stop contact spring energy" },
 };
@@ -298,20 +304,21 @@ static double valve_command(const eha_cva *a, double u, double *q_dem, int *limi
 
 /* ------------------------------------------------------------ the ODE */
 
-static void cva_tolerances(const eha_system *s, double *atol)
+static void cva_tolerances(const eha_system *s, double *nominal)
 {
 	const eha_cva *a = (const eha_cva *)s;
 	double full[NFULL];
 	double stroke = a->rod.cyl.stroke, xs = spool_of(a)->stroke;
-	full[X] = 1e-7 * stroke;        /* 12 nm on Yang's 120 mm stroke */
-	full[V] = 1e-6;                 /* m/s */
-	full[PA] = full[PB] = 10.0;     /* Pa: < 1e-6 of a 28 MPa supply */
-	full[PP] = full[PT] = full[PS] = 10.0;
-	full[XV] = 1e-7 * xs;           /* of the spool stroke */
-	full[XVD] = 1e-4 * xs;          /* 1/s times the stroke */
-	full[Z] = 1e-10;                /* m: bristles deflect ~1e-4 m */
-	full[XI] = 1e-9 * stroke;       /* m s */
-	compress(a, full, atol);
+	/* nominal sizes: times rtol (1e-6 by default) they are the absolute tolerances */
+	full[X] = 0.1 * stroke;         /* 12 nm on Yang's 120 mm stroke at 1e-6 */
+	full[V] = 1.0;                  /* m/s */
+	full[PA] = full[PB] = 1e7;      /* Pa: 10 Pa at 1e-6, < 1e-6 of a 28 MPa supply */
+	full[PP] = full[PT] = full[PS] = 1e7;
+	full[XV] = 0.1 * xs;            /* of the spool stroke */
+	full[XVD] = 100.0 * xs;         /* 1/s times the stroke */
+	full[Z] = 1e-4;                 /* m: bristles deflect ~1e-4 m */
+	full[XI] = 1e-3 * stroke;       /* m s */
+	compress(a, full, nominal);
 }
 
 static int cva_initial(eha_system *s, double *y, eha_err *err)
@@ -347,6 +354,13 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 		pt = pr + rline_dp(a, vf.q_t);
 	}
 	eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
+	/* a chamber the valve would have to hold below the vapour pressure: a
+	   load the valve cannot hold at rest */
+	double floor = a->fluid.vapour - a->fluid.ambient;
+	if (pa <= floor || pb <= floor)
+		return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: it needs %g MPa across the "
+		                   "cylinder, more than the valve's ports (%g and %g MPa) can hold", arch, f_ext,
+		                   fabs(pa - pb) * 1e-6, pp * 1e-6, pt * 1e-6);
 	full[PA] = pa;
 	full[PB] = pb;
 	full[PP] = pp;
@@ -418,11 +432,17 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 
 	D_[X] = rf.xdot;
 	D_[V] = rf.acc;
-	D_[PA] = beta / va * (q_a - AA * v);
-	D_[PB] = beta / vb * (q_b + AB * v);
-	D_[PP] = beta / a->vol_p * (ss.q_line - vf.q_p);
-	D_[PT] = beta / a->vol_t * (vf.q_t - q_ret);
-	D_[PS] = ss.dps;
+	/* the volume equations with the cavitation compliance (fluid.h):
+	   V (1/beta + C) dp/dt = net inflow at every node */
+	double gas[5], comp[5];
+	const double pnode[5] = { pa, pb, pp, pt, ss.ps };
+	for (int k = 0; k < 5; k++)
+		comp[k] = eha_fluid_gas_compliance(&a->fluid, pnode[k], &gas[k]);
+	D_[PA] = (q_a - AA * v) / (va * (1.0 / beta + comp[0]));
+	D_[PB] = (q_b + AB * v) / (vb * (1.0 / beta + comp[1]));
+	D_[PP] = (ss.q_line - vf.q_p) / (a->vol_p * (1.0 / beta + comp[2]));
+	D_[PT] = (vf.q_t - q_ret) / (a->vol_t * (1.0 / beta + comp[3]));
+	D_[PS] = ss.dps / (1.0 + beta * comp[4]);     /* ss.dps = beta/V_S (net inflow) */
 	D_[Z] = rf.zd;
 	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
 	compress(a, D_, ydot);
@@ -448,8 +468,11 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_DAMP] = rp.damper;
 		full[P_STOPD] = rp.end_stop;
 		full[P_KIN] = rp.kinetic;
+		double vs = has_supply_state(a) ? a->vol_s : 0.0;
 		full[P_HYD] = (pa * va * D_[PA] + pb * vb * D_[PB] + pp * a->vol_p * D_[PP] + pt * a->vol_t * D_[PT] +
-		               (has_supply_state(a) ? ss.ps * a->vol_s * D_[PS] : 0.0)) / beta;
+		               ss.ps * vs * D_[PS]) / beta;
+		full[P_GAS] = pa * va * comp[0] * D_[PA] + pb * vb * comp[1] * D_[PB] + pp * a->vol_p * comp[2] * D_[PP] +
+		              pt * a->vol_t * comp[3] * D_[PT] + ss.ps * vs * comp[4] * D_[PS];
 		full[P_BRISTLE] = rp.bristle;
 		full[P_STOPK] = rp.end_stop_spring;
 		for (int k = 0; k < a->layout.npower; k++)
@@ -488,6 +511,11 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_PYANG] = eha_servovalve_yang_loss(pp, pt, pa, pb, vf.q_a);
 		full[O_Z] = Y[Z];
 		full[O_XI] = Y[XI];
+		full[O_GASA] = gas[0];
+		full[O_GASB] = gas[1];
+		full[O_GASP] = gas[2];
+		full[O_GAST] = gas[3];
+		full[O_GASS] = has_supply_state(a) ? gas[4] : 0.0;
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
 	}
@@ -513,10 +541,10 @@ static int cva_roots(eha_system *s, double t, const double *y, double *g)
 static int cva_event(eha_system *s, double t, double *y, const int *dir)
 {
 	eha_cva *a = (eha_cva *)s;
-	if (dir == NULL) {
-		/* a stop time: a break of a signal, or a sample of a discrete controller */
-		return eha_system_sample(s, t, y, 0);
-	}
+	/* dir NULL: a stop time (a break of a signal, or a sample of a discrete
+	   controller); the rod's mode is checked at every event all the same */
+	if (dir == NULL && eha_system_sample(s, t, y, 0) < 0)
+		return -1;
 	double Y[NFULL];
 	expand(a, y, Y);
 	double f_rest = a->rod.hybrid ? drive_at_rest(a, t, Y) : 0.0;
@@ -723,6 +751,7 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	keep_o[O_FDAMP] = a->rod.has_damper;
 	keep_o[O_Z] = keep_s[Z];
 	keep_o[O_XI] = keep_s[XI];
+	keep_o[O_GASS] = has_supply_state(a);
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)

@@ -29,7 +29,7 @@ enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, NFULL };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, NOUT };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, NOUT };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
@@ -63,11 +63,13 @@ static const eha_channel outputs[NOUT] = {
 	[O_PHYD] = { "P_pump_hydraulic", "W", "pump hydraulic power dp * q_pump (EHA study eq. 9)" },
 	[O_Z] = { "z", "m", "LuGre bristle deflection" },
 	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+	[O_GASA] = { "gas_A", "1", "free gas and vapour per liquid volume of side A (cavitation, fluid.h)" },
+	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of side B" },
 };
 
 enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_SWITCH, P_COND, P_COPPER, P_IRON, P_SLIP, P_STATOR, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
        P_CLEAK, P_CEXT, P_CHECK, P_RELIEF, P_SHUTTLE, P_FRIC, P_DAMP, P_STOPD,
-       P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_BRISTLE, P_STOPK, NPOWER };
+       P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_GAS, P_BRISTLE, P_STOPK, NPOWER };
 
 static const eha_power_term terms[NPOWER] = {
 	[P_ELEC] = { "electrical", EHA_PW_INPUT, "electrical power drawn by the motor drive" },
@@ -97,6 +99,7 @@ static const eha_power_term terms[NPOWER] = {
 	[P_ROTOR] = { "rotor_kinetic", EHA_PW_STORED, "kinetic energy of motor and pump rotors" },
 	[P_KIN] = { "kinetic", EHA_PW_STORED, "kinetic energy of the moved mass" },
 	[P_HYD] = { "hydraulic", EHA_PW_STORED, "compression energy of the fluid" },
+	[P_GAS] = { "gas", EHA_PW_STORED, "p q of the flow that fills or empties free gas and vapour (cavitation)" },
 	[P_BRISTLE] = { "bristle", EHA_PW_STORED, "LuGre bristle spring energy" },
 	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, "end stop contact spring energy" },
 };
@@ -280,72 +283,313 @@ static void output_stage(const eha_hydrostatic *a, double u, double w, double dp
 
 /* ------------------------------------------------------------ the ODE */
 
-static void hyd_tolerances(const eha_system *s, double *atol)
+static void hyd_tolerances(const eha_system *s, double *nominal)
 {
 	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
 	double full[NFULL];
 	double stroke = a->rod.cyl.stroke;
-	full[X] = 1e-7 * stroke;        /* 10 nm on a 0.1 m stroke */
-	full[V] = 1e-6;                 /* m/s */
-	full[PA] = full[PB] = 10.0;     /* Pa: 1e-6 of the working pressure */
-	full[Z] = 1e-10;                /* m: bristles deflect ~1e-4 m */
-	full[W] = 1e-4;                 /* rad/s */
-	full[WD] = 1e-2;                /* rad/s^2 */
-	full[WI] = 1e-5;                /* rad */
-	full[I] = 1e-5;                 /* A */
-	full[U] = 1e-5;                 /* V */
-	full[EPS] = 1e-8;               /* of D_max */
-	full[EPSR] = 1e-6;              /* 1/s */
-	full[XI] = 1e-9 * stroke;       /* m s */
-	compress(a, full, atol);
+	/* nominal sizes: times rtol (1e-6 by default) they are the absolute tolerances */
+	full[X] = 0.1 * stroke;         /* 10 nm on a 0.1 m stroke at 1e-6 */
+	full[V] = 1.0;                  /* m/s */
+	full[PA] = full[PB] = 1e7;      /* Pa: a working pressure of 10 MPa */
+	full[Z] = 1e-4;                 /* m: bristles deflect ~1e-4 m */
+	full[W] = 100.0;                /* rad/s */
+	full[WD] = 1e4;                 /* rad/s^2 */
+	full[WI] = 10.0;                /* rad */
+	full[I] = 10.0;                 /* A */
+	full[U] = 10.0;                 /* V */
+	full[EPS] = 0.01;               /* of D_max */
+	full[EPSR] = 1.0;               /* 1/s */
+	full[XI] = 1e-3 * stroke;       /* m s */
+	compress(a, full, nominal);
 }
 
+/* ------------------------------------------------------------ the start */
+
+/* every flow into sides A and B but the pump's, at the side pressures */
+typedef struct circuit_flows {
+	double qd_a, qd_b;       /* case drain to the reservoir */
+	double qc_a, qc_b;       /* make-up check valves from the reservoir */
+	double qr_ab, qr_ba;     /* cross-port relief valves */
+	double qs_a, qs_b;       /* shuttle valve from the reservoir */
+	double qe_a, qe_b;       /* cylinder external leakage */
+	double q_cl;             /* cylinder internal leakage A to B */
+	double into_a, into_b;   /* the sums */
+} circuit_flows;
+
+static double pump_drain(const eha_hydrostatic *a)
+{
+	return a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->pump_type == EHA_PUMP_GEAR ? 0.0 : a->plin.drain;
+}
+
+static void circuit_eval(const eha_hydrostatic *a, double pa, double pb, circuit_flows *f)
+{
+	const double pr = a->res.pressure, drain = pump_drain(a), dp = pa - pb;
+	f->qd_a = drain * (pa - pr);
+	f->qd_b = drain * (pb - pr);
+	f->qc_a = a->has_check ? eha_check_flow(&a->check, pr - pa) : 0.0;
+	f->qc_b = a->has_check ? eha_check_flow(&a->check, pr - pb) : 0.0;
+	f->qr_ab = a->has_relief ? eha_relief_flow(&a->relief, dp) : 0.0;
+	f->qr_ba = a->has_relief ? eha_relief_flow(&a->relief, -dp) : 0.0;
+	f->qs_a = f->qs_b = 0.0;
+	if (a->has_shuttle)
+		eha_shuttle_flows(&a->shuttle, pa, pb, pr, &f->qs_a, &f->qs_b);
+	f->qe_a = a->rod.cyl.external_leakage * pa;
+	f->qe_b = a->rod.cyl.external_leakage * pb;
+	f->q_cl = a->rod.cyl.leakage * dp;
+	f->into_a = -f->qd_a + f->qc_a + f->qs_a - f->qr_ab + f->qr_ba - f->q_cl - f->qe_a;
+	f->into_b = -f->qd_b + f->qc_b + f->qs_b + f->qr_ab - f->qr_ba + f->q_cl - f->qe_b;
+}
+
+/*
+** Side pressures that carry the force f_net (A_A p_A - A_B p_B = f_net)
+** with the low side at p_low.
+*/
+static void carry(const eha_hydrostatic *a, double f_net, double p_low, double *pa, double *pb)
+{
+	double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b;
+	*pb = p_low;
+	*pa = (f_net + AB * p_low) / AA;
+	if (*pa < p_low) {
+		*pa = p_low;
+		*pb = (AA * p_low - f_net) / AB;
+	}
+}
+
+/*
+** The low-side pressure of the closed circuit in steady state: the
+** reservoir (boost) pressure, unless flow leaves the circuit (case drain,
+** external leakage, a single-rod cylinder's area difference while moving):
+** then the make-up valves must pass it, and the low side sits below the
+** reservoir by what they need.  Bisection on the circuit's net inflow,
+** which rises as the low side falls (the make-up valves open).
+*/
+static double low_side(const eha_hydrostatic *a, double f_net, double v)
+{
+	const double pr = a->res.pressure, dAv = (a->rod.cyl.area - a->rod.cyl.area_b) * v;
+	double pa, pb;
+	circuit_flows cf;
+	carry(a, f_net, pr, &pa, &pb);
+	circuit_eval(a, pa, pb, &cf);
+	double net = cf.into_a + cf.into_b - dAv;
+	if (net >= 0.0 || !(a->has_check || a->has_shuttle))
+		return pr;      /* nothing to make up, or no way to: the reservoir's pressure */
+	double lo = -a->fluid.ambient + a->fluid.vapour, hi = pr;
+	for (int it = 0; it < 200 && hi - lo > 1e-9 * (fabs(pr) + 1.0); it++) {
+		double mid = 0.5 * (lo + hi);
+		carry(a, f_net, mid, &pa, &pb);
+		circuit_eval(a, pa, pb, &cf);
+		if (cf.into_a + cf.into_b - dAv < 0.0)
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return 0.5 * (lo + hi);
+}
+
+/* the motor torque that turns the pump at w with dp across it (displacement eps) */
+static double pump_torque_at(const eha_hydrostatic *a, double w, double dp, double eps, pump_state *ps)
+{
+	pump_eval(a, w, dp, eps, sgn(w), ps);
+	return ps->t_ideal + ps->t_fric;
+}
+
+/* the steady speed of a DC motor at terminal voltage u, carrying the pump at dp */
+static double dc_steady_speed(const eha_hydrostatic *a, double u, double dp, double eps)
+{
+	const eha_motor_dc *m = &a->dc;
+	double w = u / m->k_m;
+	pump_state ps;
+	for (int it = 0; it < 50; it++) {
+		double T = pump_torque_at(a, w, dp, eps, &ps) + m->viscous * w + m->friction * sgn(w);
+		w = (u - m->resistance * T / m->k_m) / m->k_m;
+	}
+	return w;
+}
+
+/*
+** The state a run starts in: the real steady state of the circuit under the
+** initial load.  Closed loop, the rod rests at the command with the side
+** pressures carrying the load (the low side at the boost pressure, see
+** low_side), the pump turning just fast enough to feed the leakage, the
+** motor carrying the pump's torque, and the position controller's integral
+** (or, for a P law, its error) asking exactly for that; open loop, the rod
+** moves steadily at the speed the drive's initial command gives.  When the
+** load needs a pressure the relief valves or the motor cannot hold, the run
+** is refused with the reason.
+*/
 static int hyd_initial(eha_system *s, double *y, eha_err *err)
 {
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	const char *arch = a->cls.architecture;
 	double full[NFULL] = { 0 };
-	double x0, f_ext;
-	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &x0, &f_ext, err) < 0)
+	double xref, f_ext;
+	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &xref, &f_ext, err) < 0)
 		return -1;
-	full[X] = x0;
-	eha_rod_rest_pressures(&a->rod, x0, f_ext, a->res.pressure, &full[PA], &full[PB]);
-	double dp = full[PA] - full[PB];
-	if (is_servo(a)) {
-		/* running at its constant speed before the test, displacement at zero */
-		full[W] = a->motor_speed;
-		if (a->motor_type == EHA_MOTOR_INDUCTION) {
-			/* on its curve, carrying the pump's friction at zero displacement */
-			pump_state ps;
-			double w = a->im.w_syn;
-			for (int k = 0; k < 3; k++) {
-				pump_eval(a, w, dp, 0.0, 1.0, &ps);
-				if (eha_induction_steady_speed(&a->im, ps.t_fric, &w, err) < 0)
+	const int servo = is_servo(a), closed = !s->open_loop;
+	const double AA = a->rod.cyl.area, m = a->rod.load.mass;
+	double x0 = xref, v = 0.0, z = 0.0, pa = 0.0, pb = 0.0, w = 0.0, eps = servo ? 0.0 : 1.0;
+	double cmd0 = s->open_loop ? eha_system_command(s, s->command_fn ? 0.0 : -INFINITY) : 0.0;
+	double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
+	double u0 = 0.0;         /* the position controller's output that holds this state */
+	double w_req = 0.0;      /* the speed the controller must ask for */
+	double u_dc = 0.0;       /* a DC motor's terminal voltage */
+	pump_state ps;
+	for (int it = 0; it < 60; it++) {
+		/* the rod in this mode at v, and the force its pressures must carry */
+		a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
+		a->rod.stop = 0;
+		if (a->rod.friction_type == EHA_FRICTION_LUGRE && v != 0.0) {
+			double zd0, zd1;  /* dz/dt is linear in z at a given v: its zero */
+			eha_lugre_eval(&a->rod.lugre, v, 0.0, &zd0);
+			eha_lugre_eval(&a->rod.lugre, v, 1e-6, &zd1);
+			z = -zd0 * 1e-6 / (zd1 - zd0);
+		} else
+			z = 0.0;
+		f_ext = eha_system_load(s, 0.0, x0, v);
+		if (s->fn_failed)
+			return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
+		double p_low = low_side(a, f_net, v);
+		carry(a, f_net, p_low, &pa, &pb);
+		eha_rod_forces rf;
+		eha_rod_eval(&a->rod, x0, v, z, pa, pb, f_ext, &rf);
+		f_net -= m * rf.acc;        /* what the pressures must carry for zero acceleration */
+		double dp = pa - pb;
+		circuit_flows cf;
+		circuit_eval(a, pa, pb, &cf);
+		double q_need = AA * v - cf.into_a;   /* the pump's net flow into A */
+		if (closed) {
+			/* at rest: the speed (or displacement) that feeds the leakage */
+			if (!servo)
+				w = pump_speed_for(a, q_need, dp);
+			else {
+				w = a->motor_speed;
+				if (a->motor_type == EHA_MOTOR_INDUCTION && it > 0 &&
+				    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
 					return -1;
+				double w_full = pump_speed_for(a, q_need, dp);
+				if (a->arch == EHA_ARCH_VPVS)
+					w = fmax(fabs(w_full), a->motor_speed);
+				eps = w_full / w;
 			}
-			full[W] = w;
+		} else {
+			/* the drive's own input: a speed, a voltage or a displacement */
+			if (servo) {
+				eps = fmax(-1.0, fmin(1.0, cmd0 / a->plin.displacement));
+				w = a->motor_speed;
+				if (a->motor_type == EHA_MOTOR_INDUCTION &&
+				    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
+					return -1;
+			} else if (a->motor_type == EHA_MOTOR_DC)
+				w = dc_steady_speed(a, eha_motor_dc_limit(&a->dc, cmd0), dp, 1.0);
+			else
+				w = clamp(cmd0, speed_limit(a));
+			pump_eval(a, w, dp, eps, sgn(w), &ps);
+			v = (ps.q + cf.into_a) / AA;   /* continuity of side A at constant pressure */
 		}
 	}
-	if (a->motor_type == EHA_MOTOR_DC || a->motor_type == EHA_MOTOR_PMSM) {
-		/* the current that holds the pump against the load pressure */
-		pump_state ps;
-		pump_eval(a, 0.0, dp, 0.0, 0.0, &ps);
-		if (a->motor_type == EHA_MOTOR_DC) {
-			full[I] = ps.t_ideal / a->dc.k_m;
-			full[U] = a->dc.resistance * full[I];
-		} else {
-			full[I] = ps.t_ideal / a->pmsm.kt;
-			/* the speed PI integral that asks for that current at zero error */
-			full[WI] = a->pmsm.speed_ki > 0.0 ? full[I] / a->pmsm.speed_ki : 0.0;
-		}
+	if (a->has_relief && (eha_relief_flow(&a->relief, pa - pb) > 0.0 || eha_relief_flow(&a->relief, pb - pa) > 0.0))
+		return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: it needs %g MPa across the "
+		                   "cylinder, above the relief valves' opening of %g MPa", arch, f_ext, fabs(pa - pb) * 1e-6,
+		                   a->relief.p_open * 1e-6);
+	const double dp = pa - pb;
+	double T = pump_torque_at(a, w, dp, eps, &ps);
+	full[V] = v;
+	full[Z] = z;
+	full[PA] = pa;
+	full[PB] = pb;
+	full[W] = w;
+	full[EPS] = eps;
+
+	/* the motor carrying the pump at w */
+	switch (a->motor_type) {
+	case EHA_MOTOR_LAG2:
+		w_req = w;
+		break;
+	case EHA_MOTOR_DC: {
+		const eha_motor_dc *dm = &a->dc;
+		double Tm = T + dm->viscous * w + dm->friction * sgn(w);
+		full[I] = Tm / dm->k_m;
+		u_dc = dm->resistance * full[I] + dm->k_m * w;
+		full[U] = u_dc;
+		if (dm->i_max > 0.0 && fabs(full[I]) > dm->i_max)
+			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
+			                   "above its %g N m (k_m i_max)", arch, f_ext, Tm, dm->k_m * dm->i_max);
+		w_req = u_dc / dm->k_m;     /* request_speed: the back-EMF of the wanted speed */
+		break;
+	}
+	case EHA_MOTOR_PMSM: {
+		const eha_motor_pmsm *pm = &a->pmsm;
+		full[I] = T / pm->kt;
+		double lo, hi;
+		eha_pmsm_iq_range(pm, w, &lo, &hi);
+		if (full[I] > hi || full[I] < lo)
+			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
+			                   "above the %g N m its current limit allows at %g rad/s", arch, f_ext, T,
+			                   pm->kt * (full[I] > 0 ? hi : -lo), w);
+		/* the speed PI: its integral gives that current at zero speed error */
+		if (pm->speed_ki > 0.0) {
+			full[WI] = full[I] / pm->speed_ki;
+			w_req = w;
+		} else
+			w_req = w + full[I] / pm->speed_kp;
+		break;
+	}
+	case EHA_MOTOR_INDUCTION:
+		break;
 	}
 	eha_rod_reset(&a->rod);
-	a->shaft = 0;
-	if (a->shaft_hybrid && fabs(full[W]) > 0.0)
-		a->shaft = full[W] > 0 ? 1 : -1;
+	a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
+	a->shaft = a->shaft_hybrid ? (int)sgn(w) : 0;
+	if (a->shaft_hybrid && a->shaft == 0 && a->motor_type == EHA_MOTOR_DC)
+		full[I] = ps.t_ideal / a->dc.k_m;     /* stuck shaft: the current that balances the pressure */
+
+	/* the position controller's output that asks for this drive state */
+	if (closed && !s->sample_fn) {
+		double g = a->out_gain;
+		if (!servo) {
+			switch (a->out_kind) {
+			case EHA_CTRL_FLOW: {
+				pump_state pq;
+				pump_eval(a, w_req, dp, 1.0, sgn(w_req), &pq);
+				u0 = pq.q / g;
+				break;
+			}
+			case EHA_CTRL_SPEED: u0 = w_req / g; break;
+			case EHA_CTRL_VOLTAGE: u0 = u_dc / g; break;
+			case EHA_CTRL_DISPLACEMENT: break;
+			}
+		} else if (a->out_kind == EHA_CTRL_DISPLACEMENT)
+			u0 = eps * a->plin.displacement / g;
+		else {
+			pump_state pq;    /* output_stage: eps = speed_for(q_dem at D_max) / w */
+			double w_full = eps * fmax(fabs(w), 1e-3 * a->motor_speed);
+			pump_eval(a, w_full, dp, 1.0, sgn(w_full), &pq);
+			u0 = pq.q / g;
+		}
+		if (!isfinite(u0))
+			u0 = 0.0;
+		const eha_pid *c = &a->ctrl;
+		if (c->output_max > 0.0 && fabs(u0) > c->output_max)
+			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: holding it needs a controller "
+			                   "output of %g m, beyond its output_max of %g m", arch, f_ext, u0, c->output_max);
+		if (c->ki > 0.0)
+			full[XI] = u0 / c->ki;
+		else if (c->kp > 0.0 && u0 != 0.0) {
+			/* a P law holds with an error: the rod rests short of the command */
+			double e = u0 / c->kp;
+			e += e > 0.0 ? c->deadband : -c->deadband;
+			x0 = xref - e;
+			if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
+				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the P controller would "
+				                   "hold the rod at %g m, outside the stroke", arch, f_ext, x0);
+		}
+	}
+	full[X] = x0;
 	s->u_hold = 0.0;
 	compress(a, full, y);
 	if (eha_system_sample(s, 0.0, y, 1) < 0)
-		return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);
+		return eha_err_set(err, "%s: the controller function failed at t = 0 s", arch);
 	return 0;
 }
 
@@ -454,19 +698,12 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	D_[W] = wdot;
 
 	/* flows (m^3/s) */
-	double drain = a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->pump_type == EHA_PUMP_GEAR ? 0.0 : a->plin.drain;
-	double qd_a = drain * (pa - pr), qd_b = drain * (pb - pr);
-	double qc_a = a->has_check ? eha_check_flow(&a->check, pr - pa) : 0.0;
-	double qc_b = a->has_check ? eha_check_flow(&a->check, pr - pb) : 0.0;
-	double qr_ab = a->has_relief ? eha_relief_flow(&a->relief, dp) : 0.0;
-	double qr_ba = a->has_relief ? eha_relief_flow(&a->relief, -dp) : 0.0;
-	double qs_a = 0.0, qs_b = 0.0;
-	if (a->has_shuttle)
-		eha_shuttle_flows(&a->shuttle, pa, pb, pr, &qs_a, &qs_b);
-	double qe_a = a->rod.cyl.external_leakage * pa, qe_b = a->rod.cyl.external_leakage * pb;
-	double q_cl = a->rod.cyl.leakage * dp;
-	double q_a = ps.q - qd_a + qc_a + qs_a - qr_ab + qr_ba - q_cl - qe_a;
-	double q_b = -ps.q - qd_b + qc_b + qs_b + qr_ab - qr_ba + q_cl - qe_b;
+	circuit_flows cf;
+	circuit_eval(a, pa, pb, &cf);
+	const double qd_a = cf.qd_a, qd_b = cf.qd_b, qc_a = cf.qc_a, qc_b = cf.qc_b, qr_ab = cf.qr_ab, qr_ba = cf.qr_ba;
+	const double qs_a = cf.qs_a, qs_b = cf.qs_b, qe_a = cf.qe_a, qe_b = cf.qe_b, q_cl = cf.q_cl;
+	double q_a = ps.q + cf.into_a;
+	double q_b = -ps.q + cf.into_b;
 
 	double va, vb;
 	eha_cylinder_volumes(&a->rod.cyl, x, &va, &vb);
@@ -482,8 +719,11 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 
 	D_[X] = rf.xdot;
 	D_[V] = rf.acc;
-	D_[PA] = beta / va * (q_a - AA * v);
-	D_[PB] = beta / vb * (q_b + AB * v);
+	/* the volume equations with the cavitation compliance (fluid.h) */
+	double gas_a, gas_b;
+	double ca = eha_fluid_gas_compliance(&a->fluid, pa, &gas_a), cb = eha_fluid_gas_compliance(&a->fluid, pb, &gas_b);
+	D_[PA] = (q_a - AA * v) / (va * (1.0 / beta + ca));
+	D_[PB] = (q_b + AB * v) / (vb * (1.0 / beta + cb));
 	D_[Z] = rf.zd;
 	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
 	compress(a, D_, ydot);
@@ -522,6 +762,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
 		full[P_KIN] = rp.kinetic;
 		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
+		full[P_GAS] = pa * va * ca * D_[PA] + pb * vb * cb * D_[PB];
 		full[P_BRISTLE] = rp.bristle;
 		full[P_STOPK] = rp.end_stop_spring;
 		for (int k = 0; k < a->layout.npower; k++)
@@ -560,6 +801,8 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_PHYD] = dp * ps.q;
 		full[O_Z] = Y[Z];
 		full[O_XI] = Y[XI];
+		full[O_GASA] = gas_a;
+		full[O_GASB] = gas_b;
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
 	}
@@ -589,38 +832,27 @@ static int hyd_roots(eha_system *s, double t, const double *y, double *g)
 	if (a->rod.hybrid || a->shaft_hybrid)
 		driving(a, t, Y, &f_rest, &t_rest);
 	eha_rod_roots(&a->rod, Y[X], Y[V], f_rest, g);
-	if (a->shaft_hybrid) {
-		int r = a->root_shaft;
-		double tb = shaft_breakaway(a);
-		if (a->shaft == 0) {
-			g[r] = t_rest - tb;
-			g[r + 1] = t_rest + tb;
-		} else {
-			g[r] = Y[W];
-			g[r + 1] = 1.0;
-		}
-	}
+	if (a->shaft_hybrid)
+		eha_stick_roots(a->shaft, t_rest, Y[W], shaft_breakaway(a), &g[a->root_shaft]);
 	return 0;
 }
 
 static int hyd_event(eha_system *s, double t, double *y, const int *dir)
 {
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
-	if (dir == NULL) {
-		/* a stop time: a break of a signal, or a sample of a discrete controller */
-		return eha_system_sample(s, t, y, 0);
-	}
+	/* dir NULL: a stop time (a break of a signal, or a sample of a discrete
+	   controller); the modes are checked at every event all the same */
+	if (dir == NULL && eha_system_sample(s, t, y, 0) < 0)
+		return -1;
 	double Y[NFULL], f_rest = 0.0, t_rest = 0.0;
 	expand(a, y, Y);
 	if (a->rod.hybrid || a->shaft_hybrid)
 		driving(a, t, Y, &f_rest, &t_rest);
 	eha_rod_event(&a->rod, dir, f_rest, &Y[V]);
-	if (a->shaft_hybrid && (dir[a->root_shaft] != 0 || dir[a->root_shaft + 1] != 0)) {
-		double tb = shaft_breakaway(a);
-		if (a->shaft != 0)
-			Y[W] = 0.0;
-		/* as for the rod: at release the root sits at |T| = T_b within tolerance */
-		a->shaft = fabs(t_rest) <= (a->shaft == 0 ? 0.999999 * tb : tb) ? 0 : t_rest > 0 ? 1 : -1;
+	/* the shaft as the rod: at rest when stuck or at its speed's zero */
+	if (a->shaft_hybrid && (a->shaft == 0 || (dir != NULL && dir[a->root_shaft] != 0))) {
+		Y[W] = 0.0;
+		a->shaft = eha_stick_next(a->shaft, t_rest, shaft_breakaway(a));
 	}
 	compress(a, Y, y);
 	return 0;

@@ -39,7 +39,16 @@ void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, dou
 		break;
 	case EHA_FRICTION_DRY:
 		/* stuck: friction takes whatever drives; sliding: the law in the mode's direction */
-		f->f_fric = stuck ? f->f_drive : eha_dry_slip_force(&r->dry, v, r->hybrid ? (double)r->mode : sgn(v));
+		if (stuck)
+			f->f_fric = f->f_drive;
+		else if (r->hybrid) {
+			f->f_fric = eha_dry_slip_force(&r->dry, v, (double)r->mode);
+			/* just released (v not yet in the mode's direction): friction
+			   cannot exceed what drives, or it would push the rod backwards */
+			if (r->mode * v <= 0.0 && fabs(f->f_fric) > fabs(f->f_drive))
+				f->f_fric = f->f_drive;
+		} else
+			f->f_fric = eha_dry_slip_force(&r->dry, v, sgn(v));
 		break;
 	case EHA_FRICTION_NONE:
 		break;
@@ -78,36 +87,45 @@ void eha_rod_roots(const eha_rod *r, double x, double v, double f_rest, double *
 	g[1] = x - r->cyl.x_min;
 	if (!r->hybrid)
 		return;
-	if (r->mode == 0) {
-		g[2] = f_rest - r->dry.breakaway;
-		g[3] = f_rest + r->dry.breakaway;
+	eha_stick_roots(r->mode, f_rest, v, r->dry.breakaway, &g[2]);
+}
+
+void eha_stick_roots(int mode, double drive, double v, double fb, double *g)
+{
+	if (mode == 0) {
+		g[0] = drive - fb;
+		g[1] = drive + fb;
 	} else {
-		g[2] = v;
-		g[3] = 1.0;
+		g[0] = mode * v;
+		g[1] = 1.0;
 	}
 }
 
-/* at a zero of the velocity: stick if the driving force is within the break-away force */
-static int stick_or_slide(double drive, double breakaway)
+int eha_stick_next(int mode, double drive, double fb)
 {
-	if (fabs(drive) <= breakaway)
+	double a = fabs(drive);
+	if (mode == 0 ? a < (1.0 - EHA_STICK_EPS) * fb : a <= (1.0 - 2.0 * EHA_STICK_EPS) * fb)
 		return 0;
 	return drive > 0 ? 1 : -1;
 }
 
 void eha_rod_event(eha_rod *r, const int *dir, double f_rest, double *v)
 {
-	if (dir[0] != 0)
-		r->stop = dir[0] > 0 ? 1 : 0;
-	if (dir[1] != 0)
-		r->stop = dir[1] < 0 ? -1 : 0;
-	if (!r->hybrid || (dir[2] == 0 && dir[3] == 0))
+	if (dir != NULL) {
+		if (dir[0] != 0)
+			r->stop = dir[0] > 0 ? 1 : 0;
+		if (dir[1] != 0)
+			r->stop = dir[1] < 0 ? -1 : 0;
+	}
+	if (!r->hybrid)
 		return;
-	if (r->mode != 0)
-		*v = 0.0;          /* the velocity crossed zero: exactly zero now */
-	/* releasing: the root sits at |F| = F_s within the solver's tolerance,
-	   so a hair below it must count as above */
-	r->mode = stick_or_slide(f_rest, r->mode == 0 ? 0.999999 * r->dry.breakaway : r->dry.breakaway);
+	int at_rest = r->mode == 0 || (dir != NULL && dir[2] != 0);
+	if (!at_rest)
+		return;            /* sliding, and this event is not its velocity's zero */
+	/* at rest: exactly zero velocity (a stuck rod keeps it; at the zero of
+	   a sliding one it crossed it), then stick, slide or reverse */
+	*v = 0.0;
+	r->mode = eha_stick_next(r->mode, f_rest, r->dry.breakaway);
 }
 
 void eha_rod_stored(const eha_rod *r, double x, double v, double z, double *kinetic, double *bristle, double *stop_spring)

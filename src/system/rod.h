@@ -66,8 +66,29 @@ void eha_rod_power_terms(const eha_rod *r, double v, double z, const eha_rod_for
 double eha_rod_drive_at_rest(const eha_rod *r, double x, double pa, double pb, double f_ext);
 /* g[0..nroots-1]; f_rest from eha_rod_drive_at_rest */
 void eha_rod_roots(const eha_rod *r, double x, double v, double f_rest, double *g);
-/* switch modes for the roots found (dir[0..nroots-1]); may zero *v */
+/* switch modes for the roots found (dir[0..nroots-1], NULL at a stop time);
+   may zero *v.  At every event a stuck rod whose driving force has reached
+   the break-away force is released, whichever root stopped the solver. */
 void eha_rod_event(eha_rod *r, const int *dir, double f_rest, double *v);
+
+/*
+** Stick/slip of one body (the rod, a motor shaft) against a break-away
+** force (or torque) fb, shared so that both keep the same rules:
+**   stuck:   g[0] = drive - fb, g[1] = drive + fb (both strictly nonzero
+**            at a restart, so CVODE watches them: a root that starts at
+**            exactly zero would be switched off and the body never let go);
+**   sliding: g[0] = mode v (zero at the release, positive while moving in
+**            the mode's direction), g[1] = 1.
+** eha_stick_next: the mode after an event with the body at rest and the
+** driving force drive.  A stuck body releases once |drive| reaches
+** (1 - EHA_STICK_EPS) fb (the root sits at fb within the solver's
+** tolerance); a body that comes to rest sticks only when |drive| is at
+** least EHA_STICK_EPS fb below that, so that its roots start away from
+** zero, and otherwise goes on (or reverses) in the direction of drive.
+*/
+#define EHA_STICK_EPS 1e-6
+void eha_stick_roots(int mode, double drive, double v, double fb, double *g);
+int eha_stick_next(int mode, double drive, double fb);
 
 /* stored energies with a closed form */
 void eha_rod_stored(const eha_rod *r, double x, double v, double z, double *kinetic, double *bristle, double *stop_spring);

@@ -52,7 +52,9 @@ typedef struct eha_system_class {
 	int out_position;      /* index of the controlled position among the outputs */
 	int stab_lim_det;      /* ask the solver for BDF stability limit detection (ode.h) */
 	int out_command;       /* index of the command */
-	void (*tolerances)(const eha_system *s, double *atol);
+	/* each state's nominal size: its absolute tolerance is rtol times it
+	   (at the default rtol = 1e-6: 10 Pa on a 10 MPa nominal pressure) */
+	void (*tolerances)(const eha_system *s, double *nominal);
 	/* initial state (and modes) at rest at the command's initial value */
 	int (*initial)(eha_system *s, double *y, eha_err *err);
 	/* ydot always; out[noutputs] and pw[npower] when not NULL.

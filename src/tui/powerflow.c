@@ -48,6 +48,7 @@ static const struct { const char *name; int stage; } stage_table[] = {
 	{ "damper", EHA_PF_CYLINDER },
 	{ "end_stop", EHA_PF_CYLINDER },
 	{ "hydraulic", EHA_PF_CYLINDER },
+	{ "gas", EHA_PF_CYLINDER },
 	{ "kinetic", EHA_PF_CYLINDER },
 	{ "bristle", EHA_PF_CYLINDER },
 	{ "end_stop_spring", EHA_PF_CYLINDER },

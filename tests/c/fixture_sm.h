@@ -20,7 +20,9 @@ static inline void make_sm(eha_hydrostatic *a)
 {
 	memset(a, 0, sizeof *a);
 	a->arch = EHA_ARCH_FPVS;
-	a->fluid = (eha_fluid){ 1.4e9, 850 };
+	eha_params_defaults(&eha_fluid_desc, &a->fluid);
+	a->fluid.bulk_modulus = 1.4e9;
+	a->fluid.density = 850;
 	a->motor_type = EHA_MOTOR_DC;
 	a->dc = (eha_motor_dc){ .k_m = 0.2, .resistance = 0.1, .inductance = 1e-3, .inertia = 5e-4,
 	                        .viscous = 1e-4, .friction = 0.05, .breakaway = 0.08, .t_pwm = 2e-4,

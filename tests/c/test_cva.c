@@ -64,7 +64,9 @@ static void make_line(eha_line *l, double d, double da)
 static void make_cva(eha_cva *a, eha_cva_supply sup, eha_cva_valve valve)
 {
 	memset(a, 0, sizeof *a);
-	a->fluid = (eha_fluid){ BETA, RHO };
+	eha_params_defaults(&eha_fluid_desc, &a->fluid);
+	a->fluid.bulk_modulus = BETA;
+	a->fluid.density = RHO;
 	eha_viscosity_init(&a->viscosity);          /* 40 degC, Yang Table 22 */
 	a->supply_kind = sup;
 	a->sup_const.pressure = PSUP;

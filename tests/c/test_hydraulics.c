@@ -38,8 +38,8 @@ static void test_fluid(void)
 	/* "fluid" stays as it was: two parameters, same defaults */
 	eha_fluid f;
 	eha_params_defaults(&eha_fluid_desc, &f);
-	tap_ok(strcmp(eha_fluid_desc.name, "fluid") == 0 && eha_fluid_desc.nparams == 2,
-	       "fluid: descriptor 'fluid' with bulk_modulus and density only");
+	tap_ok(strcmp(eha_fluid_desc.name, "fluid") == 0 && eha_fluid_desc.nparams == 6,
+	       "fluid: descriptor 'fluid' with bulk_modulus, density and the four cavitation parameters");
 	tap_ok(f.bulk_modulus == 1.3e9 && f.density == 850.0, "fluid: defaults 1.3e9 Pa, 850 kg/m^3");
 
 	/* default temperature 40 degC = 313.15 K, valid */

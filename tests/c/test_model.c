@@ -38,7 +38,8 @@ static void make_eha(eha_hydrostatic *a)
 {
 	*a = (eha_hydrostatic){ 0 };
 	a->arch = EHA_ARCH_FPVS;
-	a->fluid = (eha_fluid){ 1.3e9, 850 };
+	eha_params_defaults(&eha_fluid_desc, &a->fluid);
+	a->fluid.bulk_modulus = 1.3e9;
 	a->motor_type = EHA_MOTOR_LAG2;
 	a->lag2 = (eha_motor_lag2){ 20, 1, 188 };
 	a->pump_type = EHA_PUMP_MAP;

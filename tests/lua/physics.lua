@@ -1,0 +1,153 @@
+-- Physics a designer can trust (issue 7): loaded starts in equilibrium,
+-- stiction that lets go, the cavitation floor, tolerances that scale with
+-- rtol, metrics that cannot pass a stuck actuator.  Run by tests/physics.t
+-- with the examples beside it.
+local eha = require "ehalab"
+local test = require "ehalab.test"
+
+local sm = require "frischemeier_eha_sm"
+local sp = require "frischemeier_eha_sp"
+local yeha = require "yang2024_eha"
+local ycva = require "yang2024_cva"
+
+-- the examples with dry friction, and a constant load each holds (about 80 %
+-- of the stall load of Frischemeier's 102 kN, 70 % of Yang's 100 kN)
+local cases = {
+  { name = "frischemeier_eha_sm", act = sm.actuator, load = 80e3 },
+  { name = "frischemeier_eha_sp", act = sp.actuator, load = 80e3 },
+  { name = "yang2024_eha", act = yeha.actuator, load = 70e3 },
+  { name = "yang2024_cva", act = ycva.actuator, load = 70e3 },
+}
+
+local function spec_of(act) return act:spec() end
+
+test.procedure("stiction: in stick mode the friction never exceeds the break-away force", function(t)
+  for _, c in ipairs(cases) do
+    local fs = spec_of(c.act).cylinder.friction.breakaway
+    local r, msg = c.act:run { command = 0, load = c.load, duration = "0.5 s" }
+    t:truth("PHY-STICK-RUN-" .. c.name, c.name .. ": holds " .. c.load / 1e3 .. " kN", r ~= nil, msg)
+    if r then
+      local worst = 0
+      local v, f = r:series("v"), r:series("F_friction")
+      for k = 1, r.n do
+        if v[k] == 0 then worst = math.max(worst, math.abs(f[k])) end
+      end
+      -- stuck samples: exactly zero velocity; 1e-6 is the solver's root tolerance (rod.h)
+      t:max("PHY-STICK-" .. c.name, c.name .. ": largest friction while stuck / break-away force",
+            worst / fs, 1 + 1e-6)
+    end
+  end
+end)
+
+test.procedure("stiction: a load ramp breaks the rod away at the break-away force", function(t)
+  -- Yang's EHA at rest, no load, then 2 kN/s: while the rod sticks the
+  -- chambers do not move, so the driving force is the load itself and the rod
+  -- must let go when it reaches the break-away force of 377 N, at 0.1885 s
+  local k = 2000
+  local r = assert(yeha.actuator:run { command = 0, load = function(tt) return k * tt end,
+                                       duration = "0.3 s", dt = "0.1 ms" })
+  local ts, v = r:series("t"), r:series("v")
+  local t_go
+  for i = 1, r.n do
+    if v[i] ~= 0 then t_go = ts[i]; break end
+  end
+  t:near("PHY-RAMP-GO", "release time of the rod (s)", t_go, 377 / k, 1.5e-4)
+  local fs, worst = 377, 0
+  local f = r:series("F_friction")
+  for i = 1, r.n do
+    if v[i] == 0 then worst = math.max(worst, math.abs(f[i])) end
+  end
+  t:max("PHY-RAMP-FMAX", "largest friction while stuck (N)", worst, fs * (1 + 1e-6))
+end)
+
+test.procedure("equilibrium: a loaded start rests, the low side at the boost pressure", function(t)
+  -- the EHAs (the CVA's loaded start is still the symmetric split about the
+  -- valve's mean port pressure: see the closing note of issue 7)
+  for _, c in ipairs { cases[1], cases[2], cases[3] } do
+    local s = spec_of(c.act)
+    local A, Ab = s.cylinder.area, s.cylinder.area_b or s.cylinder.area
+    local r = assert(c.act:run { command = 0, load = c.load, duration = "0.5 s" })
+    local pa, pb = r:value("p_A", 0), r:value("p_B", 0)
+    -- the pressures carry the load at t = 0
+    t:near("PHY-EQ-F-" .. c.name, c.name .. ": pressure force at t = 0 (N)", A * pa - Ab * pb, c.load, 1e-6 * c.load)
+    local vmax = 0
+    for _, v in ipairs(r:series("v")) do vmax = math.max(vmax, math.abs(v)) end
+    -- closed loop: still except for numerical noise (a leakage drift is fed by the pump)
+    t:max("PHY-EQ-V-" .. c.name, c.name .. ": largest rod speed while holding (m/s)", vmax, 1e-6)
+    t:max("PHY-EQ-X-" .. c.name, c.name .. ": position drift over 0.5 s (m)",
+          math.abs(r:final("x") - r:value("x", 0)), 1e-6)
+    if s.reservoir then
+      -- EHA: the low side sits at the reservoir (boost) pressure
+      t:near("PHY-EQ-PLOW-" .. c.name, c.name .. ": low side at t = 0 (Pa)", math.min(pa, pb),
+             s.reservoir.pressure, 1e3)
+    end
+  end
+  -- Yang velocity step (b), 100 kN open loop: the rod sinks at the speed the
+  -- leakage gives from t = 0, with no slam before the step at 0.1 s
+  local st = require("yang2024_tests").steps[2]
+  local r = assert(yeha.velocity_step(st))
+  t:min("PHY-EQ-VSB-PB", "velocity step (b): p_B at t = 0 above the reservoir less 1 kPa (Pa)",
+        r:value("p_B", 0), 0.5e6 - 1e3)
+  t:near("PHY-EQ-VSB-V", "velocity step (b): rod speed at 0.09 s equals the one at t = 0 (m/s)",
+         r:value("v", 0.09), r:value("v", 0), 1e-5)
+  -- no equilibrium: more than the relief valve holds
+  local ok, msg = pcall(sm.actuator.run, sm.actuator, { command = 0, load = 2e6, duration = "0.1 s" })
+  t:truth("PHY-EQ-NONE", "a load above what the relief valves hold is refused with the reason",
+          not ok and tostring(msg):find("no equilibrium", 1, true) ~= nil, msg)
+end)
+
+test.procedure("cavitation: no pressure falls to the vapour pressure", function(t)
+  -- Yang's CVA, valve wide open to extend while a 200 kN load pulls the
+  -- same way (an overrunning load twice the rating): the rod runs faster
+  -- than the valve can feed meter-in chamber A, which cavitates
+  local r = assert(ycva.actuator:run { mode = "open", command = 10, duration = "0.05 s", dt = "0.05 ms",
+                                       load = function(tt) return tt > 0.005 and -200e3 or 0 end })
+  local floor = -101325 + 1000          -- gauge: the default vapour pressure, 1 kPa absolute
+  for _, ch in ipairs { "p_A", "p_B", "p_P", "p_T" } do
+    local lo = math.huge
+    for _, p in ipairs(r:series(ch)) do lo = math.min(lo, p) end
+    t:min("PHY-CAV-" .. ch, "least " .. ch .. " above the vapour pressure (Pa gauge)", lo, floor)
+  end
+  local cav = r.cavitation
+  local where = {}
+  for _, c in ipairs(cav) do where[#where + 1] = c.node end
+  t:truth("PHY-CAV-MARK", "the result marks where it cavitated (" .. table.concat(where, ", ") .. ")",
+          #cav >= 1 and cav[1].node == "A" and cav[1].gas_max > 1e-6)
+  t:max("PHY-CAV-BAL", "energy balance residual with cavitation", math.abs(r.balance.relative), 1e-4)
+  local g = r.energy.gas
+  t:truth("PHY-CAV-LEDGER", "the gas term is in the ledger and non-zero (" .. tostring(g) .. " J)",
+          type(g) == "number" and g ~= 0)
+end)
+
+test.procedure("tolerances: the error falls as rtol falls", function(t)
+  local ref = assert(sm.actuator:step { to = "10 mm", duration = "0.3 s", rtol = 1e-11 })
+  local err = {}
+  for _, tol in ipairs { 1e-4, 1e-6, 1e-8 } do
+    local r = assert(sm.actuator:step { to = "10 mm", duration = "0.3 s", rtol = tol })
+    local e = 0
+    local xs, xr = r:series("x"), ref:series("x")
+    for k = 1, r.n do e = math.max(e, math.abs(xs[k] - xr[k])) end
+    err[#err + 1] = e
+  end
+  t:truth("PHY-TOL-FALL", string.format("position error %.3g > %.3g > %.3g m", err[1], err[2], err[3]),
+          err[1] > err[2] and err[2] > err[3])
+  -- before the tolerances scaled, 10 nm of absolute tolerance on x kept the
+  -- error near 1 um whatever rtol was asked for
+  t:max("PHY-TOL-TIGHT", "position error at rtol 1e-8 (m)", err[3], 2e-8)
+end)
+
+test.procedure("metrics: a stuck or short response cannot pass", function(t)
+  -- the rod held by 1e9 N of break-away force
+  local stuck = sm.actuator:with { ["cylinder.friction.breakaway"] = 1e9, ["cylinder.friction.coulomb"] = 1e9 }
+  local r = assert(stuck:step { to = "10 mm", duration = "0.5 s" })
+  local m = r.metrics
+  t:truth("PHY-MET-STUCK-RISE", "a stuck rod has no rise time", m.rise_time ~= m.rise_time and m.rose == false)
+  t:truth("PHY-MET-STUCK-SETTLED", "a stuck rod is not settled", m.settled == false)
+  -- (the P law's rest point is a fraction of a micrometre short of 0)
+  t:near("PHY-MET-STUCK-ERR", "its steady-state error is the whole step (m)", m.steady_state_error, 0.01, 1e-5)
+  -- a P law that stops short: the 20 kN study's 50 mm step at 1 s
+  local study = require "eha_study_20kN"     -- the module is the actuator
+  local r2 = assert(study:step { to = "50 mm", duration = "1 s", settling = 0.01 })
+  t:truth("PHY-MET-SHORT", string.format("1 s after a 50 mm step, %.2f mm short of a 0.5 mm band: not settled",
+          r2.metrics.steady_state_error * 1e3), r2.metrics.settled == false and r2.metrics.steady_state_error > 0.5e-3)
+end)
