@@ -3,6 +3,7 @@
 # make demo       install missing Debian packages, build, run the default study
 # make check      install missing Debian packages, build, run every test (TAP via prove)
 # make bench      benchmark figures (never fails on speed)
+# make calibrate  fit the Yang 2024 models to condition (a) again (examples/yang2024_calibrated.lua)
 # make install    PREFIX=/usr/local DESTDIR=
 # make check SAN=1  build with AddressSanitizer + UndefinedBehaviorSanitizer
 
@@ -21,8 +22,14 @@ LUA_CFLAGS     = $(shell $(PKG_CONFIG) --cflags lua5.4 2>/dev/null || echo -I/us
 LUA_LIBS       = $(shell $(PKG_CONFIG) --libs lua5.4 2>/dev/null || echo -llua5.4)
 CURSES_CFLAGS  = $(shell $(PKG_CONFIG) --cflags ncursesw 2>/dev/null)
 CURSES_LIBS    = $(shell $(PKG_CONFIG) --libs ncursesw 2>/dev/null || echo -lncursesw)
+# eha.write_json, eha.json_encode: jansson (libjansson-dev)
+JSON_CFLAGS   ?= $(shell $(PKG_CONFIG) --cflags jansson 2>/dev/null)
+JSON_LIBS     ?= $(shell $(PKG_CONFIG) --libs jansson 2>/dev/null || echo -ljansson)
 # SUNDIALS 6.4 ships no pkg-config file.
 SUNDIALS_LIBS ?= -lsundials_cvode -lsundials_nvecserial
+# eha.fit: NLopt's derivative-free minimisers; LAPACKE's dgesvd for the identifiability
+NLOPT_LIBS ?= -lnlopt
+LAPACKE_LIBS ?= -llapacke
 
 WARN    = -Wall -Wextra -Wshadow -Wno-unused-parameter
 ifeq ($(CI),true)
@@ -41,10 +48,10 @@ BUILD  ?= build
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -DEHALAB_VERSION='"$(VERSION)"' \
             -DEHALAB_LUADIR='"$(DATADIR)/lua"' -Isrc
 CFLAGS   += -std=c11 $(WARN) $(OPT)
-ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(CURSES_CFLAGS)
+ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(CURSES_CFLAGS) $(JSON_CFLAGS)
 # ncursesw is linked even before the workbench uses it (no --as-needed drop),
 # so a machine that cannot build the screens fails at the first build
-LDLIBS_ALL = $(LUA_LIBS) -Wl,--no-as-needed $(CURSES_LIBS) -Wl,--as-needed $(SUNDIALS_LIBS) -lm
+LDLIBS_ALL = $(LUA_LIBS) -Wl,--no-as-needed $(CURSES_LIBS) -Wl,--as-needed $(SUNDIALS_LIBS) $(NLOPT_LIBS) $(LAPACKE_LIBS) $(JSON_LIBS) -lm
 
 LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/study/*.c \
                                src/plot/*.c src/lua/*.c src/tui/*.c))
@@ -52,7 +59,7 @@ LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/c/%.c=$(BUILD)/tests/%)
 
-.PHONY: all demo check check-only bench install uninstall clean deps tests
+.PHONY: all demo check check-only bench calibrate install uninstall clean deps tests
 
 all: $(BUILD)/ehalab
 
@@ -88,16 +95,23 @@ check-only: tests
 	EHALAB=$(abspath $(BUILD)/ehalab) EHALAB_BUILD=$(abspath $(BUILD)) \
 	  prove --exec '' $(TEST_BIN) tests/*.t
 
+# fit the Yang 2024 models to the released condition (a) again and write the
+# set the examples load (examples/yang2024_calibrated.lua; about 3 minutes)
+calibrate: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/ehalab run examples/yang2024_calibration.lua fit --out examples
+
 bench: deps
 	@$(MAKE) --no-print-directory all
 	@scripts/bench $(BUILD)
 
 install: $(BUILD)/ehalab
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/lua/ehalab $(DESTDIR)$(DATADIR)/examples \
-	           $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
+	           $(DESTDIR)$(DATADIR)/doc $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(MANPREFIX)/man7
 	install -m 755 $(BUILD)/ehalab $(DESTDIR)$(BINDIR)/ehalab
 	install -m 644 lua/ehalab/*.lua $(DESTDIR)$(DATADIR)/lua/ehalab/
 	install -m 644 examples/*.lua $(DESTDIR)$(DATADIR)/examples/
+	install -m 644 doc/papers.md $(DESTDIR)$(DATADIR)/doc/papers.md
 	install -m 644 man/ehalab.1 $(DESTDIR)$(MANPREFIX)/man1/ehalab.1
 	install -m 644 man/ehalab-lua.7 $(DESTDIR)$(MANPREFIX)/man7/ehalab-lua.7
 

@@ -29,4 +29,34 @@ static inline eha_pid *lx_actuator_control(lx_actuator *a) { return a->is_cva ? 
 /* the actuator methods that run studies (l_study.c) */
 extern const luaL_Reg lx_actuator_study_methods[];
 
+/* l_model.c, for act:with and eha.fit: the parameter descriptors of a
+   component kind (part 0 its own, part 1 the fluid's viscosity; NULL when
+   none); the constructor and the builder as lua_CFunctions:
+   (kind, table) -> component, (spec) -> actuator */
+const eha_component_desc *lx_kind_desc(const char *kind, int part);
+int lx_build_component(lua_State *L);
+int lx_build_actuator(lua_State *L);
+
+/* l_with.c: a parameter of an actuator named by its path, "cylinder.friction.coulomb" */
+#define LX_PATH_DEPTH 4
+typedef struct lx_path {
+	char text[128];                    /* the path as written */
+	char part[LX_PATH_DEPTH][48];      /* its names; the last is the parameter */
+	int nparts;
+	int comp;                          /* part[0..comp-1] lead to the component (0: a field of the actuator) */
+	char kind[40];                     /* the component's kind, "" for a field of the actuator */
+	int both_sets;                     /* friction.lugre: the parameter of both sets */
+	const eha_component_desc *desc;    /* the descriptor the parameter belongs to */
+	const eha_param *param;            /* the parameter: its dimension, range and unit */
+	double value;                      /* its value in the actuator, SI (NAN when not set) */
+} lx_path;
+
+/* resolve path in the actuator at idx; raises (without a location) naming
+   the unknown part and suggesting the nearest name */
+void lx_resolve_path(lua_State *L, int idx, const char *path, lx_path *out);
+/* lua_CFunction: (act, changes) -> a new actuator; raises without a location */
+int lx_with_p(lua_State *L);
+/* act:with{ ["slot.param"] = value, ... } */
+int lx_actuator_with(lua_State *L);
+
 #endif

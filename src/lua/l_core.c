@@ -14,6 +14,8 @@ int luaopen_ehalab_core(lua_State *L)
 	lx_open_signal(L);
 	lx_open_test(L);
 	lx_open_output(L);
+	lx_open_input(L);
+	lx_open_fit(L);
 	lua_pushstring(L, EHALAB_VERSION);
 	lua_setfield(L, -2, "version");
 	lua_pushboolean(L, lx_ctx(L)->opts.trust);

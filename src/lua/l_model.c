@@ -37,7 +37,9 @@ static const char *const lugre_extra[] = { "kind", "positive", "negative", NULL 
 static const char *const law_extra[] = { "kind", "law", NULL };
 static void law_nested(lua_State *L, int src, int dst);
 static const char *const fluid_extra[] = { "kind", "temperature", "viscosity", "kinematic_viscosity", "viscosity_table", NULL };
-static const char *const visc_extra[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
+/* the fluid's own parameters, seen from its viscosity part */
+static const char *const visc_extra[] = { "kind", "bulk_modulus", "density", "ambient_pressure", "vapour_pressure",
+                                          "gas_release_pressure", "gas_fraction", "viscosity_table", NULL };
 static void fluid_nested(lua_State *L, int src, int dst);
 static const char *const curve_extra[] = { "kind", "curve", NULL };
 static void induction_nested(lua_State *L, int src, int dst);
@@ -153,6 +155,28 @@ static int l_component(lua_State *L)
 		lua_pop(L, 1);
 	}
 	normalise(L, 1, k);
+	return 1;
+}
+
+/* the kind's parameter descriptors: part 0 its own, part 1 the fluid's viscosity; NULL when none */
+const eha_component_desc *lx_kind_desc(const char *kind, int part)
+{
+	const lx_kind *k = find_kind(kind);
+	if (k == NULL)
+		return NULL;
+	if (part == 0)
+		return k->desc ? k->desc : strcmp(kind, "friction.lugre") == 0 ? &eha_lugre_set_desc : NULL;
+	return part == 1 && strcmp(kind, "fluid") == 0 ? &eha_viscosity_desc : NULL;
+}
+
+/* lua_CFunction: (kind, table) -> the table read as that kind, as its constructor would (act:with) */
+int lx_build_component(lua_State *L)
+{
+	const lx_kind *k = find_kind(luaL_checkstring(L, 1));
+	luaL_checktype(L, 2, LUA_TTABLE);
+	if (k == NULL)
+		return luaL_error(L, "unknown component kind '%s'", lua_tostring(L, 1));
+	normalise(L, 2, k);
 	return 1;
 }
 
@@ -810,8 +834,7 @@ static double *read_fluid(lua_State *L, int norm, lx_actuator *a, eha_fluid *f, 
 	eha_viscosity_init(v);
 	int top = lua_gettop(L);
 	if (lua_getfield(L, norm, "fluid") == LUA_TTABLE) {
-		static const char *const extra_v[] = { "kind", "bulk_modulus", "density", "viscosity_table", NULL };
-		lx_read_params(L, -1, &eha_viscosity_desc, v, extra_v);
+		lx_read_params(L, -1, &eha_viscosity_desc, v, visc_extra);
 		if (nvt > 0 && lua_getfield(L, -1, "viscosity_table") == LUA_TTABLE) {
 			copy_list(L, -1, "temperature", a->extra, (int)nvt);
 			copy_list(L, -1, "viscosity", a->extra + nvt, (int)nvt);
@@ -1025,7 +1048,7 @@ static int cva_actuator(lua_State *L)
 ** eha.actuator{ architecture = "fpvs" | "vpfs" | "vpvs" | "cva", ... }: the
 ** components each architecture takes are in `slots` and `cva_slots`.
 */
-static int l_actuator(lua_State *L)
+int lx_build_actuator(lua_State *L)
 {
 	luaL_checktype(L, 1, LUA_TTABLE);
 	lua_getfield(L, 1, "architecture");
@@ -1163,6 +1186,8 @@ void lx_open_model(lua_State *L)
 	luaL_setfuncs(L, lx_actuator_study_methods, 0);
 	lua_pushcfunction(L, actuator_spec);
 	lua_setfield(L, -2, "spec");
+	lua_pushcfunction(L, lx_actuator_with);
+	lua_setfield(L, -2, "with");
 	lua_setfield(L, -2, "methods");
 	lua_pop(L, 1);
 
@@ -1193,7 +1218,7 @@ void lx_open_model(lua_State *L)
 			lua_setfield(L, -2, name);
 		}
 	}
-	lua_pushcfunction(L, l_actuator);
+	lua_pushcfunction(L, lx_build_actuator);
 	lua_setfield(L, -2, "actuator");
 	lua_pushcfunction(L, l_describe);
 	lua_setfield(L, -2, "describe");

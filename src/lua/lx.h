@@ -111,7 +111,14 @@ void lx_open_model(lua_State *L);        /* core.motor, core.pump, ..., core.act
 void lx_open_result(lua_State *L);       /* the Result metatable */
 void lx_open_signal(lua_State *L);       /* core.signal */
 void lx_open_test(lua_State *L);         /* core._report, core._error, core._traceback */
-void lx_open_output(lua_State *L);       /* core.write_text */
+void lx_open_output(lua_State *L);       /* core.write_text, write_json, json_encode, json_array, json_null */
+void lx_open_input(lua_State *L);        /* core.read_csv */
+void lx_open_fit(lua_State *L);          /* core.fit and the Fit metatable */
+
+/* push the columns of a CSV file read as eha.read_csv does (the script's
+   folder, then the current folder; sandboxed: no absolute path, no "..");
+   `what` starts the messages.  Raises on error. */
+void lx_push_csv(lua_State *L, const char *path, const char *what);
 
 int luaopen_ehalab_core(lua_State *L);
 
@@ -121,5 +128,6 @@ struct eha_result *lx_check_result(lua_State *L, int idx);
 #define LX_RESULT "ehalab.Result"
 #define LX_ACTUATOR "ehalab.Actuator"
 #define LX_COMPONENT "ehalab.Component"
+#define LX_FIT "ehalab.Fit"
 
 #endif
