@@ -1,10 +1,16 @@
 /*
 ** l_output.c -- eha.write_text(path, text): a report file, written like every
 ** other output: below the output folder, to a temporary name, then renamed.
+** eha.write_json(path, value) and eha.json_encode(value): Lua values as JSON
+** (the text from plot/json.c, through jansson), with eha.json_null and
+** eha.json_array(t).
 */
+#include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lua/lx.h"
+#include "plot/json.h"
 #include "plot/outfile.h"
 
 static int l_write_text(lua_State *L)
@@ -35,8 +41,408 @@ fail:
 	return 2;
 }
 
+
+/* ------------------------------------------------------------------ JSON */
+
+/*
+** eha.write_json(path, value) and eha.json_encode(value): a Lua value as
+** JSON (plot/json.h writes the text).  Tables with the keys 1..n only
+** (n >= 1) are arrays, every other table an object; eha.json_array(t) makes
+** a table an array even when empty; eha.json_null is JSON's null.  Anything
+** JSON cannot hold is refused with the key path where it was found
+** ("results.load_spectrum.eha.a.input_W"), in Lua's own syntax.
+**
+** The jansson tree lives outside Lua's allocator, and the conversion raises
+** on a bad value; so the root hangs from a userdata whose __gc frees it (the
+** tree is never lost by an error), and every container is attached to its
+** parent before it is filled.
+*/
+#define JSON_BOX "ehalab.json_box"
+#define JSON_ARRAY_MT "ehalab.json_array"
+#define JSON_MAX_DEPTH 64
+
+/* eha.json_null: the address of this byte, as a light userdata */
+static const char json_null_marker = 0;
+
+typedef struct json_box {
+	json_t *root;       /* the tree being built, or NULL */
+	char *text;         /* json_encode's text while it is pushed, or NULL */
+	const char *fn;     /* "write_json" or "json_encode", for messages */
+	int depth;          /* tables open on the current path */
+	size_t len;         /* strlen(path) */
+	char path[400];     /* the key path to the value being converted */
+} json_box;
+
+static void json_box_clear(json_box *b)
+{
+	if (b->root != NULL)
+		json_decref(b->root);
+	free(b->text);
+	b->root = NULL;
+	b->text = NULL;
+}
+
+static int json_box_gc(lua_State *L)
+{
+	json_box_clear(luaL_checkudata(L, 1, JSON_BOX));
+	return 0;
+}
+
+static json_box *json_box_new(lua_State *L, const char *fn)
+{
+	json_box *b = lua_newuserdatauv(L, sizeof *b, 0);
+	memset(b, 0, sizeof *b);
+	b->fn = fn;
+	luaL_setmetatable(L, JSON_BOX);
+	return b;
+}
+
+/* the path so far, for a message ("the value" at the top) */
+static const char *json_where(const json_box *b)
+{
+	return b->len > 0 ? b->path : "the value";
+}
+
+/*
+** Append one step to the path: ".name" for an identifier, "[3]" for an
+** integer, ["a b"] for any other string (quotes, backslashes and
+** non-printing bytes escaped, long keys cut).  A path that no longer fits
+** ends in "..." (the message still says what was wrong).  Returns the old
+** length, for json_path_pop.
+*/
+static size_t json_path_push(json_box *b, lua_State *L, int key)
+{
+	char seg[160];
+	size_t old = b->len, n = 0;
+
+	if (lua_type(L, key) == LUA_TNUMBER) {
+		snprintf(seg, sizeof seg, "[%lld]", (long long)lua_tointeger(L, key));
+	} else {
+		size_t klen, i;
+		const char *k = lua_tolstring(L, key, &klen);   /* a string: lua_next is not disturbed */
+		int ident = klen > 0 && (isalpha((unsigned char)k[0]) || k[0] == '_');
+		for (i = 0; ident && i < klen; i++)
+			ident = isalnum((unsigned char)k[i]) || k[i] == '_';
+		if (ident && klen < 80) {
+			snprintf(seg, sizeof seg, "%s%s", old > 0 ? "." : "", k);
+		} else {
+			seg[n++] = '[';
+			seg[n++] = '"';
+			for (i = 0; i < klen && n < 100; i++) {
+				unsigned char c = (unsigned char)k[i];
+				if (c == '"' || c == '\\')
+					n += (size_t)snprintf(seg + n, sizeof seg - n, "\\%c", c);
+				else if (c < 0x20 || c >= 0x7f)
+					n += (size_t)snprintf(seg + n, sizeof seg - n, "\\%u", c);
+				else
+					seg[n++] = (char)c;
+			}
+			snprintf(seg + n, sizeof seg - n, "%s\"]", i < klen ? "..." : "");
+		}
+	}
+	n = strlen(seg);
+	if (old + n + 4 < sizeof b->path) {
+		memcpy(b->path + old, seg, n + 1);
+		b->len = old + n;
+	} else if (old + 4 <= sizeof b->path && (old < 3 || strcmp(b->path + old - 3, "...") != 0)) {
+		memcpy(b->path + old, "...", 4);
+		b->len = old + 3;
+	}
+	return old;
+}
+
+static void json_path_pop(json_box *b, size_t old)
+{
+	b->len = old;
+	b->path[old] = '\0';
+}
+
+/* a key as a message shows it: "name", 3, 1.5, true, a table */
+static void json_key_repr(lua_State *L, int key, char *buf, size_t n)
+{
+	switch (lua_type(L, key)) {
+	case LUA_TSTRING:
+		snprintf(buf, n, "\"%.60s\"", lua_tostring(L, key));
+		break;
+	case LUA_TNUMBER:
+		if (lua_isinteger(L, key))
+			snprintf(buf, n, "%lld", (long long)lua_tointeger(L, key));
+		else
+			snprintf(buf, n, "%.17g", lua_tonumber(L, key));
+		break;
+	case LUA_TBOOLEAN:
+		snprintf(buf, n, "%s", lua_toboolean(L, key) ? "true" : "false");
+		break;
+	default:
+		snprintf(buf, n, "a %s", luaL_typename(L, key));
+	}
+}
+
+/* hang v (a new reference, stolen) from parent under key (an object), at
+** the end (an array), or make it the root */
+static void json_attach(lua_State *L, json_box *b, json_t *parent, const char *key, size_t klen, json_t *v)
+{
+	int r = 0;
+	if (v == NULL)
+		luaL_error(L, "%s: out of memory", b->fn);
+	if (parent == NULL)
+		b->root = v;
+	else if (json_is_object(parent))
+		r = json_object_setn_new_nocheck(parent, key, klen, v);   /* key checked by the caller */
+	else
+		r = json_array_append_new(parent, v);
+	if (r != 0)
+		luaL_error(L, "%s: out of memory", b->fn);
+}
+
+static void json_convert(lua_State *L, json_box *b, int vis, int idx, json_t *parent, const char *key, size_t klen);
+
+/*
+** A table: an array when marked by eha.json_array, or when its keys are
+** exactly 1..n (n >= 1); an object otherwise.  vis maps each table open on
+** the current path to the path length where it was entered, to name the
+** first place of a cycle.
+*/
+static void json_table(lua_State *L, json_box *b, int vis, int idx, json_t *parent, const char *key, size_t klen)
+{
+	lua_Integer count = 0, maxk = 0;
+	int allint = 1, marked = 0;
+
+	luaL_checkstack(L, 10, "nesting too deep");
+	if (b->depth >= JSON_MAX_DEPTH)
+		lx_error(L, "%s: %s: tables nested deeper than %d levels", b->fn, json_where(b), JSON_MAX_DEPTH);
+	lua_pushvalue(L, idx);
+	if (lua_rawget(L, vis) != LUA_TNIL) {
+		size_t at = (size_t)lua_tointeger(L, -1);
+		char first[sizeof b->path];
+		memcpy(first, b->path, at);
+		first[at] = '\0';
+		lx_error(L, "%s: %s is the table %s again (a cycle cannot be written as JSON)",
+			b->fn, json_where(b), at > 0 ? first : "of the value itself");
+	}
+	lua_pop(L, 1);
+	lua_pushvalue(L, idx);
+	lua_pushinteger(L, (lua_Integer)b->len);
+	lua_rawset(L, vis);
+
+	if (lua_getmetatable(L, idx)) {
+		luaL_getmetatable(L, JSON_ARRAY_MT);
+		marked = lua_rawequal(L, -1, -2);
+		lua_pop(L, 2);
+	}
+	lua_pushnil(L);
+	while (lua_next(L, idx) != 0) {
+		lua_Integer k;
+		if (lua_isinteger(L, -2) && (k = lua_tointeger(L, -2)) >= 1) {
+			if (k > maxk)
+				maxk = k;
+		} else {
+			allint = 0;
+		}
+		count++;
+		lua_pop(L, 1);
+	}
+	if (marked && !(allint && maxk == count)) {
+		/* name the first key that is not one of 1..count */
+		char kr[80] = "";
+		lua_pushnil(L);
+		while (lua_next(L, idx) != 0) {
+			lua_pop(L, 1);
+			if (!lua_isinteger(L, -1) || lua_tointeger(L, -1) < 1 || lua_tointeger(L, -1) > count) {
+				json_key_repr(L, -1, kr, sizeof kr);
+				lua_pop(L, 1);
+				break;
+			}
+		}
+		lx_error(L, "%s: %s is marked by eha.json_array but has the key %s (an array has the keys 1..n only)",
+			b->fn, json_where(b), kr);
+	}
+
+	b->depth++;
+	if (marked || (allint && count >= 1 && maxk == count)) {
+		json_t *a = json_array();
+		json_attach(L, b, parent, key, klen, a);
+		for (lua_Integer i = 1; i <= count; i++) {
+			lua_pushinteger(L, i);
+			size_t old = json_path_push(b, L, -1);
+			lua_pop(L, 1);
+			lua_rawgeti(L, idx, i);
+			json_convert(L, b, vis, -1, a, NULL, 0);
+			lua_pop(L, 1);
+			json_path_pop(b, old);
+		}
+	} else {
+		json_t *o = json_object();
+		json_attach(L, b, parent, key, klen, o);
+		lua_pushnil(L);
+		while (lua_next(L, idx) != 0) {
+			char num[32], kr[80];
+			const char *k = NULL;   /* lx_error does not return */
+			size_t kl = 0;
+			if (lua_isinteger(L, -2)) {
+				kl = (size_t)snprintf(num, sizeof num, "%lld", (long long)lua_tointeger(L, -2));
+				k = num;
+			} else if (lua_type(L, -2) == LUA_TSTRING) {
+				k = lua_tolstring(L, -2, &kl);
+			} else {
+				json_key_repr(L, -2, kr, sizeof kr);
+				lx_error(L, "%s: %s has the key %s (JSON object keys are strings; integer keys are "
+					"written as strings)", b->fn, json_where(b), kr);
+			}
+			size_t old = json_path_push(b, L, -2);
+			if (!eha_json_utf8_ok(k, kl))
+				lx_error(L, "%s: %s: the key is not valid UTF-8 (JSON text is UTF-8)", b->fn, json_where(b));
+			if (json_object_getn(o, k, kl) != NULL)
+				lx_error(L, "%s: %s: the integer key %.*s and the string key \"%.*s\" are the same JSON key",
+					b->fn, json_where(b), (int)kl, k, (int)kl, k);
+			json_convert(L, b, vis, -1, o, k, kl);
+			json_path_pop(b, old);
+			lua_pop(L, 1);
+		}
+	}
+	b->depth--;
+
+	lua_pushvalue(L, idx);
+	lua_pushnil(L);
+	lua_rawset(L, vis);
+}
+
+/* the value at idx, hung from parent (see json_attach); raises on what JSON cannot hold */
+static void json_convert(lua_State *L, json_box *b, int vis, int idx, json_t *parent, const char *key, size_t klen)
+{
+	idx = lua_absindex(L, idx);
+	switch (lua_type(L, idx)) {
+	case LUA_TNIL:
+		json_attach(L, b, parent, key, klen, json_null());
+		return;
+	case LUA_TBOOLEAN:
+		json_attach(L, b, parent, key, klen, json_boolean(lua_toboolean(L, idx)));
+		return;
+	case LUA_TNUMBER:
+		/* a Lua integer is exact as a JSON integer, even beyond 2^53 */
+		json_attach(L, b, parent, key, klen, lua_isinteger(L, idx)
+			? json_integer((json_int_t)lua_tointeger(L, idx))
+			: eha_json_number(lua_tonumber(L, idx)));
+		return;
+	case LUA_TSTRING: {
+		size_t len;
+		const char *s = lua_tolstring(L, idx, &len);
+		if (!eha_json_utf8_ok(s, len))
+			lx_error(L, "%s: %s is a string that is not valid UTF-8 (JSON text is UTF-8)",
+				b->fn, json_where(b));
+		json_attach(L, b, parent, key, klen, json_stringn_nocheck(s, len));
+		return;
+	}
+	case LUA_TTABLE:
+		json_table(L, b, vis, idx, parent, key, klen);
+		return;
+	case LUA_TLIGHTUSERDATA:
+		if (lua_touserdata(L, idx) == (void *)&json_null_marker) {
+			json_attach(L, b, parent, key, klen, json_null());
+			return;
+		}
+		break;
+	default:
+		break;
+	}
+	/* a function, a thread or a userdata: say which (a Result, an Actuator...) */
+	const char *name = NULL;
+	if (luaL_getmetafield(L, idx, "__name") != LUA_TNIL) {
+		name = lua_tostring(L, -1);   /* kept alive by the metatable */
+		lua_pop(L, 1);
+	}
+	lx_error(L, "%s: %s is a %s%s%s%s, which JSON cannot hold (numbers, strings, booleans, tables "
+		"and eha.json_null only)", b->fn, json_where(b), luaL_typename(L, idx),
+		name ? " (" : "", name ? name : "", name ? ")" : "");
+}
+
+/* convert the value at idx into a new box, left on the stack top; returns the box */
+static json_box *json_build(lua_State *L, int idx, const char *fn)
+{
+	idx = lua_absindex(L, idx);
+	json_box *b = json_box_new(L, fn);
+	lua_newtable(L);                    /* box vis */
+	json_convert(L, b, lua_gettop(L), idx, NULL, NULL, 0);
+	lua_pop(L, 1);                      /* box */
+	return b;
+}
+
+/* eha.write_json(path, value) -> path, or nil, message */
+static int l_write_json(lua_State *L)
+{
+	const char *p = luaL_checkstring(L, 1);
+	char path[4096];
+	eha_err err;
+	luaL_checkany(L, 2);
+	json_box *b = json_build(L, 2, "write_json");
+	lx_output_path(L, p, path, sizeof path);
+	int r = eha_json_write(path, b->root, &err);
+	json_box_clear(b);
+	if (r != 0) {
+		lua_pushnil(L);
+		lua_pushstring(L, err.msg);
+		return 2;
+	}
+	lua_pushstring(L, path);
+	return 1;
+}
+
+/* eha.json_encode(value) -> the JSON text (no final newline) */
+static int l_json_encode(lua_State *L)
+{
+	eha_err err;
+	luaL_checkany(L, 1);
+	json_box *b = json_build(L, 1, "json_encode");
+	b->text = eha_json_dumps(b->root, &err);
+	if (b->text == NULL)
+		return lx_error(L, "json_encode: %s", err.msg);
+	lua_pushstring(L, b->text);
+	json_box_clear(b);
+	return 1;
+}
+
+/* eha.json_array([t]) -> t (or a new table), marked to be written as an array even when empty */
+static int l_json_array(lua_State *L)
+{
+	if (lua_isnoneornil(L, 1)) {
+		lua_settop(L, 0);
+		lua_newtable(L);
+	}
+	luaL_checktype(L, 1, LUA_TTABLE);
+	lua_settop(L, 1);
+	if (lua_getmetatable(L, 1)) {
+		luaL_getmetatable(L, JSON_ARRAY_MT);
+		if (!lua_rawequal(L, -1, -2))
+			return luaL_argerror(L, 1, "the table already has a metatable");
+		lua_settop(L, 1);
+		return 1;
+	}
+	luaL_setmetatable(L, JSON_ARRAY_MT);
+	return 1;
+}
+
 void lx_open_output(lua_State *L)
 {
 	lua_pushcfunction(L, l_write_text);
 	lua_setfield(L, -2, "write_text");
+	luaL_newmetatable(L, JSON_BOX);
+	lua_pushcfunction(L, json_box_gc);
+	lua_setfield(L, -2, "__gc");
+	lua_pushliteral(L, "ehalab.json_box");
+	lua_setfield(L, -2, "__metatable");
+	lua_pop(L, 1);
+	/* the array marker: getmetatable(t) shows its name, and it cannot be
+	   swapped for another metatable by accident */
+	luaL_newmetatable(L, JSON_ARRAY_MT);
+	lua_pushliteral(L, "eha.json_array");
+	lua_setfield(L, -2, "__metatable");
+	lua_pop(L, 1);
+	lua_pushcfunction(L, l_write_json);
+	lua_setfield(L, -2, "write_json");
+	lua_pushcfunction(L, l_json_encode);
+	lua_setfield(L, -2, "json_encode");
+	lua_pushcfunction(L, l_json_array);
+	lua_setfield(L, -2, "json_array");
+	lua_pushlightuserdata(L, (void *)&json_null_marker);
+	lua_setfield(L, -2, "json_null");
 }
