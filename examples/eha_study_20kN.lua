@@ -1,7 +1,8 @@
 -- The 20 kN fixed-pump, variable-speed EHA of "A study of an electro-hydrostatic
--- actuator for aircraft application" (../shared/papers/eha-study-aircraft-application.txt,
--- below "the EHA study").  Every number says where it comes from; numbers the
--- paper does not give are chosen here and the reason is written beside them.
+-- actuator for aircraft application" (below "the EHA study"; how ehalab reads
+-- it: doc/papers.md, section "The EHA study").  Every number says where it
+-- comes from; numbers the paper does not give are chosen here and the reason
+-- is written beside them.
 --
 --   require "eha_study_20kN"            -> the actuator (and .pump_maps, .params)
 --   ehalab run examples/eha_study_20kN.lua   -> one 50 mm step, summarised
@@ -41,7 +42,7 @@ end
 
 local pump = eha.pump.map {
   displacement = "9.94 cm3/rev",                          -- section 3
-  drain = "2.5e-12 m^5/(N*s)",                            -- Table 3 (the text's 2.5e-1 is a slip, NOTES.md)
+  drain = "2.5e-12 m^5/(N*s)",                            -- Table 3 (the text's 2.5e-1 is a slip, doc/papers.md)
   flow_map = { speed = speeds, pressure = pressures, flow = flow },
   torque_map = { speed = speeds, pressure = pressures, torque = torque },
 }

@@ -6,7 +6,7 @@
 --   ehalab test examples/frischemeier_eha_sm.lua      the procedures below, TAP
 --   local sm = require "frischemeier_eha_sm"          sm.actuator, sm.damped, sm.build{...}
 --
--- The paper gives no component data (NOTES.md), so every value below is a
+-- The paper gives no component data (doc/papers.md), so every value below is a
 -- rating made with the paper's own method (section 3: A_Z = F_stall/p_max,
 -- eq. 1 for the displacement, eq. 2 for the motor torque) or a stated,
 -- typical choice.

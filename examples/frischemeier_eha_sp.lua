@@ -6,7 +6,7 @@
 --   ehalab test examples/frischemeier_eha_sp.lua      the procedures below, TAP
 --   local sp = require "frischemeier_eha_sp"          sp.actuator, sp.damped, sp.build{...}
 --
--- The paper gives no component data (NOTES.md): every value is a rating by
+-- The paper gives no component data (doc/papers.md): every value is a rating by
 -- the paper's method (section 3.1: Kloss formula, M_90 = 0.9 M_kipp, eqs 1-3)
 -- or a stated, typical choice.  The cylinder is the EHA-SM example's.
 local eha = require "ehalab"

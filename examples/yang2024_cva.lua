@@ -2,7 +2,7 @@
 -- 28 MPa central supply, 10 m pressure and return lines with their fittings,
 -- a nozzle-flapper class servo valve and a double-rod cylinder (Tables 1 and
 -- 10).  Its procedures run the paper's five load-spectrum tests (Table 3,
--- load amplitudes x 10: NOTES.md) and four velocity steps (Table 4), and
+-- load amplitudes x 10: doc/papers.md) and four velocity steps (Table 4), and
 -- report the power flow -- predictions; the paper's result tables are withheld.
 --
 --   ehalab test examples/yang2024_cva.lua
@@ -75,8 +75,15 @@ local function build(opts)
   }
 end
 
-local act = build()
-local with_edp = build { edp = true }
+-- The calibrated set: examples/yang2024_calibration.lua fits the parameters
+-- the paper does not give (the valve's real leakage and time constant, the
+-- line filters) to condition (a) and writes them to yang2024_calibrated.lua;
+-- (b)-(e) are predictions.
+local have_cal, cal = pcall(require, "yang2024_calibrated")
+local function calibrated(a) return have_cal and a:with(cal.cva) or a end
+local uncalibrated = build()
+local act = calibrated(uncalibrated)
+local with_edp = calibrated(build { edp = true })
 
 -- the paper's tests, shared with the other prototype's example
 local yt = require "yang2024_tests"
@@ -100,22 +107,36 @@ local function valve_command(v, F)
   return A * v / (K_q * math.sqrt(1 - F / A / p_s)) / K_v
 end
 
-local function velocity_step(s)
-  return act:run {
+local function velocity_step(s, a)
+  return (a or act):run {
     mode = "open", command = eha.signal.step { from = valve_command(s.v0, s.F), to = valve_command(s.v1, s.F), at = yt.step_at },
     load = function(t, x, v) return s.F end,
     duration = "0.4 s", dt = "0.1 ms",
   }
 end
 
-local M = { actuator = act, with_edp = with_edp, build = build, tests = tests, steps = steps,
-            spectrum = spectrum, velocity_step = velocity_step }
+-- the means a load-spectrum test reports, over the two periods after the
+-- first; valve_inlet: the hydraulic power into port P, what Yang's
+-- prototype measured (Table 13)
+local function spectrum_means(r, T)
+  local function m(name) return r:mean(name, T, 3 * T) end
+  local supply, pline = m("P_supply"), m("P_pressure_line")
+  return {
+    input = supply, output = m("P_load"), valve_inlet = supply - pline,
+    lines = pline + m("P_return_line"), throttling = m("P_valve_throttling"), valve_leak = m("P_valve_leakage"),
+    cylinder = m("P_cylinder_leakage"), friction = m("P_friction"), reservoir = m("P_reservoir"),
+  }
+end
+
+local M = { actuator = act, uncalibrated = uncalibrated, calibrated = have_cal, with_edp = with_edp, build = build,
+            tests = tests, steps = steps, spectrum = spectrum, spectrum_means = spectrum_means,
+            velocity_step = velocity_step, area = A }
 if ... == "yang2024_cva" then return M end
 
 -- ------------------------------------------------------------ procedures
 
-
 test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", function(t)
+  print(have_cal and "calibrated to condition (a): examples/yang2024_calibrated.lua" or "not calibrated")
   local rows = {}
   for _, c in ipairs(tests) do
     local r, msg, T = spectrum(c)
@@ -125,15 +146,18 @@ test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", 
     local w = 2 * math.pi * c.f
     local lag = w / math.sqrt(w * w + K_loop * K_loop)   -- the first-order loop's |e/x|
     t:max("CVA-LS-TRK-" .. c.id, "tracking error, test (" .. c.id .. ")", err / c.x0, 1.5 * lag + 0.02)
-    t:max("CVA-LS-BAL-" .. c.id, "energy balance residual, test (" .. c.id .. ")", math.abs(r.balance.relative), 0.005)
-    local P_out, P_in = r:mean("P_load", T, 3 * T), r:mean("P_supply", T, 3 * T)
-    local P_expect = 0.5 * c.F0 * c.x0 * w
-    t:near("CVA-LS-POUT-" .. c.id, "mean output power, test (" .. c.id .. ")", P_out, P_expect, 0.1 * P_expect)
-    t:within("CVA-LS-EFF-" .. c.id, "efficiency P_out/P_supply, test (" .. c.id .. ")", P_out / P_in, 0.0, 1.0)
-    rows[#rows + 1] = { c.id, P_in, P_out,
-      r:mean("P_pressure_line", T, 3 * T) + r:mean("P_return_line", T, 3 * T),
-      r:mean("P_valve_throttling", T, 3 * T), r:mean("P_valve_leakage", T, 3 * T),
-      r:mean("P_friction", T, 3 * T) + r:mean("P_cylinder_leakage", T, 3 * T) }
+    t:max("CVA-LS-BAL-" .. c.id, "energy balance residual, test (" .. c.id .. ")", math.abs(r.balance.relative), 1e-4)
+    local m = spectrum_means(r, T)
+    -- mean(F v) of the motion the rod made: F0 a_v sin(phi_v) / 2 (see the EHA example)
+    local a_v, phi = r:harmonic("v", c.f, T)
+    local P_expect = 0.5 * c.F0 * a_v * math.sin(phi)
+    t:near("CVA-LS-POUT-" .. c.id, "mean output power against F0 a_v sin(phi_v)/2, test (" .. c.id .. ")",
+           m.output, P_expect, 0.01 * P_expect)
+    -- the table is complete: supply + reservoir = output + the listed losses
+    local listed = m.output + m.lines + m.throttling + m.valve_leak + m.cylinder + m.friction
+    t:near("CVA-LS-SUM-" .. c.id, "supply + reservoir = output + the listed losses, test (" .. c.id .. ") (W)",
+           m.input + m.reservoir, listed, 0.01 * m.input)
+    rows[#rows + 1] = { c.id, m.input, m.output, m.lines, m.throttling, m.valve_leak, m.cylinder + m.friction }
   end
   print("load-spectrum tests, mean over two periods (predictions):")
   print("test  P_supply    P_out     lines     throttling  valve leak  cylinder  efficiency")
@@ -145,27 +169,33 @@ test.procedure("Yang 2024 CVA: five load-spectrum tests (Table 3, loads x 10)", 
   local r = assert(spectrum(tests[1], with_edp))
   local T = 1 / tests[1].f
   local P_shaft, P_out = r:mean("P_supply", T, 3 * T), r:mean("P_load", T, 3 * T)
-  t:max("CVA-EDP-BAL", "energy balance with the EDP, test (a)", math.abs(r.balance.relative), 0.005)
+  t:max("CVA-EDP-BAL", "energy balance with the EDP, test (a)", math.abs(r.balance.relative), 1e-4)
   print(string.format("with the EDP (85 %%), test (a): %.1f W at the pump shaft, efficiency %.1f %%",
     P_shaft, 100 * P_out / P_shaft))
 end)
 
 test.procedure("Yang 2024 CVA: four open-loop velocity steps (Table 4)", function(t)
-  print("velocity steps (predictions): response time = from the command step to 90 % of the velocity change")
+  print("velocity steps (predictions): response time = " .. yt.response_definition)
   for _, s in ipairs(steps) do
     local r, msg = velocity_step(s)
     t:truth("CVA-VS-RUN-" .. s.id, "velocity step (" .. s.id .. ") simulated", r ~= nil, msg)
     if not r then return end
     local v_end = r:final("v")
-    local t90 = yt.response_time(r)
-    -- open loop: the command is sized for the load pressure at the valve;
-    -- the lines and the return side take the rest, which matters most at
-    -- 100 kN (26.5 MPa of the 28 MPa supply)
-    t:near("CVA-VS-V-" .. s.id, "terminal velocity, step (" .. s.id .. ")", v_end, s.v1, "6 mm/s")
-    t:max("CVA-VS-BAL-" .. s.id, "energy balance residual, step (" .. s.id .. ")", math.abs(r.balance.relative), 0.005)
-    t:truth("CVA-VS-RISE-" .. s.id, "velocity step (" .. s.id .. ") reaches 90 % of its velocity change", t90 ~= nil)
+    local t_resp = yt.response_time(r)
+    -- what the open-loop command gives at the end: the valve's flow into A
+    -- less the cylinder's leakage, over the area (the command was sized for
+    -- the load pressure; the lines and the return side take the rest)
+    -- means over the last 0.1 s: a rod creeping in stick-slip has no steady
+    -- velocity, only a mean one
+    local t1 = r:final("t")
+    local v_mean = (r:final("x") - r:value("x", t1 - 0.1)) / 0.1
+    local v_implied = (r:mean("q_valve_A", t1 - 0.1, t1) - r:mean("q_cyl_leak", t1 - 0.1, t1)) / A
+    t:near("CVA-VS-V-" .. s.id, "mean terminal velocity against the valve's flow less leakage, step (" .. s.id .. ")",
+           v_mean, v_implied, 0.01 * math.max(s.v0, s.v1))
+    t:max("CVA-VS-BAL-" .. s.id, "energy balance residual, step (" .. s.id .. ")", math.abs(r.balance.relative), 1e-4)
+    t:truth("CVA-VS-RISE-" .. s.id, "velocity step (" .. s.id .. ") has a response time", t_resp ~= nil)
     print(string.format("(%s) %2.0f -> %2.0f mm/s against %3.0f kN: reached %.2f mm/s, response %.1f ms, %.0f W from the supply",
-      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t90 and t90 * 1e3 or -1, r:final("P_supply")))
+      s.id, s.v0 * 1e3, s.v1 * 1e3, s.F / 1e3, v_end * 1e3, t_resp and t_resp * 1e3 or -1, r:final("P_supply")))
   end
 end)
 

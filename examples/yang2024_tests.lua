@@ -5,7 +5,7 @@
 --   local yt = require "yang2024_tests"
 local M = {}
 
--- Table 3, load amplitudes x 10 (NOTES.md); the force leads the displacement
+-- Table 3, load amplitudes x 10 (doc/papers.md, "Yang 2024"); the force leads the displacement
 -- by 90 degrees, F = F0 cos(2 pi f t), in phase with the velocity: the
 -- cylinder always works against it.
 M.spectrum = {
@@ -38,16 +38,44 @@ function M.tracking_error(r, t_from)
   return err
 end
 
--- the time from the command step to 90 % of the velocity change, nil if never
+-- the fundamental of the rod position against the command over whole
+-- periods from t_from: amplitude error (m, |x| - |x_ref|) and phase error
+-- (rad, x after x_ref is negative)
+function M.tracking(r, f, t_from)
+  local ax, px = r:harmonic("x", f, t_from)
+  local ar, pr = r:harmonic("x_ref", f, t_from)
+  local dphi = (px - pr + math.pi) % (2 * math.pi) - math.pi
+  return ax - ar, dphi
+end
+
+-- The velocity steps' response time: Yang calls it the rise (or fall) time
+-- of the piston velocity without defining it further; read here as the
+-- usual 10 % -> 90 % of the velocity change (doc/papers.md).
+M.response_definition = "10 % to 90 % of the velocity change after the command step, linear between samples"
+
+-- the time from 10 % to 90 % of the velocity change after the step, nil if
+-- the velocity never gets there
 function M.response_time(r)
   local ts, vs = r:series("t"), r:series("v")
   local v_start, v_end = r:value("v", M.step_at - 1e-3), r:final("v")
+  local dv = v_end - v_start
+  if dv == 0 then return nil end
+  local t10, t90
+  local u_prev, t_prev
   for k = 1, r.n do
-    if ts[k] > M.step_at and (vs[k] - v_start) / (v_end - v_start) >= 0.9 then
-      return ts[k] - M.step_at
+    if ts[k] > M.step_at then
+      local u = (vs[k] - v_start) / dv
+      if not t10 and u >= 0.1 then
+        t10 = u_prev and t_prev + (ts[k] - t_prev) * (0.1 - u_prev) / (u - u_prev) or ts[k]
+      end
+      if not t90 and u >= 0.9 then
+        t90 = u_prev and t_prev + (ts[k] - t_prev) * (0.9 - u_prev) / (u - u_prev) or ts[k]
+        break
+      end
+      u_prev, t_prev = u, ts[k]
     end
   end
-  return nil
+  return t10 and t90 and t90 - t10 or nil
 end
 
 return M

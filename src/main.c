@@ -36,7 +36,8 @@ static const char usage_text[] =
 	"                      (default: the example eha_study_20kN.lua); also what\n"
 	"                      ehalab does without a command on a terminal\n"
 	"  run FILE [ARGS]     run a script; ARGS become the script's arg table and ...;\n"
-	"                      procedures it registers run at its end (PASS/FAIL lines)\n"
+	"                      procedures it registers run at its end (PASS/FAIL lines);\n"
+	"                      ehalab's options may follow FILE (all after -- are ARGS)\n"
 	"  test FILE...        run the test procedures of each file; TAP on stdout\n"
 	"\n"
 	"options:\n"
@@ -127,8 +128,9 @@ typedef struct cli {
 	char lib_dir[PATH_MAX];
 } cli;
 
-/* one option at argv[*i]; returns 1 if consumed, 0 if not an option, -1 on error */
-static int parse_option(cli *c, int argc, char **argv, int *i)
+/* one option at argv[*i]; returns 1 if consumed, 0 if not an option, -1 on
+   error; an unknown "-x" is an error when strict, a plain argument if not */
+static int parse_option_as(cli *c, int argc, char **argv, int *i, int strict)
 {
 	const char *a = argv[*i], *val = *i + 1 < argc ? argv[*i + 1] : NULL;
 	double v;
@@ -156,11 +158,16 @@ static int parse_option(cli *c, int argc, char **argv, int *i)
 			return -1;
 		c->lua.memory_limit = (size_t)(v * 1048576.0);
 		(*i)++;
-	} else if (a[0] == '-' && a[1] != '\0')
+	} else if (strict && a[0] == '-' && a[1] != '\0')
 		return usage_error("unknown option '%s'", a), -1;
 	else
 		return 0;
 	return 1;
+}
+
+static int parse_option(cli *c, int argc, char **argv, int *i)
+{
+	return parse_option_as(c, argc, argv, i, 1);
 }
 
 /* the folder of a script, for require */
@@ -394,10 +401,26 @@ int main(int argc, char **argv)
 	if (strcmp(cmd, "run") == 0) {
 		if (i >= argc)
 			return usage_error("%s needs a script: ehalab run FILE.lua [ARGS...]", cmd);
+		/* ehalab's own options may follow the script too (ehalab run s.lua
+		   --out DIR); the others, and all after "--", are the script's */
+		char *args[argc];
+		int nargs = 0;
+		for (int k = i + 1; k < argc; k++) {
+			if (strcmp(argv[k], "--") == 0) {
+				while (++k < argc)
+					args[nargs++] = argv[k];
+				break;
+			}
+			int r = parse_option_as(&c, argc, argv, &k, 0);
+			if (r < 0)
+				return 2;
+			if (r == 0)
+				args[nargs++] = argv[k];
+		}
 		if (eha_mkdir_p(c.lua.out_dir, &err) < 0)
 			return report_error(err.msg), 2;
 		int checks = 0, failed = 0;
-		int st = run_file(&c, argv[i], argc - i - 1, argv + i + 1, &checks, &failed);
+		int st = run_file(&c, argv[i], nargs, args, &checks, &failed);
 		if (checks > 0)
 			printf("%d of %d checks passed\n", checks - failed, checks);
 		return g_abort ? 130 : st;

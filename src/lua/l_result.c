@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/metrics.h"
 #include "lua/l_result.h"
 #include "lua/lx.h"
 #include "plot/csv.h"
@@ -154,6 +155,30 @@ static int r_integral_mean(lua_State *L, int mean)
 		return lx_error(L, "result: a mean needs at least 2 samples in the window");
 	lua_pushnumber(L, mean ? eha_mean(t + k0, y + k0, n) : eha_trapz(t + k0, y + k0, n));
 	return 1;
+}
+
+/*
+** r:harmonic(channel, frequency [, t_from]) -> amplitude, phase (rad): the
+** fundamental of a channel at frequency (Hz, or a string with units) by a
+** single-bin DFT over the whole periods from t_from (default: the start) to
+** the end, y ~ amplitude sin(2 pi f t + phase) in absolute time.
+*/
+static int r_harmonic(lua_State *L)
+{
+	eha_result *r = lx_check_result(L, 1);
+	const double *y = eha_result_series(r, channel_arg(L, r, 2)), *t = eha_result_series(r, 0);
+	double f, t_from = luaL_optnumber(L, 4, -INFINITY), amp, phase;
+	eha_err err;
+	if (lx_quantity(L, 3, &EHA_DIM_FREQ, 0, "result: harmonic: frequency", &f, &err) < 0)
+		return lx_raise(L, &err);
+	if (!(f > 0.0) || !isfinite(f))
+		return lx_error(L, "result: harmonic: frequency %g Hz must be > 0 and finite", f);
+	if (eha_dft_bin(t, y, r->n, f, t_from, &amp, &phase) < 0)
+		return lx_error(L, "result: harmonic: no whole period of %g Hz fits in the window from %g s", f,
+		                isfinite(t_from) ? t_from : t[0]);
+	lua_pushnumber(L, amp);
+	lua_pushnumber(L, phase);
+	return 2;
 }
 
 static int r_integral(lua_State *L) { return r_integral_mean(L, 0); }
@@ -514,7 +539,7 @@ void lx_open_result(lua_State *L)
 {
 	static const luaL_Reg methods[] = {
 		{ "series", r_series }, { "value", r_value }, { "final", r_final }, { "max", r_max }, { "min", r_min },
-		{ "integral", r_integral }, { "mean", r_mean }, { "write_csv", r_write_csv }, { "plot", r_plot },
+		{ "integral", r_integral }, { "mean", r_mean }, { "harmonic", r_harmonic }, { "write_csv", r_write_csv }, { "plot", r_plot },
 		{ NULL, NULL }
 	};
 	luaL_newmetatable(L, LX_RESULT);

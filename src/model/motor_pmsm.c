@@ -31,7 +31,7 @@ static const eha_param pmsm_params[] = {
 	  EHA_P_REQUIRED, "", "pole pairs p, an integer (Yang Table 2)" },
 	{ "resistance", &EHA_DIM_RESISTANCE, offsetof(eha_motor_pmsm, resistance), 0.53, 0, INFINITY,
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Ohm", "winding (AC) resistance R_m per phase (Yang Table 2)" },
-	/* Yang Table 2 prints 2.9 H; read 2.9 mH (NOTES.md) */
+	/* Yang Table 2 prints 2.9 H; read 2.9 mH (doc/papers.md) */
 	{ "inductance_d", &EHA_DIM_INDUCTANCE, offsetof(eha_motor_pmsm, l_d), 2.9e-3, 0, INFINITY,
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "H", "d-axis inductance L_d (Yang Table 2, 2.9 mH)" },
 	{ "inductance_q", &EHA_DIM_INDUCTANCE, offsetof(eha_motor_pmsm, l_q), 2.9e-3, 0, INFINITY,
@@ -58,6 +58,15 @@ static const eha_param pmsm_params[] = {
 	  EHA_P_LO_OPEN, "A s/rad", "speed PI proportional gain (q current per rad/s of speed error)" },
 	{ "speed_ki", &EHA_DIM_CURRENT, offsetof(eha_motor_pmsm, speed_ki), 90.0, 0, INFINITY,
 	  0, "A/rad", "speed PI integral gain (q current per rad of integrated speed error)" },
+	/*
+	** Or the speed loop designed for a bandwidth w_b, the way drive makers
+	** state it: kp = J w_b / K_t (the open loop crosses 0 dB at w_b) and
+	** ki = kp w_b / 4 (the PI zero two octaves below, a well-damped loop);
+	** then speed_kp and speed_ki are derived and their values ignored.
+	*/
+	{ "speed_bandwidth", &EHA_DIM_FREQ, offsetof(eha_motor_pmsm, speed_bandwidth), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN | EHA_P_ANGULAR, "rad/s",
+	  "speed-loop bandwidth: when given, speed_kp = J w_b / K_t and speed_ki = speed_kp w_b / 4" },
 	/* 500 Hz current-loop bandwidth, 1/20 of the 10 kHz PWM (Table 2 f_d),
 	   the usual ratio for a sampled current loop: 1/(2 pi 500 Hz) = 0.32 ms */
 	{ "current_tau", &EHA_DIM_TIME, offsetof(eha_motor_pmsm, current_tau), 3.2e-4, 0, INFINITY,
@@ -117,6 +126,10 @@ static int pmsm_check(void *obj, eha_err *err)
 		return eha_err_set(err, "motor.pmsm: parameter 'voltage_limit' = %g must be 0 or 1", m->voltage_limit);
 	m->kt = eha_pmsm_kt(m);
 	m->i_lim = isnan(m->i_max) ? T_NOMINAL / m->kt : m->i_max;
+	if (!isnan(m->speed_bandwidth)) {
+		m->speed_kp = m->inertia * m->speed_bandwidth / m->kt;
+		m->speed_ki = m->speed_kp * m->speed_bandwidth / 4.0;
+	}
 	return 0;
 }
 

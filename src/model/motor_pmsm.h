@@ -51,7 +51,7 @@
 ** The iron loss frequency is the electrical one: eq. (31) writes f = p n/60
 ** with n in rpm, i.e. (f/50)^1.3 = (n/750)^1.3 for p = 4.
 **
-** The constant set (Yang Table 2 slips, see ../shared/papers/NOTES.md).
+** The constant set (Yang Table 2 slips, see doc/papers.md, "Yang 2024").
 ** Printed: K_m = 0.868 N m/A, C_fm = 31.1 "V/rad s", psi_f = 0.01235 Wb,
 ** p = 4, u_m = 323.3 V, R_m = 0.53 Ohm, L_d = L_q = 2.9 "H"; nominal 10 N m
 ** at 6000 rpm, 6 kW (Table 11).  In SI the three constants disagree:
@@ -71,13 +71,13 @@
 **     at R_m = 0.53 Ohm.  KEPT: the only printed number that allows 6000 rpm
 **     from 323 V with a plausible copper loss.
 ** p = 4 is kept: the text states four pole pairs and eq. (31) follows from
-** it.  L = 2.9 mH (NOTES).  With L_q = 2.9 mH the full 10 N m needs 260.8 V
+** it.  L = 2.9 mH (doc/papers.md).  With L_q = 2.9 mH the full 10 N m needs 260.8 V
 ** phase amplitude at 6000 rpm, more than u_dc/sqrt(3) = 186.7 V: 10 N m is
 ** available up to 4230 rpm and 4.85 N m at 6000 rpm (no-load speed 7350 rpm).
 ** Yang's operating points (at most about 3300 rpm at 9 N m) lie inside.  If
 ** the printed 2.9 mH were a line-line value (1.45 mH per phase) the 10 N m
 ** corner would sit at 5740 rpm, close to the rating; the paper does not say,
-** so the NOTES reading stands and the voltage check reports it.
+** so the per-phase reading stands and the voltage check reports it.
 */
 #ifndef EHA_MOTOR_PMSM_H
 #define EHA_MOTOR_PMSM_H
@@ -99,6 +99,7 @@ typedef struct eha_motor_pmsm {
 	double i_max;            /* q current limit, A (optional: 10 N m / K_t) */
 	double speed_kp;         /* A/(rad/s) */
 	double speed_ki;         /* A/rad */
+	double speed_bandwidth;  /* rad/s (optional, NAN: kp, ki as given): sets kp and ki */
 	double current_tau;      /* current loop time constant, s */
 	double voltage_limit;    /* 1: limit iq_ref to what u_dc can drive; 0: no */
 	/* iron loss, eqs 30-31 */

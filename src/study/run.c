@@ -73,7 +73,7 @@ int eha_result_cavitation(const eha_result *r, eha_cavitation *out, int max)
 		const double *g = eha_result_series(r, c), *t = eha_result_series(r, 0);
 		const double *p = pc >= 0 ? eha_result_series(r, pc) : NULL;
 		eha_cavitation cv = { .t_first = NAN, .t_last = NAN, .gas_max = 0.0, .p_min = NAN };
-		snprintf(cv.node, sizeof cv.node, "%s", name + 4);
+		memcpy(cv.node, name + 4, strlen(name + 4) + 1);   /* fits: checked above */
 		for (int k = 0; k < r->n; k++) {
 			if (!(g[k] > EHA_CAVITATION_MIN))
 				continue;

@@ -334,18 +334,53 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 		return -1;
 	full[X] = x0;
 	/*
-	** At rest, spool centred: the valve's leakage flows through both lines.
-	** A few fixed-point steps on (p_S, p_P, p_T) find the steady node
-	** pressures (the line drops are tiny, the map contracts at once); the
-	** chambers carry the load about the mean of p_P and p_T, where a
-	** symmetric critical-centre valve holds them.
+	** At rest under the load: the chambers carry it, and the spool sits just
+	** off centre so that the valve feeds the cylinder's leakage exactly
+	** (a critical-centre valve holds a loaded rod with an offset that grows
+	** with its leakage).  For given port pressures, Newton on the spool
+	** position x_v and p_A (p_B from the force balance) zeroes the net flow
+	** into both chambers; around it a few fixed-point steps on (p_S, p_P,
+	** p_T) find the node pressures with the lines' drops (tiny: the map
+	** contracts at once).
 	*/
-	const double pr = a->res.pressure;
-	double ps = supply_steady(a, 0.0), pp = ps, pt = pr, pa, pb;
+	const double pr = a->res.pressure, AA = a->rod.cyl.area, AB = a->rod.cyl.area_b;
+	const double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
+	const eha_spool *sp = spool_of(a);
+	double ps = supply_steady(a, 0.0), pp = ps, pt = pr, pa, pb, xv = 0.0;
+	eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
 	for (int it = 0; it < 30; it++) {
-		eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
 		eha_servovalve_flows vf;
-		valve_eval(a, 0.0, pp, pt, pa, pb, &vf);
+		for (int k = 0; k < 40; k++) {
+			/* residuals: the net inflow of each chamber at rest */
+			double r[2] = { 0.0, 0.0 }, J[2][2];
+			const double h[2] = { 1e-6 * sp->stroke, 1e-6 * (fabs(pp - pt) + 1e5) };
+			for (int c = -1; c < 2; c++) {
+				double xx = xv + (c == 0 ? h[0] : 0.0), pxa = pa + (c == 1 ? h[1] : 0.0);
+				double pxb = (AA * pxa - f_net) / AB;
+				valve_eval(a, xx, pp, pt, pxa, pxb, &vf);
+				double q_cl = a->rod.cyl.leakage * (pxa - pxb), ext = a->rod.cyl.external_leakage;
+				double ra = vf.q_a - q_cl - ext * pxa, rb = vf.q_b + q_cl - ext * pxb;
+				if (c < 0) {
+					r[0] = ra;
+					r[1] = rb;
+				} else {
+					J[0][c] = (ra - r[0]) / h[c];
+					J[1][c] = (rb - r[1]) / h[c];
+				}
+			}
+			double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+			if (!(fabs(det) > 0.0) || !isfinite(det))
+				break;
+			double dx = (r[0] * J[1][1] - r[1] * J[0][1]) / det;
+			double dpa = (J[0][0] * r[1] - J[1][0] * r[0]) / det;
+			xv -= dx;
+			pa -= dpa;
+			xv = fmax(-sp->stroke, fmin(sp->stroke, xv));
+			pb = (AA * pa - f_net) / AB;
+			if (fabs(dx) < 1e-12 * sp->stroke && fabs(dpa) < 1e-9 * (fabs(pp) + 1e5))
+				break;
+		}
+		valve_eval(a, xv, pp, pt, pa, pb, &vf);
 		if (a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED && !has_supply_state(a))
 			compensated_static(a, pp, &ps);
 		else
@@ -353,14 +388,30 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 		pp = ps - pline_dp(a, vf.q_p);
 		pt = pr + rline_dp(a, vf.q_t);
 	}
-	eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
-	/* a chamber the valve would have to hold below the vapour pressure: a
-	   load the valve cannot hold at rest */
+	/* a chamber the valve would have to hold below the vapour pressure, or
+	   beyond its ports: a load the valve cannot hold at rest */
 	double floor = a->fluid.vapour - a->fluid.ambient;
-	if (pa <= floor || pb <= floor)
+	if (!(pa > floor && pb > floor) || !isfinite(pa) || fabs(xv) >= sp->stroke)
 		return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: it needs %g MPa across the "
 		                   "cylinder, more than the valve's ports (%g and %g MPa) can hold", arch, f_ext,
-		                   fabs(pa - pb) * 1e-6, pp * 1e-6, pt * 1e-6);
+		                   fabs(f_net / AA) * 1e-6, pp * 1e-6, pt * 1e-6);
+	/* the spool at rest at x_v, commanded there (open loop: where the
+	   valve's own command puts it) */
+	double uv = xv / sp->command_gain;
+	full[XV] = s->open_loop ? eha_spool_target(sp, eha_system_command(s, s->command_fn ? 0.0 : -INFINITY)) : xv;
+	full[XVD] = 0.0;
+	if (!s->open_loop && !s->sample_fn) {
+		/* the position controller's output that commands it (valve_command inverted) */
+		double u0 = a->out_kind == EHA_CTRL_FLOW ? uv * a->kq0 * sp->command_gain / a->out_gain : uv / a->out_gain;
+		const eha_pid *c = &a->ctrl;
+		if (c->ki > 0.0)
+			full[XI] = u0 / c->ki;
+		else if (c->kp > 0.0 && u0 != 0.0) {
+			double e = u0 / c->kp;
+			e += e > 0.0 ? c->deadband : -c->deadband;
+			full[X] = x0 - e;   /* a P law holds the rod short of the command */
+		}
+	}
 	full[PA] = pa;
 	full[PB] = pb;
 	full[PP] = pp;

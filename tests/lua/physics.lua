@@ -61,9 +61,7 @@ test.procedure("stiction: a load ramp breaks the rod away at the break-away forc
 end)
 
 test.procedure("equilibrium: a loaded start rests, the low side at the boost pressure", function(t)
-  -- the EHAs (the CVA's loaded start is still the symmetric split about the
-  -- valve's mean port pressure: see the closing note of issue 7)
-  for _, c in ipairs { cases[1], cases[2], cases[3] } do
+  for _, c in ipairs(cases) do
     local s = spec_of(c.act)
     local A, Ab = s.cylinder.area, s.cylinder.area_b or s.cylinder.area
     local r = assert(c.act:run { command = 0, load = c.load, duration = "0.5 s" })
@@ -76,8 +74,9 @@ test.procedure("equilibrium: a loaded start rests, the low side at the boost pre
     t:max("PHY-EQ-V-" .. c.name, c.name .. ": largest rod speed while holding (m/s)", vmax, 1e-6)
     t:max("PHY-EQ-X-" .. c.name, c.name .. ": position drift over 0.5 s (m)",
           math.abs(r:final("x") - r:value("x", 0)), 1e-6)
-    if s.reservoir then
-      -- EHA: the low side sits at the reservoir (boost) pressure
+    if c.act.architecture ~= "cva" then
+      -- EHA: the low side sits at the reservoir (boost) pressure (a CVA's
+      -- chambers sit where the valve's bridge holds them)
       t:near("PHY-EQ-PLOW-" .. c.name, c.name .. ": low side at t = 0 (Pa)", math.min(pa, pb),
              s.reservoir.pressure, 1e3)
     end
