@@ -21,29 +21,13 @@
 #define CSV_MAX_BYTES ((size_t)1 << 30)
 #define CSV_MAX_COLS 256
 
-static int leaves_folder(const char *p)
-{
-	if (p[0] == '/')
-		return 1;
-	for (const char *s = p; *s; ) {
-		const char *e = strchr(s, '/');
-		size_t n = e ? (size_t)(e - s) : strlen(s);
-		if (n == 2 && s[0] == '.' && s[1] == '.')
-			return 1;
-		if (!e)
-			break;
-		s = e + 1;
-	}
-	return 0;
-}
-
 /* the file's text, pushed as a userdata of *len + 1 bytes (NUL-terminated); raises */
 static char *slurp(lua_State *L, const char *path, const char *what, size_t *len)
 {
 	eha_lua_ctx *c = lx_ctx(L);
 	char full[4096];
 	const char *tried[2] = { NULL, NULL };
-	if (!c->opts.trust && leaves_folder(path))
+	if (!c->opts.trust && lx_leaves_folder(path))
 		lx_error(L, "%s: '%s' leaves the script's folder: sandboxed scripts read files only below the "
 		         "script's folder or the current folder (use a relative path, or run with --trust)", what, path);
 	struct stat st;

@@ -393,17 +393,7 @@ static void push_metrics(lua_State *L, const lx_result *res)
 	lua_createtable(L, 0, 12);
 	push_stepinfo(L, &res->stepinfo);
 	lua_setfield(L, -2, "stepinfo");
-	set_num(L, "rise_time", s->rise_time);
-	set_num(L, "settling_time", s->settling_time);
-	set_num(L, "settling_min", s->settling_min);
-	set_num(L, "settling_max", s->settling_max);
-	set_num(L, "overshoot", s->overshoot);
-	set_num(L, "undershoot", s->undershoot);
-	set_num(L, "peak", s->peak);
-	set_num(L, "peak_time", s->peak_time);
-	set_num(L, "initial_value", s->initial_value);
-	set_num(L, "final_value", s->final_value);
-	set_num(L, "steady_state_error", s->steady_state_error);
+	push_stepinfo(L, s);
 	lua_pushboolean(L, s->rose);
 	lua_setfield(L, -2, "rose");
 	lua_pushboolean(L, s->settled);

@@ -171,8 +171,10 @@ void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *ob
 	}
 }
 
-static int has_dotdot(const char *p)
+int lx_leaves_folder(const char *p)
 {
+	if (p[0] == '/')
+		return 1;
 	for (const char *s = p; *s; ) {
 		const char *e = strchr(s, '/');
 		size_t n = e ? (size_t)(e - s) : strlen(s);
@@ -191,7 +193,7 @@ const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n)
 	eha_err err;
 	if (path == NULL || !path[0])
 		lx_error(L, "output path is empty");
-	if (!c->opts.trust && (path[0] == '/' || has_dotdot(path)))
+	if (!c->opts.trust && lx_leaves_folder(path))
 		lx_error(L, "output path '%s' leaves the output folder: sandboxed scripts write only below "
 		         "--out DIR (use a relative path, or run with --trust)", path);
 	if (path[0] == '/')

@@ -96,6 +96,9 @@ void lx_read_params(lua_State *L, int idx, const eha_component_desc *desc, void 
 /* push the parameters of obj as a table of SI numbers (for inspection and the workbench) */
 void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *obj);
 
+/* a path a sandboxed script may not use: absolute, or with a ".." component */
+int lx_leaves_folder(const char *p);
+
 /* resolve an output path under the output folder; sandboxed scripts may not
    leave it (no absolute paths, no ".."). Creates the folders. Raises on error. */
 const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n);

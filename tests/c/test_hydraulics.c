@@ -625,9 +625,47 @@ static void test_supply(void)
 	}
 }
 
+/*
+** The cavitation compliance of fluid.h against its closed form.  Defaults:
+** p_amb = p_rel = 101325 Pa, p_vap = 1000 Pa, a = 0.01; K = 100325 Pa.
+*/
+static void test_cavitation(void)
+{
+	eha_fluid f;
+	eha_err err;
+	eha_params_defaults(&eha_fluid_desc, &f);
+	double phi;
+	/* above the gas-release pressure: exactly nothing */
+	tap_ok(eha_fluid_gas_compliance(&f, 0.0, &phi) == 0.0 && phi == 0.0, "cavitation: none at 0 Pa gauge (= p_rel)");
+	tap_ok(eha_fluid_gas_compliance(&f, 5e5, &phi) == 0.0 && eha_fluid_stiffness(&f, 5e5) == f.bulk_modulus,
+	       "cavitation: none above p_rel, stiffness = bulk modulus");
+	/* at p_abs = 51325 Pa: u = 50000, w = 50325, K = 100325
+	   phi = 0.01 u^2/(K w) = 4.9516e-3, C = 0.01 u (2w + u)/(K w^2) = 2.9646e-7 1/Pa */
+	double p = 51325.0 - 101325.0, u = 50000.0, w = 50325.0, K = 100325.0;
+	double c = eha_fluid_gas_compliance(&f, p, &phi);
+	tap_rel(phi, 0.01 * u * u / (K * w), 1e-12, "cavitation: phi = a u^2/(K w) at half an atmosphere");
+	tap_rel(c, 0.01 * u * (2 * w + u) / (K * w * w), 1e-12, "cavitation: C = a u (2w + u)/(K w^2)");
+	/* C is -dphi/dp: central difference */
+	double h = 1.0, pp, pm;
+	eha_fluid_gas_compliance(&f, p + h, &pp);
+	eha_fluid_gas_compliance(&f, p - h, &pm);
+	tap_rel(-(pp - pm) / (2 * h), c, 1e-6, "cavitation: C = -dphi/dp (central difference)");
+	/* continuous at p_rel (zero slope): C just below it is tiny */
+	tap_ok(eha_fluid_gas_compliance(&f, -1.0, NULL) < 1e-11, "cavitation: C -> 0 at p_rel (C1 onset)");
+	/* the floor: towards p_vap the stiffness vanishes */
+	tap_ok(eha_fluid_stiffness(&f, 1000.0 + 1.0 - 101325.0) < 1e-3 * f.bulk_modulus,
+	       "cavitation: stiffness < 1e-3 beta within 1 Pa of the vapour pressure");
+	tap_ok(eha_fluid_stiffness(&f, -2e5) > 0.0 && isfinite(eha_fluid_stiffness(&f, -2e5)),
+	       "cavitation: a trial state below vacuum stays finite and positive");
+	f.vapour = 2e5;
+	tap_ok(eha_params_check(&eha_fluid_desc, &f, &err) < 0, "cavitation: vapour above gas release refused");
+	tap_contains(err.msg, "'vapour_pressure' = 200000 Pa must be below 'gas_release_pressure'", "cavitation: ... named");
+}
+
 int main(void)
 {
 	test_fluid();
+	test_cavitation();
 	test_line();
 	test_servovalve();
 	test_supply();
