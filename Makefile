@@ -45,10 +45,14 @@ BUILD  ?= build-san
 endif
 BUILD  ?= build
 
-CPPFLAGS += -D_POSIX_C_SOURCE=200809L -DEHALAB_VERSION='"$(VERSION)"' \
+# POSIX 2008 and glibc's default extensions (realpath, ...), which ncursesw's
+# flags brought to every file when they were used for all
+CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DEHALAB_VERSION='"$(VERSION)"' \
             -DEHALAB_LUADIR='"$(DATADIR)/lua"' -Isrc
 CFLAGS   += -std=c11 $(WARN) $(OPT)
-ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(CURSES_CFLAGS) $(JSON_CFLAGS)
+ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(JSON_CFLAGS) $(UNIT_CFLAGS)
+# the curses headers' flags only where curses is used: the workbench
+$(BUILD)/obj/src/tui/%.o: UNIT_CFLAGS = $(CURSES_CFLAGS)
 # ncursesw is linked even before the workbench uses it (no --as-needed drop),
 # so a machine that cannot build the screens fails at the first build
 LDLIBS_ALL = $(LUA_LIBS) -Wl,--no-as-needed $(CURSES_LIBS) -Wl,--as-needed $(SUNDIALS_LIBS) $(NLOPT_LIBS) $(LAPACKE_LIBS) $(JSON_LIBS) -lm
@@ -66,9 +70,13 @@ all: $(BUILD)/ehalab
 deps:
 	@scripts/deps
 
-$(BUILD)/obj/%.o: %.c $(wildcard src/*/*.h src/*.h)
+# -MMD -MP: each object lists the headers it includes (BUILD/obj/.../*.d),
+# so touching one header rebuilds only what includes it
+$(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+-include $(LIB_OBJ:.o=.d) $(BUILD)/obj/src/main.d $(TEST_BIN:=.d)
 
 $(BUILD)/libehalab.a: $(LIB_OBJ)
 	@rm -f $@
@@ -77,9 +85,9 @@ $(BUILD)/libehalab.a: $(LIB_OBJ)
 $(BUILD)/ehalab: $(BUILD)/obj/src/main.o $(BUILD)/libehalab.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
 
-$(BUILD)/tests/%: tests/c/%.c tests/c/tap.h $(BUILD)/libehalab.a
+$(BUILD)/tests/%: tests/c/%.c $(BUILD)/libehalab.a
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(BUILD)/libehalab.a $(LDLIBS_ALL)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -o $@ $< $(BUILD)/libehalab.a $(LDLIBS_ALL)
 
 tests: $(BUILD)/ehalab $(TEST_BIN)
 
@@ -121,4 +129,4 @@ uninstall:
 	rm -rf $(DESTDIR)$(DATADIR)
 
 clean:
-	rm -rf build build-san out
+	rm -rf $(BUILD) out
