@@ -471,11 +471,13 @@ static int r_index(lua_State *L)
 	} else if (strcmp(key, "ledger") == 0) {
 		lua_createtable(L, cls->npower, 0);
 		for (int i = 0; i < cls->npower; i++) {
-			lua_createtable(L, 0, 4);
+			lua_createtable(L, 0, 5);
 			lua_pushstring(L, cls->power[i].name);
 			lua_setfield(L, -2, "name");
 			lua_pushstring(L, eha_pw_kind_name(cls->power[i].kind));
 			lua_setfield(L, -2, "kind");
+			lua_pushstring(L, eha_pw_stage_name(cls->power[i].stage));
+			lua_setfield(L, -2, "stage");
 			set_num(L, "energy", cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
 			lua_pushstring(L, cls->power[i].doc);
 			lua_setfield(L, -2, "doc");

@@ -17,6 +17,14 @@ const char *eha_pw_kind_name(eha_pw_kind k)
 	return "?";
 }
 
+const char *eha_pw_stage_name(eha_pw_stage s)
+{
+	static const char *const names[EHA_NSTAGES] = {
+		"drive", "motor", "pump", "lines and valves", "cylinder", "other", "output"
+	};
+	return s >= 0 && s < EHA_NSTAGES ? names[s] : "?";
+}
+
 double eha_system_command(eha_system *s, double t)
 {
 	if (s->command_fn) {

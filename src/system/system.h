@@ -30,9 +30,21 @@
 
 typedef enum eha_pw_kind { EHA_PW_INPUT, EHA_PW_OUTPUT, EHA_PW_LOSS, EHA_PW_STORED } eha_pw_kind;
 
+/*
+** Where a term sits in the chain the power travels, input to output: an
+** INPUT term enters there (electrical at the drive, a speed source's shaft
+** power at the pump, a CVA's supply at the lines), a LOSS or STORED term
+** leaves it there.  EHA_STAGE_OTHER is for a term of none of them.
+*/
+typedef enum eha_pw_stage {
+	EHA_STAGE_DRIVE = 0, EHA_STAGE_MOTOR, EHA_STAGE_PUMP, EHA_STAGE_LINES, EHA_STAGE_CYLINDER,
+	EHA_STAGE_OTHER, EHA_STAGE_OUTPUT, EHA_NSTAGES
+} eha_pw_stage;
+
 typedef struct eha_power_term {
 	const char *name;
 	eha_pw_kind kind;
+	eha_pw_stage stage;
 	const char *doc;
 } eha_power_term;
 
@@ -154,5 +166,7 @@ void eha_layout_build(eha_layout *l, eha_system_class *cls,
                       int nfp, const eha_power_term *pws, const int *keep_pw);
 
 const char *eha_pw_kind_name(eha_pw_kind k);
+/* "drive", "motor", "pump", "lines and valves", "cylinder", "other", "output" */
+const char *eha_pw_stage_name(eha_pw_stage s);
 
 #endif

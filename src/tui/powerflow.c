@@ -1,7 +1,6 @@
 /*
 ** powerflow.c -- the ledger of a run grouped into the stages of the chain
-** (see powerflow.h).  Table-driven by term name: a new architecture's terms
-** go in the table, and until they do they show in "other".
+** (see powerflow.h); each term carries its stage (system.h).
 */
 #include <math.h>
 #include <stdio.h>
@@ -9,68 +8,9 @@
 
 #include "tui/powerflow.h"
 
-/* every term name the architectures write (src/system/hydrostatic.c, cva.c) */
-static const struct { const char *name; int stage; } stage_table[] = {
-	/* drive: the electrical input enters at the power stage */
-	{ "electrical", EHA_PF_DRIVE },
-	{ "power_stage", EHA_PF_DRIVE },
-	{ "driver_switching", EHA_PF_DRIVE },
-	{ "driver_conduction", EHA_PF_DRIVE },
-	/* motor */
-	{ "motor_copper", EHA_PF_MOTOR },
-	{ "motor_iron", EHA_PF_MOTOR },
-	{ "motor_slip", EHA_PF_MOTOR },
-	{ "motor_stator", EHA_PF_MOTOR },
-	{ "motor_friction", EHA_PF_MOTOR },
-	{ "inductance", EHA_PF_MOTOR },
-	{ "rotor_kinetic", EHA_PF_MOTOR },
-	/* pump: a speed-source motor's shaft power enters here */
-	{ "shaft", EHA_PF_PUMP },
-	{ "pump_friction", EHA_PF_PUMP },
-	{ "pump_leakage", EHA_PF_PUMP },
-	{ "pump_drain", EHA_PF_PUMP },
-	/* lines and valves: the CVA's supply and the reservoir enter here */
-	{ "supply", EHA_PF_LINES },
-	{ "reservoir", EHA_PF_LINES },
-	{ "supply_pump", EHA_PF_LINES },
-	{ "supply_relief", EHA_PF_LINES },
-	{ "pressure_line", EHA_PF_LINES },
-	{ "return_line", EHA_PF_LINES },
-	{ "valve_throttling", EHA_PF_LINES },
-	{ "valve_leakage", EHA_PF_LINES },
-	{ "check_valves", EHA_PF_LINES },
-	{ "relief_valves", EHA_PF_LINES },
-	{ "shuttle_valve", EHA_PF_LINES },
-	/* cylinder, rod and load mass */
-	{ "cylinder_leakage", EHA_PF_CYLINDER },
-	{ "cylinder_external_leakage", EHA_PF_CYLINDER },
-	{ "friction", EHA_PF_CYLINDER },
-	{ "damper", EHA_PF_CYLINDER },
-	{ "end_stop", EHA_PF_CYLINDER },
-	{ "hydraulic", EHA_PF_CYLINDER },
-	{ "gas", EHA_PF_CYLINDER },
-	{ "kinetic", EHA_PF_CYLINDER },
-	{ "bristle", EHA_PF_CYLINDER },
-	{ "end_stop_spring", EHA_PF_CYLINDER },
-	/* mechanical output */
-	{ "load", EHA_PF_OUTPUT },
-};
-
-static const char *const stage_names[EHA_PF_NSTAGES] = {
-	"drive", "motor", "pump", "lines and valves", "cylinder", "other", "output"
-};
-
-int eha_pf_stage_of(const char *name)
-{
-	for (size_t i = 0; i < sizeof stage_table / sizeof stage_table[0]; i++)
-		if (strcmp(stage_table[i].name, name) == 0)
-			return stage_table[i].stage;
-	return EHA_PF_OTHER;
-}
-
 const char *eha_pf_stage_name(int stage)
 {
-	return stage >= 0 && stage < EHA_PF_NSTAGES ? stage_names[stage] : "?";
+	return eha_pw_stage_name((eha_pw_stage)stage);
 }
 
 int eha_pf_sample(const eha_result *r, double t)
@@ -113,7 +53,7 @@ int eha_powerflow_compute(eha_powerflow *pf, const eha_result *r, double t)
 	pf->k = eha_pf_sample(r, t);
 	pf->t = pf->t_end = NAN;
 	for (int s = 0; s < EHA_PF_NSTAGES; s++)
-		pf->stage[s].name = stage_names[s];
+		pf->stage[s].name = eha_pf_stage_name(s);
 	if (r == NULL || r->cls == NULL)
 		return -1;
 	const eha_system_class *cls = r->cls;
@@ -131,7 +71,7 @@ int eha_powerflow_compute(eha_powerflow *pf, const eha_result *r, double t)
 		eha_pf_term *e = &pf->term[i];
 		e->name = cls->power[i].name;
 		e->kind = cls->power[i].kind;
-		e->stage = eha_pf_stage_of(e->name);
+		e->stage = cls->power[i].stage;
 		e->ch_p = channel(cls, "P_", e->name);
 		e->ch_e = channel(cls, "E_", e->name);
 		e->w[EHA_PF_INST] = e->w[EHA_PF_AVG] = NAN;

@@ -6,8 +6,8 @@
 **
 **     input -> drive -> motor -> pump -> lines and valves -> cylinder -> output
 **
-** Each term belongs to one stage by its name (a table below, in powerflow.c);
-** an INPUT term enters the chain at its stage (electrical at the drive, a
+** Each term belongs to the stage the architecture gave it (eha_power_term's
+** stage, system.h); an INPUT term enters the chain at its stage (electrical at the drive, a
 ** speed-source motor's shaft power at the pump, the CVA's supply and the
 ** reservoir at the lines), LOSS and STORED terms leave it there, and what
 ** comes out of a stage is what goes into the next:
@@ -17,9 +17,8 @@
 **
 ** The OUTPUT stage receives out(cylinder); its out is the output terms
 ** (load), and the difference is the balance residual, input - output - loss
-** - stored.  A name the table does not know lands in the "other" stage,
-** between the cylinder and the output, so a new ledger term still shows and
-** still counts.
+** - stored.  A term of EHA_STAGE_OTHER lands in the "other" stage, between
+** the cylinder and the output, so it still shows and still counts.
 **
 ** Two values of everything, indexed by EHA_PF_INST and EHA_PF_AVG:
 **   instantaneous   the P_<term> channel at the chosen sample, W
@@ -35,16 +34,16 @@
 
 enum { EHA_PF_INST = 0, EHA_PF_AVG = 1 };
 
-/* the stages in chain order */
+/* the stages in chain order: those of the ledger (system.h) */
 typedef enum eha_pf_stage_id {
-	EHA_PF_DRIVE = 0,
-	EHA_PF_MOTOR,
-	EHA_PF_PUMP,
-	EHA_PF_LINES,
-	EHA_PF_CYLINDER,
-	EHA_PF_OTHER,
-	EHA_PF_OUTPUT,
-	EHA_PF_NSTAGES
+	EHA_PF_DRIVE = EHA_STAGE_DRIVE,
+	EHA_PF_MOTOR = EHA_STAGE_MOTOR,
+	EHA_PF_PUMP = EHA_STAGE_PUMP,
+	EHA_PF_LINES = EHA_STAGE_LINES,
+	EHA_PF_CYLINDER = EHA_STAGE_CYLINDER,
+	EHA_PF_OTHER = EHA_STAGE_OTHER,
+	EHA_PF_OUTPUT = EHA_STAGE_OUTPUT,
+	EHA_PF_NSTAGES = EHA_NSTAGES
 } eha_pf_stage_id;
 
 typedef struct eha_pf_term {
@@ -81,8 +80,6 @@ typedef struct eha_powerflow {
 	eha_balance balance;   /* the result's balance of the whole run (J), copied */
 } eha_powerflow;
 
-/* the stage a term name belongs to (EHA_PF_OTHER for an unknown name) */
-int eha_pf_stage_of(const char *name);
 /* "drive", ..., "output" */
 const char *eha_pf_stage_name(int stage);
 

@@ -79,20 +79,10 @@ static void check_chain(const eha_powerflow *pf, int m, const char *what)
 
 int main(void)
 {
-	/* ---------------------------------------------------------- the table */
-	tap_ok(eha_pf_stage_of("electrical") == EHA_PF_DRIVE && eha_pf_stage_of("power_stage") == EHA_PF_DRIVE,
-	       "stage: electrical and power_stage in the drive");
-	tap_ok(eha_pf_stage_of("motor_copper") == EHA_PF_MOTOR && eha_pf_stage_of("rotor_kinetic") == EHA_PF_MOTOR,
-	       "stage: motor_copper and rotor_kinetic in the motor");
-	tap_ok(eha_pf_stage_of("pump_leakage") == EHA_PF_PUMP && eha_pf_stage_of("shaft") == EHA_PF_PUMP,
-	       "stage: pump_leakage and a speed source's shaft in the pump");
-	tap_ok(eha_pf_stage_of("valve_throttling") == EHA_PF_LINES && eha_pf_stage_of("supply_pump") == EHA_PF_LINES &&
-	       eha_pf_stage_of("relief_valves") == EHA_PF_LINES, "stage: valves, lines and supply losses in lines and valves");
-	tap_ok(eha_pf_stage_of("friction") == EHA_PF_CYLINDER && eha_pf_stage_of("hydraulic") == EHA_PF_CYLINDER,
-	       "stage: friction and fluid compression in the cylinder");
-	tap_ok(eha_pf_stage_of("load") == EHA_PF_OUTPUT, "stage: load is the output");
-	tap_ok(eha_pf_stage_of("flux_capacitor") == EHA_PF_OTHER && strcmp(eha_pf_stage_name(EHA_PF_OTHER), "other") == 0,
-	       "stage: an unknown name is 'other'");
+	/* ---------------------------------------------------------- the stages */
+	tap_ok(strcmp(eha_pf_stage_name(EHA_PF_LINES), "lines and valves") == 0 &&
+	       strcmp(eha_pf_stage_name(EHA_PF_OTHER), "other") == 0 && strcmp(eha_pf_stage_name(99), "?") == 0,
+	       "stage names: 'lines and valves', 'other', '?' out of range");
 
 	/* ------------------------------------------ a real run of the EHA-SM */
 	eha_hydrostatic a;
@@ -121,6 +111,23 @@ int main(void)
 	int ic = find_term(&pf, "motor_copper"), il = find_term(&pf, "pump_leakage"), io = find_term(&pf, "load");
 	tap_ok(ic >= 0 && il >= 0 && io >= 0 && pf.term[ic].stage == EHA_PF_MOTOR && pf.term[il].stage == EHA_PF_PUMP &&
 	       pf.term[io].stage == EHA_PF_OUTPUT, "motor_copper, pump_leakage, load found in their stages");
+	/* the stages the architecture gave its terms (the ledger's own, system.h) */
+	static const struct { const char *name; int stage; } want[] = {
+		{ "electrical", EHA_PF_DRIVE }, { "power_stage", EHA_PF_DRIVE }, { "motor_copper", EHA_PF_MOTOR },
+		{ "rotor_kinetic", EHA_PF_MOTOR }, { "inductance", EHA_PF_MOTOR }, { "pump_leakage", EHA_PF_PUMP },
+		{ "pump_friction", EHA_PF_PUMP }, { "check_valves", EHA_PF_LINES }, { "relief_valves", EHA_PF_LINES },
+		{ "friction", EHA_PF_CYLINDER }, { "hydraulic", EHA_PF_CYLINDER }, { "gas", EHA_PF_CYLINDER },
+		{ "kinetic", EHA_PF_CYLINDER }, { "load", EHA_PF_OUTPUT },
+	};
+	int wrong = 0;
+	for (size_t w = 0; w < sizeof want / sizeof want[0]; w++) {
+		int k = find_term(&pf, want[w].name);
+		if (k < 0 || pf.term[k].stage != want[w].stage) {
+			wrong++;
+			tap_ok(0, "stage of %s: %d, want %d", want[w].name, k < 0 ? -1 : pf.term[k].stage, want[w].stage);
+		}
+	}
+	tap_ok(wrong == 0, "each of %d terms in the stage the chain needs (drive .. output)", (int)(sizeof want / sizeof want[0]));
 
 	/* averaged over the run: E / t and the result's balance */
 	double tend = eha_result_series(&r, 0)[r.n - 1];
@@ -174,13 +181,13 @@ int main(void)
 	r.n = n_saved;
 	free(r.data);
 
-	/* ------------------------- an unknown term lands in "other" and counts */
+	/* ------------------- a term of no stage lands in "other" and counts */
 	static const eha_power_term fake_terms[] = {
-		{ "electrical", EHA_PW_INPUT, "" },
-		{ "motor_copper", EHA_PW_LOSS, "" },
-		{ "flux_capacitor", EHA_PW_LOSS, "" },
-		{ "warp_core", EHA_PW_STORED, "" },
-		{ "load", EHA_PW_OUTPUT, "" },
+		{ "electrical", EHA_PW_INPUT, EHA_STAGE_DRIVE, "" },
+		{ "motor_copper", EHA_PW_LOSS, EHA_STAGE_MOTOR, "" },
+		{ "flux_capacitor", EHA_PW_LOSS, EHA_STAGE_OTHER, "" },
+		{ "warp_core", EHA_PW_STORED, EHA_STAGE_OTHER, "" },
+		{ "load", EHA_PW_OUTPUT, EHA_STAGE_OUTPUT, "" },
 	};
 	eha_system_class fake = { .architecture = "test", .noutputs = 0, .npower = 5, .power = fake_terms };
 	int nch = eha_result_channels(&fake);

@@ -113,6 +113,11 @@ test.procedure("cavitation: no pressure falls to the vapour pressure", function(
   t:truth("PHY-CAV-MARK", "the result marks where it cavitated (" .. table.concat(where, ", ") .. ")",
           #cav >= 1 and cav[1].node == "A" and cav[1].gas_max > 1e-6)
   t:max("PHY-CAV-BAL", "energy balance residual with cavitation", math.abs(r.balance.relative), 1e-4)
+  local stage = {}
+  for _, l in ipairs(r.ledger) do stage[l.name] = l.stage end
+  t:truth("PHY-CAV-STAGE", "ledger stages: gas and hydraulic in the cylinder, valve_throttling in the lines, load the output",
+          stage.gas == "cylinder" and stage.hydraulic == "cylinder" and stage.valve_throttling == "lines and valves"
+          and stage.load == "output")
   local g = r.energy.gas
   t:truth("PHY-CAV-LEDGER", "the gas term is in the ledger and non-zero (" .. tostring(g) .. " J)",
           type(g) == "number" and g ~= 0)
