@@ -6,6 +6,7 @@
 ** its own fixed buffers, whatever the input.
 */
 #include "core/units.h"
+#include "core/suggest.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -346,30 +347,6 @@ static int strcaseeq(const char *a, const char *b)
 	return *a == *b;
 }
 
-/* Levenshtein distance of two short strings (both < EHA_SYM_MAX) */
-static int edit_distance(const char *a, const char *b)
-{
-	int la = (int)strlen(a), lb = (int)strlen(b);
-	int row[EHA_SYM_MAX + 1];
-	for (int j = 0; j <= lb; j++)
-		row[j] = j;
-	for (int i = 1; i <= la; i++) {
-		int diag = row[0];
-		row[0] = i;
-		for (int j = 1; j <= lb; j++) {
-			int up = row[j];
-			int best = diag + (a[i - 1] != b[j - 1]);
-			if (up + 1 < best)
-				best = up + 1;
-			if (row[j - 1] + 1 < best)
-				best = row[j - 1] + 1;
-			row[j] = best;
-			diag = up;
-		}
-	}
-	return row[lb];
-}
-
 /*
 ** The nearest known symbol, for "did you mean": a case-insensitive match
 ** first (the usual slip is "Mpa"), else the closest by edit distance when
@@ -383,7 +360,7 @@ static const char *suggest(const char *sym)
 		if (strcaseeq(sym, eha_units[i].sym))
 			return eha_units[i].sym;
 	for (int i = 0; i < EHA_NUNITS; i++) {
-		int d = edit_distance(sym, eha_units[i].sym);
+		int d = eha_edit_distance(sym, eha_units[i].sym);
 		if (d < best)
 			best = d, hit = eha_units[i].sym;
 	}

@@ -91,16 +91,16 @@ static void check_keys(lua_State *L, int t, const char *what, const char *const 
 		    lua_tointeger(L, -1) <= npos)
 			continue;
 		const char *key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-		const char *best = NULL;
-		int bestd = 1 << 20, found = 0;
+		int found = 0;
+		eha_suggest sg;
+		eha_suggest_init(&sg, key);
 		for (const char *const *k = known; key && *k; k++) {
-			if (strcmp(*k, key) == 0)
-				found = 1;
-			int d = eha_edit_distance(key, *k);
-			if (d < bestd) { bestd = d; best = *k; }
+			found |= strcmp(*k, key) == 0;
+			eha_suggest_add(&sg, *k);
 		}
 		if (found)
 			continue;
+		const char *best = eha_suggest_best(&sg);
 		luaL_Buffer b;
 		luaL_buffinit(L, &b);
 		for (const char *const *k = known; *k; k++) {
@@ -108,7 +108,7 @@ static void check_keys(lua_State *L, int t, const char *what, const char *const 
 			luaL_addstring(&b, *k);
 		}
 		luaL_pushresult(&b);
-		if (key && bestd <= 2)
+		if (best)
 			lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
 		if (key)
 			lx_error(L, "%s: unknown option '%s' (known: %s)", what, key, lua_tostring(L, -1));
@@ -285,16 +285,13 @@ static const char *channel_names(lua_State *L, const eha_system_class *cls, cons
 {
 	luaL_Buffer b;
 	char buf[64];
-	int bestd = 1 << 20, nch = eha_result_channels(cls);
-	best[0] = '\0';
+	int nch = eha_result_channels(cls);
+	eha_suggest sg;
+	eha_suggest_init(&sg, name);
 	luaL_buffinit(L, &b);
 	for (int k = 0; k < nch; k++) {
 		eha_result_channel(cls, k, buf, sizeof buf, NULL);
-		int d = eha_edit_distance(name, buf);
-		if (d < bestd) {
-			bestd = d;
-			snprintf(best, bn, "%s", buf);
-		}
+		eha_suggest_add(&sg, buf);
 		if (k < 1 + cls->noutputs) {             /* the power channels are many: only the outputs are listed */
 			luaL_addstring(&b, k ? ", " : "");
 			luaL_addstring(&b, buf);
@@ -302,8 +299,8 @@ static const char *channel_names(lua_State *L, const eha_system_class *cls, cons
 	}
 	luaL_addstring(&b, ", P_<term>, E_<term>");
 	luaL_pushresult(&b);
-	if (bestd > 3)
-		best[0] = '\0';
+	const char *near = eha_suggest_best(&sg);
+	snprintf(best, bn, "%s", near ? near : "");
 	return lua_tostring(L, -1);
 }
 
@@ -745,13 +742,12 @@ static void read_opts(lua_State *L, int t, eha_fit_opts *o)
 		const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
 		int k = eha_fit_method_find(m);
 		if (k < 0) {
-			const char *best = NULL;
-			int bestd = 1 << 20;
-			for (int i = 0; i < 3 && m; i++) {
-				int d = eha_edit_distance(m, eha_fit_method_name((eha_fit_method)i));
-				if (d < bestd) { bestd = d; best = eha_fit_method_name((eha_fit_method)i); }
-			}
-			if (m && bestd <= 3)
+			eha_suggest sg;
+			eha_suggest_init(&sg, m);
+			for (int i = 0; i < 3; i++)
+				eha_suggest_add(&sg, eha_fit_method_name((eha_fit_method)i));
+			const char *best = eha_suggest_best(&sg);
+			if (best)
 				lx_error(L, "fit: unknown method '%s' (did you mean '%s'? known: bobyqa, neldermead, cobyla)", m, best);
 			lx_error(L, "fit: unknown method '%s' (known: bobyqa, neldermead, cobyla)", m ? m : luaL_typename(L, -1));
 		}

@@ -743,13 +743,12 @@ static void check_actuator_fields(lua_State *L, const char *const *fields)
 		for (const char *const *f = fields; key && *f; f++)
 			known |= strcmp(*f, key) == 0;
 		if (!known) {
-			const char *best = NULL;
-			int bestd = 1 << 20;
-			for (const char *const *f = fields; key && *f; f++) {
-				int k = eha_edit_distance(key, *f);
-				if (k < bestd) { bestd = k; best = *f; }
-			}
-			if (key && bestd <= 3)
+			eha_suggest sg;
+			eha_suggest_init(&sg, key);
+			for (const char *const *f = fields; *f; f++)
+				eha_suggest_add(&sg, *f);
+			const char *best = eha_suggest_best(&sg);
+			if (best)
 				lx_error(L, "actuator: unknown component '%s' (did you mean '%s'?)", key, best);
 			luaL_Buffer b;
 			luaL_buffinit(L, &b);
@@ -1144,24 +1143,23 @@ static int family_index(lua_State *L)
 		return 0;
 	const char *key = lua_tostring(L, 2);
 	size_t flen = strlen(family);
-	const char *best = NULL;
-	int bestd = 1 << 20;
+	eha_suggest sg;
+	eha_suggest_init(&sg, key);
 	luaL_Buffer b;
 	luaL_buffinit(L, &b);
 	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
 		const char *name = kinds[i].name;
 		if (strncmp(name, family, flen) != 0 || name[flen] != '.')
 			continue;
-		int d = eha_edit_distance(key, name + flen + 1);
-		if (d < bestd) { bestd = d; best = name; }
+		eha_suggest_add(&sg, name + flen + 1);
 		luaL_addstring(&b, luaL_bufflen(&b) ? ", " : "");
 		luaL_addstring(&b, name);
 	}
 	luaL_pushresult(&b);
-	int len = (int)strlen(key);
-	if (best && bestd <= (len < 6 ? 2 : len / 3 + 1))
-		return lx_error(L, "unknown component kind '%s.%s' (did you mean '%s'? known: %s)",
-		                family, key, best, lua_tostring(L, -1));
+	const char *best = eha_suggest_best(&sg);
+	if (best)
+		return lx_error(L, "unknown component kind '%s.%s' (did you mean '%s.%s'? known: %s)",
+		                family, key, family, best, lua_tostring(L, -1));
 	return lx_error(L, "unknown component kind '%s.%s' (known: %s)", family, key, lua_tostring(L, -1));
 }
 

@@ -59,17 +59,13 @@ static int channel_arg(lua_State *L, const eha_result *r, int idx)
 	int c = eha_result_find(r->cls, name);
 	if (c >= 0)
 		return c;
-	char buf[64], best[64] = "";
-	int bestd = 1 << 20;
-	for (int i = 0; i < r->nch; i++) {
-		eha_result_channel(r->cls, i, buf, sizeof buf, NULL);
-		int d = eha_edit_distance(name, buf);
-		if (d < bestd) {
-			bestd = d;
-			memcpy(best, buf, sizeof best);
-		}
-	}
-	if (best[0] && bestd <= 3)
+	char buf[64];
+	eha_suggest sg;
+	eha_suggest_init(&sg, name);
+	for (int i = 0; i < r->nch; i++)
+		eha_suggest_add(&sg, eha_result_channel(r->cls, i, buf, sizeof buf, NULL));
+	const char *best = eha_suggest_best(&sg);
+	if (best)
 		return lx_error(L, "result: no channel '%s' (did you mean '%s'? r.channels lists them)", name, best);
 	return lx_error(L, "result: no channel '%s' (r.channels lists them)", name);
 }

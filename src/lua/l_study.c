@@ -20,16 +20,16 @@ static void check_options(lua_State *L, int t, const char *what, const char *con
 	lua_pushnil(L);
 	while (lua_next(L, t)) {
 		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
-		const char *best = NULL;
-		int bestd = 1 << 20, found = 0;
+		int found = 0;
+		eha_suggest sg;
+		eha_suggest_init(&sg, key);
 		for (const char *const *k = known; key && *k; k++) {
-			if (strcmp(*k, key) == 0)
-				found = 1;
-			int d = eha_edit_distance(key, *k);
-			if (d < bestd) { bestd = d; best = *k; }
+			found |= strcmp(*k, key) == 0;
+			eha_suggest_add(&sg, *k);
 		}
 		if (!found) {
-			if (key && bestd <= 2)
+			const char *best = eha_suggest_best(&sg);
+			if (best)
 				lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
 			luaL_Buffer b;
 			luaL_buffinit(L, &b);

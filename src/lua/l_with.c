@@ -33,25 +33,20 @@ static const eha_component_desc actuator_desc = { "actuator", actuator_params, E
 
 /* ------------------------------------------------------------ suggestions */
 
-typedef struct nearest {
-	char best[48];
-	int d;
-} nearest;
+/* the one "did you mean" rule (model/param.h), the key given with each candidate */
+typedef eha_suggest nearest;
+#define NEAREST_INIT { NULL, "", 1 << 20 }
 
 static void near_add(nearest *n, const char *key, const char *cand)
 {
-	int d = eha_edit_distance(key, cand);
-	if (n->best[0] == '\0' || d < n->d) {
-		n->d = d;
-		snprintf(n->best, sizeof n->best, "%s", cand);
-	}
+	n->key = key;
+	eha_suggest_add(n, cand);
 }
 
-/* the same closeness rule as the parameter suggestions (lx.c) */
 static const char *near_best(const nearest *n, const char *key)
 {
-	int len = (int)strlen(key);
-	return n->best[0] && n->d <= (len < 6 ? 2 : len / 3 + 1) ? n->best : NULL;
+	(void)key;
+	return eha_suggest_best(n);
 }
 
 static int compare_names(const void *a, const void *b)
@@ -195,7 +190,7 @@ static void actuator_field(lua_State *L, int spec, lx_path *out)
 	}
 	lua_settop(L, spec);
 	if (strcmp(name, field) != 0) {
-		nearest n = { "", 0 };
+		nearest n = NEAREST_INIT;
 		near_add(&n, name, field);
 		const char *comps = component_list(L, spec, &n, name);
 		const char *best = near_best(&n, name);
@@ -231,7 +226,7 @@ void lx_resolve_path(lua_State *L, int idx, const char *path, lx_path *out)
 		const char *key = out->part[i];
 		lua_getfield(L, t, key);
 		if (!lua_istable(L, -1)) {
-			nearest n = { "", 0 };
+			nearest n = NEAREST_INIT;
 			if (i == 0) {
 				const char *comps = component_list(L, spec, &n, key);
 				const char *best = near_best(&n, key);
@@ -287,7 +282,7 @@ void lx_resolve_path(lua_State *L, int idx, const char *path, lx_path *out)
 			}
 			luaL_error(L, "'%s.%s' is a table, not a parameter: act:with changes numeric parameters", where, name);
 		}
-		nearest n = { "", 0 };
+		nearest n = NEAREST_INIT;
 		if (in_set)
 			for (int i = 0; i < lugre->nparams; i++)
 				near_add(&n, name, lugre->params[i].name);

@@ -85,18 +85,23 @@ double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, 
 /* nearest of the descriptor's names and the extra names */
 static const char *suggest(const eha_component_desc *d, const char *const *extra, const char *name)
 {
-	const char *best = NULL;
-	int bestd = 1 << 20;
-	for (int i = 0; i < d->nparams; i++) {
-		int k = eha_edit_distance(name, d->params[i].name);
-		if (k < bestd) { bestd = k; best = d->params[i].name; }
-	}
-	for (const char *const *x = extra; x && *x; x++) {
-		int k = eha_edit_distance(name, *x);
-		if (k < bestd) { bestd = k; best = *x; }
-	}
-	int len = (int)strlen(name);
-	return (best && bestd <= (len < 6 ? 2 : len / 3 + 1)) ? best : NULL;
+	eha_suggest s;
+	eha_suggest_init(&s, name);
+	for (int i = 0; i < d->nparams; i++)
+		eha_suggest_add(&s, d->params[i].name);
+	for (const char *const *x = extra; x && *x; x++)
+		eha_suggest_add(&s, *x);
+	const char *best = eha_suggest_best(&s);
+	if (best == NULL)
+		return NULL;
+	/* the candidate's own string, not the struct's copy */
+	const eha_param *p = eha_param_find(d, best);
+	if (p)
+		return p->name;
+	for (const char *const *x = extra; x && *x; x++)
+		if (strcmp(*x, best) == 0)
+			return *x;
+	return NULL;
 }
 
 static int is_extra(const char *const *extra, const char *name)

@@ -24,43 +24,15 @@ const eha_param *eha_param_find(const eha_component_desc *d, const char *name)
 	return NULL;
 }
 
-int eha_edit_distance(const char *a, const char *b)
-{
-	enum { MAXL = 64 };
-	int la = (int)strlen(a), lb = (int)strlen(b);
-	if (la >= MAXL || lb >= MAXL)
-		return MAXL;
-	int prev[MAXL + 1], cur[MAXL + 1];
-	for (int j = 0; j <= lb; j++)
-		prev[j] = j;
-	for (int i = 1; i <= la; i++) {
-		cur[0] = i;
-		for (int j = 1; j <= lb; j++) {
-			int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-			int v = prev[j - 1] + cost;
-			if (prev[j] + 1 < v) v = prev[j] + 1;
-			if (cur[j - 1] + 1 < v) v = cur[j - 1] + 1;
-			cur[j] = v;
-		}
-		memcpy(prev, cur, sizeof(int) * (size_t)(lb + 1));
-	}
-	return prev[lb];
-}
-
 const char *eha_param_suggest(const eha_component_desc *d, const char *name)
 {
-	const char *best = NULL;
-	int bestd = 1 << 20;
-	for (int i = 0; i < d->nparams; i++) {
-		int k = eha_edit_distance(name, d->params[i].name);
-		if (k < bestd) {
-			bestd = k;
-			best = d->params[i].name;
-		}
-	}
-	/* close enough to be a typo: at most a third of the name wrong */
-	int len = (int)strlen(name);
-	return (best && bestd <= (len < 6 ? 2 : len / 3 + 1)) ? best : NULL;
+	eha_suggest s;
+	eha_suggest_init(&s, name);
+	for (int i = 0; i < d->nparams; i++)
+		eha_suggest_add(&s, d->params[i].name);
+	const char *best = eha_suggest_best(&s);
+	const eha_param *p = best ? eha_param_find(d, best) : NULL;
+	return p ? p->name : NULL;        /* the descriptor's own string, not the copy */
 }
 
 void eha_param_range_text(const eha_param *p, char *buf, size_t n)

@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "core/err.h"
+#include "core/suggest.h"
 #include "core/units.h"
 
 enum {
@@ -63,7 +64,6 @@ int eha_param_check_value(const eha_component_desc *d, const eha_param *p, doubl
 int eha_params_check(const eha_component_desc *d, void *obj, eha_err *err);
 /* "> 0 m^2", "0 .. 1", ">= 0 Pa" */
 void eha_param_range_text(const eha_param *p, char *buf, size_t n);
-/* Levenshtein distance, capped: shared by the parameter and option suggestions */
-int eha_edit_distance(const char *a, const char *b);
+
 
 #endif

@@ -4,8 +4,10 @@
 */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/metrics.h"
+#include "core/suggest.h"
 #include "study/run.h"
 #include "system/hydrostatic.h"
 #include "tap.h"
@@ -167,6 +169,35 @@ int main(void)
 		tap_ok(xmax > 0.03 && xmax < 0.03 + 5e-4, "end stop: penetration %.3g mm under 0.5 mm", (xmax - 0.03) * 1e3);
 		tap_ok(fabs(r.balance.relative) < 0.005, "end stop: energy balance residual %.3g", r.balance.relative);
 		free(r.data);
+	}
+
+	/* "did you mean": one rule for every name (core/suggest.h) */
+	{
+		static const char *const names[] = { "area", "area_b", "stroke", "dead_volume", "bulk_modulus" };
+		eha_suggest sg;
+		eha_suggest_init(&sg, "aera");
+		for (int i = 0; i < 5; i++)
+			eha_suggest_add(&sg, names[i]);
+		tap_ok(eha_suggest_best(&sg) && strcmp(eha_suggest_best(&sg), "area") == 0, "suggest: 'aera' -> 'area' (2 edits)");
+		eha_suggest_init(&sg, "bulkmodulus");
+		for (int i = 0; i < 5; i++)
+			eha_suggest_add(&sg, names[i]);
+		tap_ok(eha_suggest_best(&sg) && strcmp(eha_suggest_best(&sg), "bulk_modulus") == 0,
+		       "suggest: 'bulkmodulus' -> 'bulk_modulus' (1 of 11)");
+		eha_suggest_init(&sg, "pressure");
+		for (int i = 0; i < 5; i++)
+			eha_suggest_add(&sg, names[i]);
+		tap_ok(eha_suggest_best(&sg) == NULL, "suggest: 'pressure' is not near any (nothing offered)");
+		eha_suggest_init(&sg, NULL);
+		eha_suggest_add(&sg, "area");
+		tap_ok(eha_suggest_best(&sg) == NULL, "suggest: a key that is no name gets nothing");
+		char long_name[200];
+		memset(long_name, 'a', sizeof long_name - 1);
+		long_name[sizeof long_name - 1] = '\0';
+		eha_suggest_init(&sg, "aaaa");
+		eha_suggest_add(&sg, long_name);
+		tap_ok(eha_suggest_best(&sg) == NULL && eha_edit_distance(long_name, "aaaa") == 64,
+		       "suggest: a 199-character candidate is skipped, its distance capped at 64");
 	}
 	return tap_done();
 }
