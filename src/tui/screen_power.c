@@ -25,7 +25,7 @@
 #include "plot/gnuplot.h"
 #include "study/run.h"
 #include "tui/canvas.h"
-#include "tui/powerflow.h"
+#include "study/powerflow.h"
 #include "tui/tui.h"
 
 /* the screen's state between frames */

@@ -24,7 +24,7 @@
 #include "study/run.h"
 #include "system/hydrostatic.h"
 #include "tui/limits.h"
-#include "tui/powerflow.h"
+#include "study/powerflow.h"
 #include "fixture_sm.h"
 #include "tap.h"
 

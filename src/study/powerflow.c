@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "tui/powerflow.h"
+#include "study/powerflow.h"
 
 const char *eha_pf_stage_name(int stage)
 {

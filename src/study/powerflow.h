@@ -1,5 +1,6 @@
 /*
-** powerflow.h -- the model of what the Power screen shows (no curses).
+** powerflow.h -- the power-flow stages of a run, what the Power screen
+** shows (study layer: no curses, no Lua).
 **
 ** A run's ledger (system.h) is a flat list of named power terms.  The screen
 ** shows them as a chain, the way the power travels:
@@ -26,8 +27,8 @@
 ** and each term also in % of the input (the sum of the INPUT terms; NAN when
 ** that is not positive: nothing drawn, or the load drives the actuator).
 */
-#ifndef EHA_TUI_POWERFLOW_H
-#define EHA_TUI_POWERFLOW_H
+#ifndef EHA_STUDY_POWERFLOW_H
+#define EHA_STUDY_POWERFLOW_H
 
 #include "study/run.h"
 #include "system/system.h"
