@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "core/metrics.h"
+#include "study/step.h"
 #include "lua/l_actuator.h"
 #include "lua/l_result.h"
 #include "lua/l_signal.h"
@@ -374,37 +375,9 @@ static int act_step(lua_State *L)
 	res->step_opts.settle_frac = frac;
 	res->step_opts.rule = rule ? EHA_SETTLE_PEAK_ERROR : EHA_SETTLE_STEP;
 	const eha_result *r = &res->r;
-	eha_err err = { "no samples after the step" };
-	int cx = 1 + r->cls->out_position;
-	/*
-	** Two readings of the same response.  What a requirement reads is
-	** relative to the command (from -> to): rise between 10 % and 90 % of
-	** the commanded step, settling into the band around the command, so
-	** that a rod that never moved has no rise time and is not settled.
-	** MATLAB's stepinfo is relative to the last sample (y_final): a stuck
-	** rod that moved 1e-16 m "rises" in it; it is kept as metrics.stepinfo.
-	*/
-	if (r->n >= 2 && eha_result_series(r, 0)[r->n - 1] > at &&
-	    eha_stepinfo_compute(eha_result_series(r, 0), eha_result_series(r, cx), r->n, at, from, to, to,
-	                         &res->step_opts, &res->step, &err) == 0) {
-		res->has_step = 1;
-		eha_err e2;
-		eha_stepinfo *m = &res->stepinfo;
-		if (eha_stepinfo_compute(eha_result_series(r, 0), eha_result_series(r, cx), r->n, at, from, NAN, to,
-		                         &res->step_opts, m, &e2) < 0) {
-			/* no motion at all (zero step): nothing to read but the final value */
-			double *f[] = { &m->rise_time, &m->settling_time, &m->settling_min, &m->settling_max, &m->overshoot,
-			                &m->undershoot, &m->peak, &m->peak_time, &m->initial_value };
-			for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
-				*f[i] = NAN;
-			m->final_value = eha_result_series(r, cx)[r->n - 1];
-			m->steady_state_error = to - m->final_value;
-			m->rose = m->settled = 0;
-		}
-		/* the final value is what the rod reached, not the command */
-		res->step.final_value = m->final_value;
-		res->step.steady_state_error = m->steady_state_error;
-	}
+	eha_err err;
+	if (eha_step_metrics(r, at, from, to, &res->step_opts, &res->step, &res->stepinfo, &err) == 0)
+		res->has_step = 1;       /* both readings: study/step.h */
 	else
 		snprintf(res->step_error, sizeof res->step_error, "%s", err.msg);
 	return push_outcome(L, res, ok);
