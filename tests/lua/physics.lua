@@ -123,6 +123,33 @@ test.procedure("cavitation: no pressure falls to the vapour pressure", function(
           type(g) == "number" and g ~= 0)
 end)
 
+test.procedure("cavitation: an EHA without make-up valves floors at the vapour pressure", function(t)
+  -- a speed-source motor drives the pump open loop while a load twice what
+  -- the pressure side can hold pulls the rod the same way: with no check
+  -- valves, side B (the pump's suction) is emptied faster than it is fed
+  local act = eha.actuator {
+    architecture = "fpvs",
+    motor = eha.motor.lag2 { wn = "200 rad/s", zeta = 1, speed_max = "400 rad/s" },
+    pump = eha.pump.linear { displacement = "2 cm3/rev", leak_speed = 0.02, leak_pressure = "1e-13 m^3/(Pa*s)" },
+    cylinder = eha.cylinder { area = "20 cm2", stroke = "0.2 m", dead_volume = "5e-5 m3", line_volume = "5e-5 m3" },
+    load = { mass = "50 kg" },
+    reservoir = eha.reservoir { pressure = "0 bar" },
+    control = eha.control.p { kp = 1, speed_gain = 1e4 },   -- unused: the run is open loop
+  }
+  local r = assert(act:run { mode = "open", command = eha.signal.step { from = 0, to = 300, at = 0.01 },
+                             load = function(tt) return tt > 0.02 and -40e3 or 0 end, duration = "0.1 s", dt = "0.05 ms" })
+  local floor = -101325 + 1000
+  for _, ch in ipairs { "p_A", "p_B" } do
+    local lo = math.huge
+    for _, p in ipairs(r:series(ch)) do lo = math.min(lo, p) end
+    t:min("PHY-CAV-EHA-" .. ch, "least " .. ch .. " above the vapour pressure (Pa gauge)", lo, floor)
+  end
+  local nodes = {}
+  for _, c in ipairs(r.cavitation) do nodes[#nodes + 1] = c.node end
+  t:truth("PHY-CAV-EHA-MARK", "the result marks the cavitating side (" .. table.concat(nodes, ", ") .. ")", #nodes >= 1)
+  t:max("PHY-CAV-EHA-BAL", "energy balance residual with cavitation", math.abs(r.balance.relative), 1e-4)
+end)
+
 test.procedure("tolerances: the error falls as rtol falls", function(t)
   local ref = assert(sm.actuator:step { to = "10 mm", duration = "0.3 s", rtol = 1e-11 })
   local err = {}
