@@ -984,256 +984,41 @@ typedef struct edit_ctx {
 	int new_ref;
 } edit_ctx;
 
-/* a shallow copy of the table at t at the top (with its metatable when keep_meta) */
-static void copy_table(lua_State *L, int t, int keep_meta)
-{
-	t = lua_absindex(L, t);
-	lua_newtable(L);
-	lua_pushnil(L);
-	while (lua_next(L, t)) {
-		lua_pushvalue(L, -2);
-		lua_insert(L, -2);
-		lua_rawset(L, -4);
-	}
-	if (keep_meta && lua_getmetatable(L, t))
-		lua_setmetatable(L, -2);
-}
-
-/* push the constructor of a component kind: core.cylinder, core.pump.map */
-static void push_constructor(lua_State *L, const char *kind)
-{
-	push_core(L);
-	char buf[40];
-	snprintf(buf, sizeof buf, "%s", kind);
-	char *dot = strchr(buf, '.');
-	if (dot)
-		*dot = '\0';
-	lua_getfield(L, -1, buf);
-	if (dot && lua_istable(L, -1))
-		lua_getfield(L, -1, dot + 1);
-	else
-		lua_pushvalue(L, -1);
-	if (!lua_isfunction(L, -1))
-		luaL_error(L, "no constructor for the component kind '%s'", kind);
-	lua_replace(L, -3);
-	lua_pop(L, 1);
-}
-
-/* numbers a and b agree to rounding */
-static int same(double a, double b)
-{
-	return fabs(a - b) <= 1e-12 * fmax(fabs(a), fabs(b));
-}
-
 /*
-** Parameters that the normalised spec filled in from the edited one follow
-** it: a symmetric cylinder stays symmetric when its area changes (area_b
-** was copied from area), and the stroke limits follow the stroke (they were
-** -stroke/2, +stroke/2) or the stroke the limits.  Table at t: the copy,
-** still with the old values.
-*/
-static void derived_follow(lua_State *L, int t, const char *kind, const char *name, double v)
-{
-	if (strcmp(kind, "cylinder") != 0)
-		return;
-	lua_getfield(L, t, "area");
-	lua_getfield(L, t, "area_b");
-	lua_getfield(L, t, "stroke");
-	lua_getfield(L, t, "x_min");
-	lua_getfield(L, t, "x_max");
-	double area = lua_tonumber(L, -5), area_b = lua_tonumber(L, -4), stroke = lua_tonumber(L, -3);
-	double x_min = lua_tonumber(L, -2), x_max = lua_tonumber(L, -1);
-	lua_pop(L, 5);
-	if (strcmp(name, "area") == 0 && same(area, area_b)) {
-		lua_pushnumber(L, v);
-		lua_setfield(L, t, "area_b");
-	} else if (strcmp(name, "stroke") == 0 && same(x_min, -0.5 * stroke) && same(x_max, 0.5 * stroke)) {
-		lua_pushnumber(L, -0.5 * v);
-		lua_setfield(L, t, "x_min");
-		lua_pushnumber(L, 0.5 * v);
-		lua_setfield(L, t, "x_max");
-	} else if (strcmp(name, "x_min") == 0 || strcmp(name, "x_max") == 0) {
-		lua_pushnumber(L, strcmp(name, "x_max") == 0 ? v - x_min : x_max - v);
-		lua_setfield(L, t, "stroke");
-	}
-}
-
-/* the unit of the parameter called name in the describe list at d */
-static void described_unit(lua_State *L, int d, const char *name, char *buf, size_t n)
-{
-	buf[0] = '\0';
-	for (lua_Integer i = 1; lua_rawgeti(L, d, i) == LUA_TTABLE; i++) {
-		lua_getfield(L, -1, "name");
-		if (lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), name) == 0)
-			field_text(L, -2, "unit", buf, n);
-		lua_pop(L, 2);
-	}
-	lua_pop(L, 1);
-}
-
-/*
-** The text with units in SI, in the dimension of the parameter's SI unit,
-** with the rules lx_quantity applies to scripts: an angular rate refuses
-** Hz, a displacement needs an angle.  0 when the unit cannot be spelt for
-** the parser; raises with the component and parameter on a wrong unit.
-*/
-static int parse_value(lua_State *L, const char *kind, const char *name, const char *unit, const char *text, double *v)
-{
-	char ref[64];
-	eha_quantity r, q;
-	eha_err err;
-	snprintf(ref, sizeof ref, "1 %s", unit);
-	if (unit[0] == '\0')
-		r.dim = EHA_DIM_NONE;
-	else if (eha_units_parse(ref, &r, NULL) < 0)
-		return 0;
-	if (eha_units_convert(text, r.dim, v, &err) < 0)
-		luaL_error(L, "%s: parameter '%s': %s", kind, name, err.msg);
-	if (eha_units_parse(text, &q, NULL) == 0) {
-		if (strstr(unit, "rad/s") && q.has_hz)
-			luaL_error(L, "%s: parameter '%s': '%s' is a frequency in cycles per second; give an angular rate "
-			           "(rad/s or rpm)", kind, name, text);
-		if (eha_dim_eq(r.dim, EHA_DIM_VOLUME) && strstr(unit, "/rad") && !q.has_angle)
-			luaL_error(L, "%s: parameter '%s': '%s' gives no angle; a displacement is per revolution or per "
-			           "radian (e.g. '%s/rev')", kind, name, text, text);
-	}
-	if (!isfinite(*v))
-		luaL_error(L, "%s: parameter '%s' must be a finite number", kind, name);
-	return 1;
-}
-
-#define EDIT_DEPTH 4
-
-/*
-** The selected actuator rebuilt with one parameter changed: the spec is
-** copied along the slot path ("cylinder", "cylinder.friction",
-** "cylinder.friction.positive"), the value set as the engineer typed it,
-** the nearest component on the path normalised again by its constructor
-** (which parses the units with the parameter's dimension and checks the
-** range, with the message scripts get), then eha.actuator(copy) checks the
-** whole.  The new actuator's ref goes to ctx; raises on any refusal.
+** The selected actuator rebuilt with one parameter changed, the way a
+** script does it: act:with{ ["slot.name"] = value } (src/lua/l_with.c)
+** with the value as the engineer typed it (a plain number is SI).  The
+** component's constructor reads the units with the parameter's dimension and
+** checks the range (the messages scripts get), derived parameters follow
+** (a symmetric cylinder stays symmetric), eha.actuator checks the whole.
+** The new actuator's ref goes to ctx; raises on any refusal.
 */
 static int edit_p(lua_State *L)
 {
 	edit_ctx *e = lua_touserdata(L, 1);
 	tui_session *s = e->s;
 	lua_settop(L, 0);
-	lua_rawgeti(L, LUA_REGISTRYINDEX, s->act[s->cur].ref);
-	lua_getfield(L, 1, "spec");
+	char path[160];
+	if (strcmp(e->slot, "actuator") == 0)
+		snprintf(path, sizeof path, "%s", e->name);
+	else
+		snprintf(path, sizeof path, "%s.%s", e->slot, e->name);
+	lua_rawgeti(L, LUA_REGISTRYINDEX, s->act[s->cur].ref);     /* act */
+	lx_path lp;
+	lx_resolve_path(L, 1, path, &lp);
+	e->old_value = lp.value;
+	lua_pushcfunction(L, lx_with_p);
 	lua_pushvalue(L, 1);
-	lua_call(L, 1, 1);                              /* act spec */
-	int orig[EDIT_DEPTH + 1], copy[EDIT_DEPTH + 1];
-	char parts[EDIT_DEPTH][40];
-	int k = 0;
-	orig[0] = 2;
-	copy_table(L, 2, 1);
-	copy[0] = lua_gettop(L);
+	lua_createtable(L, 0, 1);
 	double v;
-	int number = plain_number(e->text, &v);
-	if (strcmp(e->slot, "actuator") == 0) {
-		if (strcmp(e->name, "motor_speed") != 0)
-			return luaL_error(L, "actuator: '%s' cannot be edited here", e->name);
-		lua_getfield(L, copy[0], e->name);
-		e->old_value = lua_tonumber(L, -1);
-		lua_pop(L, 1);
-		if (number)
-			lua_pushnumber(L, v);
-		else
-			lua_pushstring(L, e->text);
-		lua_setfield(L, copy[0], e->name);
-	} else {
-		/* the path */
-		const char *p = e->slot;
-		while (*p && k < EDIT_DEPTH) {
-			size_t len = strcspn(p, ".");
-			snprintf(parts[k++], sizeof parts[0], "%.*s", (int)len, p);
-			p += len;
-			if (*p == '.')
-				p++;
-		}
-		if (*p)
-			return luaL_error(L, "%s: the component path is too deep", e->slot);
-		int j = 0;                              /* the nearest component (with a kind) on the path */
-		char kind[40] = "", setkind[40] = "";
-		for (int i = 0; i < k; i++) {
-			if (lua_getfield(L, orig[i], parts[i]) != LUA_TTABLE)
-				return luaL_error(L, "the actuator has no component '%s'", e->slot);
-			orig[i + 1] = lua_gettop(L);
-			char kd[40];
-			field_text(L, orig[i + 1], "kind", kd, sizeof kd);
-			if (kd[0]) {
-				j = i + 1;
-				snprintf(kind, sizeof kind, "%s", kd);
-			}
-		}
-		if (j == 0)
-			return luaL_error(L, "%s is not a component", e->slot);
-		snprintf(setkind, sizeof setkind, "%s", kind);
-		for (int i = 1; i <= k; i++) {
-			/* the component to normalise loses its metatable: a constructor
-			   returns a table that already has it unchanged */
-			copy_table(L, orig[i], i != j);
-			copy[i] = lua_gettop(L);
-			lua_pushvalue(L, copy[i]);
-			lua_setfield(L, copy[i - 1], parts[i - 1]);
-		}
-		push_describe(L, setkind);
-		int d = lua_gettop(L);
-		if (!described(L, d, e->name))
-			return luaL_error(L, "%s: '%s' is not a parameter that can be edited here (%s)", setkind, e->name,
-			                  lua_istable(L, d) ? "edit it in the script" : "its kind has no parameter list");
-		char unit[40];
-		described_unit(L, d, e->name, unit, sizeof unit);
-		lua_pop(L, 1);
-		lua_getfield(L, copy[k], e->name);
-		e->old_value = lua_isnumber(L, -1) ? lua_tonumber(L, -1) : NAN;
-		lua_pop(L, 1);
-		if (!number && !parse_value(L, setkind, e->name, unit, e->text, &v)) {
-			/* a unit the parser cannot spell: the constructor reads the text */
-			lua_pushstring(L, e->text);
-			lua_setfield(L, copy[k], e->name);
-			push_constructor(L, kind);
-			lua_pushvalue(L, copy[j]);
-			lua_call(L, 1, 1);
-			lua_setfield(L, copy[j - 1], parts[j - 1]);
-		} else {
-			/* the number in SI; eha.actuator checks its range */
-			derived_follow(L, copy[k], setkind, e->name, v);
-			lua_pushnumber(L, v);
-			lua_setfield(L, copy[k], e->name);
-			if (lua_getmetatable(L, orig[j]))       /* a component again, as the spec had it */
-				lua_setmetatable(L, copy[j]);
-		}
-	}
-	/* the builder refuses motor_speed = 0, which the spec holds when there is none */
-	lua_getfield(L, copy[0], "motor_speed");
-	if (lua_isnumber(L, -1) && lua_tonumber(L, -1) == 0.0) {
-		lua_pushnil(L);
-		lua_setfield(L, copy[0], "motor_speed");
-	}
-	lua_pop(L, 1);
-	push_core(L);
-	lua_getfield(L, -1, "actuator");
-	lua_pushvalue(L, copy[0]);
-	lua_call(L, 1, 1);                              /* ... core act2 */
-	if (!luaL_testudata(L, -1, LX_ACTUATOR))
-		return luaL_error(L, "the rebuilt actuator is not an actuator");
-	/* the value as the rebuilt spec holds it (SI) */
-	lua_getfield(L, -1, "spec");
-	lua_pushvalue(L, -2);
-	lua_call(L, 1, 1);
-	int found = lua_istable(L, -1);
-	for (int i = 0; found && i < k; i++) {
-		found = lua_getfield(L, -1, parts[i]) == LUA_TTABLE;
-		lua_remove(L, -2);
-	}
-	e->new_value = NAN;
-	if (found) {
-		lua_getfield(L, -1, e->name);
-		e->new_value = lua_isnumber(L, -1) ? lua_tonumber(L, -1) : NAN;
-		lua_pop(L, 1);
-	}
-	lua_pop(L, 1);
+	if (plain_number(e->text, &v))
+		lua_pushnumber(L, v);
+	else
+		lua_pushstring(L, e->text);
+	lua_setfield(L, -2, path);
+	lua_call(L, 2, 1);                                          /* act act2 */
+	lx_resolve_path(L, 2, path, &lp);                           /* the value as the rebuilt spec holds it (SI) */
+	e->new_value = lp.value;
 	e->new_ref = luaL_ref(L, LUA_REGISTRYINDEX);
 	return 0;
 }
