@@ -77,45 +77,6 @@ static int raw_error(lua_State *L, const char *fmt, ...)
 
 /* ---------------------------------------------------------------- options */
 
-/*
-** Refuse unknown keys of the table at t, suggesting the nearest; integer
-** keys 1..npos are the positional fields.
-*/
-static void check_keys(lua_State *L, int t, const char *what, const char *const *known, int npos)
-{
-	t = lua_absindex(L, t);
-	lua_pushnil(L);
-	while (lua_next(L, t)) {
-		lua_pop(L, 1);
-		if (lua_type(L, -1) == LUA_TNUMBER && lua_isinteger(L, -1) && lua_tointeger(L, -1) >= 1 &&
-		    lua_tointeger(L, -1) <= npos)
-			continue;
-		const char *key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-		int found = 0;
-		eha_suggest sg;
-		eha_suggest_init(&sg, key);
-		for (const char *const *k = known; key && *k; k++) {
-			found |= strcmp(*k, key) == 0;
-			eha_suggest_add(&sg, *k);
-		}
-		if (found)
-			continue;
-		const char *best = eha_suggest_best(&sg);
-		luaL_Buffer b;
-		luaL_buffinit(L, &b);
-		for (const char *const *k = known; *k; k++) {
-			luaL_addstring(&b, k == known ? "" : ", ");
-			luaL_addstring(&b, *k);
-		}
-		luaL_pushresult(&b);
-		if (best)
-			lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
-		if (key)
-			lx_error(L, "%s: unknown option '%s' (known: %s)", what, key, lua_tostring(L, -1));
-		lx_error(L, "%s: unknown option %s (known: %s)", what, luaL_tolstring(L, -2, NULL), lua_tostring(L, -2));
-	}
-}
-
 /* a number, or a string with units of any dimension: SI into *v; *dim set when units were given */
 static int quantity_any(lua_State *L, int idx, const char *what, double *v, eha_dim *dim)
 {
@@ -229,7 +190,7 @@ static void read_parameters(lua_State *L, int opts, fit_ctx *c)
 			lx_error(L, "%s must be a table { \"component.parameter\", lower = ..., upper = ... }, got a %s",
 			         what, luaL_typename(L, -1));
 		int e = lua_gettop(L);
-		check_keys(L, e, what, param_known, 1);
+		lx_check_keys(L, e, what, param_known, 1);
 		if (lua_rawgeti(L, e, 1) == LUA_TNIL) {
 			lua_pop(L, 1);
 			lua_getfield(L, e, "path");
@@ -406,7 +367,7 @@ static void read_targets(lua_State *L, int opts, int keep, fit_ctx *c, const eha
 		if (lua_rawgeti(L, list, i + 1) != LUA_TTABLE)
 			lx_error(L, "%s must be a table { \"name\", value, tolerance = ... }, got a %s", what, luaL_typename(L, -1));
 		int e = lua_gettop(L);
-		check_keys(L, e, what, target_known, 2);
+		lx_check_keys(L, e, what, target_known, 2);
 		if (lua_rawgeti(L, e, 1) == LUA_TNIL) {
 			lua_pop(L, 1);
 			lua_getfield(L, e, "name");
@@ -888,7 +849,7 @@ static int l_fit(lua_State *L)
 		return lx_error(L, "fit: expected a table { actuator = ..., parameters = {...}, evaluate = function(a) ... end, "
 		                "targets = {...} }");
 	lua_settop(L, 1);
-	check_keys(L, 1, "fit", fit_known, 0);
+	lx_check_keys(L, 1, "fit", fit_known, 0);
 	fit_ctx c;
 	memset(&c, 0, sizeof c);
 	c.L = L;

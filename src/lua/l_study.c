@@ -15,36 +15,6 @@
 #include "lua/l_signal.h"
 #include "lua/lx.h"
 
-/* refuse unknown option names, suggesting the nearest */
-static void check_options(lua_State *L, int t, const char *what, const char *const *known)
-{
-	lua_pushnil(L);
-	while (lua_next(L, t)) {
-		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
-		int found = 0;
-		eha_suggest sg;
-		eha_suggest_init(&sg, key);
-		for (const char *const *k = known; key && *k; k++) {
-			found |= strcmp(*k, key) == 0;
-			eha_suggest_add(&sg, *k);
-		}
-		if (!found) {
-			const char *best = eha_suggest_best(&sg);
-			if (best)
-				lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
-			luaL_Buffer b;
-			luaL_buffinit(L, &b);
-			for (const char *const *k = known; *k; k++) {
-				luaL_addstring(&b, k == known ? "" : ", ");
-				luaL_addstring(&b, *k);
-			}
-			luaL_pushresult(&b);
-			lx_error(L, "%s: unknown option '%s' (known: %s)", what, key ? key : "(not a name)", lua_tostring(L, -1));
-		}
-		lua_pop(L, 1);
-	}
-}
-
 static void read_run_opts(lua_State *L, int t, const char *what, eha_run_opts *o)
 {
 	memset(o, 0, sizeof *o);
@@ -257,7 +227,7 @@ static int act_run(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
 	luaL_checktype(L, 2, LUA_TTABLE);
-	check_options(L, 2, "run", run_known);
+	lx_check_keys(L, 2, "run", run_known, 0);
 	eha_run_opts o;
 	read_run_opts(L, 2, "run", &o);
 	eha_system *sys = lx_actuator_system(a);
@@ -315,7 +285,7 @@ static int act_step(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
 	luaL_checktype(L, 2, LUA_TTABLE);
-	check_options(L, 2, "step", step_known);
+	lx_check_keys(L, 2, "step", step_known, 0);
 	eha_run_opts o;
 	read_run_opts(L, 2, "step", &o);
 	lua_getfield(L, 2, "to");

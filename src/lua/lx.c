@@ -216,3 +216,42 @@ const char *lx_output_path(lua_State *L, const char *path, char *buf, size_t n)
 	}
 	return buf;
 }
+
+/*
+** Refuse unknown keys of the table at t, suggesting the nearest; integer
+** keys 1..npos are the positional fields.
+*/
+void lx_check_keys(lua_State *L, int t, const char *what, const char *const *known, int npos)
+{
+	t = lua_absindex(L, t);
+	lua_pushnil(L);
+	while (lua_next(L, t)) {
+		lua_pop(L, 1);
+		if (lua_type(L, -1) == LUA_TNUMBER && lua_isinteger(L, -1) && lua_tointeger(L, -1) >= 1 &&
+		    lua_tointeger(L, -1) <= npos)
+			continue;
+		const char *key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+		int found = 0;
+		eha_suggest sg;
+		eha_suggest_init(&sg, key);
+		for (const char *const *k = known; key && *k; k++) {
+			found |= strcmp(*k, key) == 0;
+			eha_suggest_add(&sg, *k);
+		}
+		if (found)
+			continue;
+		const char *best = eha_suggest_best(&sg);
+		luaL_Buffer b;
+		luaL_buffinit(L, &b);
+		for (const char *const *k = known; *k; k++) {
+			luaL_addstring(&b, k == known ? "" : ", ");
+			luaL_addstring(&b, *k);
+		}
+		luaL_pushresult(&b);
+		if (best)
+			lx_error(L, "%s: unknown option '%s' (did you mean '%s'?)", what, key, best);
+		if (key)
+			lx_error(L, "%s: unknown option '%s' (known: %s)", what, key, lua_tostring(L, -1));
+		lx_error(L, "%s: unknown option %s (known: %s)", what, luaL_tolstring(L, -2, NULL), lua_tostring(L, -2));
+	}
+}

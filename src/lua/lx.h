@@ -96,6 +96,10 @@ void lx_read_params(lua_State *L, int idx, const eha_component_desc *desc, void 
 /* push the parameters of obj as a table of SI numbers (for inspection and the workbench) */
 void lx_push_params(lua_State *L, const eha_component_desc *desc, const void *obj);
 
+/* refuse a key of the table at t that is not in known (NULL-terminated),
+   suggesting the nearest; integer keys 1..npos are positional fields */
+void lx_check_keys(lua_State *L, int t, const char *what, const char *const *known, int npos);
+
 /* a path a sandboxed script may not use: absolute, or with a ".." component */
 int lx_leaves_folder(const char *p);
 
