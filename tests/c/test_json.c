@@ -12,35 +12,12 @@
 #include <unistd.h>
 
 #include "plot/json.h"
+#include "files.h"
 #include "tap.h"
 
 static char dir[64];
 
-static int count_tmp(const char *d)
-{
-	DIR *dp = opendir(d);
-	struct dirent *de;
-	int n = 0;
-	if (dp == NULL)
-		return -1;
-	while ((de = readdir(dp)) != NULL)
-		n += strstr(de->d_name, ".tmp.") != NULL;
-	closedir(dp);
-	return n;
-}
 
-static const char *slurp(const char *path)
-{
-	static char buf[1 << 16];
-	size_t n = 0;
-	FILE *f = fopen(path, "rb");
-	if (f != NULL) {
-		n = fread(buf, 1, sizeof buf - 1, f);
-		fclose(f);
-	}
-	buf[n] = '\0';
-	return buf;
-}
 
 /* the dump of v (consumed) compared with want */
 static int text_is(json_t *v, const char *want, const char *name)
@@ -230,14 +207,14 @@ static void test_write(void)
 
 	snprintf(path, sizeof path, "%s/r.json", dir);
 	tap_ok(eha_json_write(path, v, &err) == 0, "eha_json_write returns 0");
-	tap_ok(strcmp(slurp(path), "{\n  \"x\": 0.25\n}\n") == 0, "the file is the text and a newline");
+	tap_ok(strcmp(slurp(path, NULL), "{\n  \"x\": 0.25\n}\n") == 0, "the file is the text and a newline");
 	tap_ok(count_tmp(dir) == 0, "no temporary file remains");
 	stat(path, &st1);
 	json_object_set_new(v, "y", json_null());
 	tap_ok(eha_json_write(path, v, &err) == 0, "written again");
 	stat(path, &st2);
 	tap_ok(st1.st_ino != st2.st_ino, "replaced by a rename (new inode), not rewritten in place");
-	tap_ok(strcmp(slurp(path), "{\n  \"x\": 0.25,\n  \"y\": null\n}\n") == 0, "the new text");
+	tap_ok(strcmp(slurp(path, NULL), "{\n  \"x\": 0.25,\n  \"y\": null\n}\n") == 0, "the new text");
 	snprintf(bad, sizeof bad, "%s/missing/r.json", dir);
 	tap_ok(eha_json_write(bad, v, &err) != 0, "a folder that does not exist: an error");
 	tap_contains(err.msg, "cannot write", "... that says so");

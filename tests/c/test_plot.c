@@ -14,6 +14,7 @@
 #include "plot/csv.h"
 #include "plot/gnuplot.h"
 #include "plot/outfile.h"
+#include "files.h"
 #include "tap.h"
 
 static char dir[64];
@@ -33,34 +34,7 @@ static int exists(const char *path)
 	return stat(path, &st) == 0;
 }
 
-/* whole file into a static buffer ("" if unreadable) */
-static const char *slurp(const char *path, size_t *len)
-{
-	static char buf[1 << 20];
-	size_t n = 0;
-	FILE *f = fopen(path, "rb");
-	if (f != NULL) {
-		n = fread(buf, 1, sizeof buf - 1, f);
-		fclose(f);
-	}
-	buf[n] = '\0';
-	if (len)
-		*len = n;
-	return buf;
-}
 
-static int count_tmp(const char *d)
-{
-	DIR *dp = opendir(d);
-	struct dirent *de;
-	int n = 0;
-	if (dp == NULL)
-		return -1;
-	while ((de = readdir(dp)) != NULL)
-		n += strstr(de->d_name, ".tmp.") != NULL;
-	closedir(dp);
-	return n;
-}
 
 static void rm_rf(const char *d)
 {
