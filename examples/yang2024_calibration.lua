@@ -282,7 +282,11 @@ test.procedure("Yang 2024: the calibrated set reproduces its condition (a)", fun
   for _, item in ipairs { { "eha", yeha, eha_results, eha_table }, { "cva", ycva, cva_results, cva_table } } do
     local name, mod, results, tab = item[1], item[2], item[3], item[4]
     local before, after = results(mod.uncalibrated), results(mod.actuator)
-    for k, v in pairs(cal.results[name]) do
+    local keys = {}
+    for k in pairs(cal.results[name]) do keys[#keys + 1] = k end
+    table.sort(keys)      -- the checks in a stable order
+    for _, k in ipairs(keys) do
+      local v = cal.results[name][k]
       -- 1e-3 relative on the means of 20 s of a run (the solver's
       -- tolerance); 3 % on a response time, which moves by up to 1.5 % when
       -- a parameter moves by 1e-9 (the rod breaks away from stiction near

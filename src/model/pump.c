@@ -2,6 +2,7 @@
 ** pump.c -- the map-based fixed-displacement pump (see pump.h).
 */
 #include "model/pump.h"
+#include "model/pump_ops.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -189,4 +190,72 @@ static const eha_param servo_params[] = {
 
 const eha_component_desc eha_pump_servo_desc = {
 	"pump.servo", servo_params, EHA_NPARAMS(servo_params), sizeof(eha_pump_linear), NULL
+};
+
+/* ------------------------------------------------------------ operations */
+
+static void map_eval(const void *pump, double w, double dp, double eps, double dir, double mu, eha_pump_point *p)
+{
+	const eha_pump_map *m = pump;
+	double t_loss;
+	(void)eps, (void)dir, (void)mu;
+	p->D = m->displacement;
+	p->q = eha_pump_map_flow(m, w, dp, &p->q_leak);
+	double t = eha_pump_map_torque(m, w, dp, &t_loss);
+	p->t_ideal = p->D * dp;
+	p->t_fric = t - p->t_ideal;
+}
+
+static double map_speed_for(const void *pump, double q, double dp, double mu)
+{
+	(void)mu;
+	return eha_pump_map_speed_for(pump, q, dp);
+}
+
+static double no_inertia(const void *pump) { (void)pump; return 0.0; }
+static double map_drain(const void *pump) { return ((const eha_pump_map *)pump)->drain; }
+static double no_breakaway(const void *pump) { (void)pump; return 0.0; }
+
+const eha_pump_ops eha_pump_map_ops = {
+	"pump.map", 0, 0, map_eval, map_speed_for, no_inertia, map_drain, no_breakaway
+};
+
+/* linear and servo: D_max times eps (1 for the fixed pump) */
+static void linear_eval_d(const eha_pump_linear *l, double D, double w, double dp, double dir, eha_pump_point *p)
+{
+	p->D = D;
+	p->q = eha_pump_linear_flow(l, D, w, dp, &p->q_leak);
+	p->t_ideal = eha_pump_linear_torque(l, D, w, dp, dir, &p->t_fric);
+}
+
+static void linear_eval(const void *pump, double w, double dp, double eps, double dir, double mu, eha_pump_point *p)
+{
+	const eha_pump_linear *l = pump;
+	(void)eps, (void)mu;
+	linear_eval_d(l, l->displacement, w, dp, dir, p);
+}
+
+static void servo_eval(const void *pump, double w, double dp, double eps, double dir, double mu, eha_pump_point *p)
+{
+	const eha_pump_linear *l = pump;
+	(void)mu;
+	linear_eval_d(l, eps * l->displacement, w, dp, dir, p);
+}
+
+static double linear_speed_for(const void *pump, double q, double dp, double mu)
+{
+	const eha_pump_linear *l = pump;
+	(void)mu;
+	return eha_pump_linear_speed_for(l, l->displacement, q, dp);
+}
+
+static double linear_inertia(const void *pump) { return ((const eha_pump_linear *)pump)->inertia; }
+static double linear_drain(const void *pump) { return ((const eha_pump_linear *)pump)->drain; }
+static double linear_breakaway(const void *pump) { return ((const eha_pump_linear *)pump)->friction; }
+
+const eha_pump_ops eha_pump_linear_ops = {
+	"pump.linear", 0, 0, linear_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway
+};
+const eha_pump_ops eha_pump_servo_ops = {
+	"pump.servo", 1, 0, servo_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway
 };

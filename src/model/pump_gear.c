@@ -4,6 +4,7 @@
 ** laws in all four quadrants, efficiencies and the loss breakdown.
 */
 #include "model/pump_gear.h"
+#include "model/pump_ops.h"
 
 #include <math.h>
 
@@ -208,3 +209,30 @@ void eha_gear_loss_breakdown(const eha_pump_gear *p, double w, double dp, double
 		out->eta_v = out->eta_m = out->eta = NAN;
 	}
 }
+
+/* ------------------------------------------------------------ operations */
+
+static void gear_eval(const void *pump, double w, double dp, double eps, double dir, double mu, eha_pump_point *p)
+{
+	const eha_pump_gear *g = pump;
+	double t_loss;
+	(void)eps, (void)dir;
+	p->D = g->displacement;
+	p->q = eha_gear_flow(g, w, dp, mu, &p->q_leak);
+	double t = eha_gear_torque(g, w, dp, mu, &t_loss);
+	p->t_ideal = p->D * dp;
+	p->t_fric = t - p->t_ideal;
+}
+
+static double gear_speed_for(const void *pump, double q, double dp, double mu)
+{
+	return eha_gear_speed_for(pump, q, dp, mu);
+}
+
+static double gear_inertia(const void *pump) { return ((const eha_pump_gear *)pump)->inertia; }
+static double gear_none(const void *pump) { (void)pump; return 0.0; }
+
+/* no drain and no static friction in Yang's model (eqs 21-28) */
+const eha_pump_ops eha_pump_gear_ops = {
+	"pump.gear", 0, 1, gear_eval, gear_speed_for, gear_inertia, gear_none, gear_none
+};

@@ -113,12 +113,19 @@ const char *eha_hyd_arch_name(eha_hyd_arch arch)
 static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
 static double clamp(double v, double lim) { return v > lim ? lim : v < -lim ? -lim : v; }
 
-static int is_servo(const eha_hydrostatic *a) { return a->pump_type == EHA_PUMP_SERVO; }
+/* the struct of the pump's kind, which its operations take */
+static const void *pump_struct(const eha_hydrostatic *a)
+{
+	return a->pump_type == EHA_PUMP_MAP ? (const void *)&a->pmap
+	     : a->pump_type == EHA_PUMP_GEAR ? (const void *)&a->gear : (const void *)&a->plin;
+}
+
+static int is_servo(const eha_hydrostatic *a) { return a->pump_ops->variable; }
 
 /* rotor inertia on the motor shaft (motor and pump, Frischemeier 5.3) */
 static double shaft_inertia(const eha_hydrostatic *a)
 {
-	double jp = a->pump_type == EHA_PUMP_MAP ? 0.0 : a->pump_type == EHA_PUMP_GEAR ? a->gear.inertia : a->plin.inertia;
+	double jp = a->pump_ops->inertia(pump_struct(a));
 	switch (a->motor_type) {
 	case EHA_MOTOR_DC: return a->dc.inertia + jp;
 	case EHA_MOTOR_INDUCTION: return a->im.inertia + jp;
@@ -131,7 +138,7 @@ static double shaft_inertia(const eha_hydrostatic *a)
 /* static torque that holds the shaft (motor and pump break-away) */
 static double shaft_breakaway(const eha_hydrostatic *a)
 {
-	double pump = a->pump_type == EHA_PUMP_LINEAR || a->pump_type == EHA_PUMP_SERVO ? a->plin.friction : 0.0;
+	double pump = a->pump_ops->breakaway(pump_struct(a));
 	return a->motor_type == EHA_MOTOR_DC ? a->dc.breakaway + pump : 0.0;
 }
 
@@ -148,52 +155,17 @@ static void compress(const eha_hydrostatic *a, const double *full, double *y)
 
 /* ------------------------------------------------------------ the pump */
 
-typedef struct pump_state {
-	double D;          /* displacement now, m^3/rad */
-	double q;          /* delivered B to A */
-	double q_leak;     /* internal A to B */
-	double t_ideal;    /* D dp */
-	double t_fric;     /* friction torque, in the direction of rotation */
-} pump_state;
+typedef eha_pump_point pump_state;
 
 static void pump_eval(const eha_hydrostatic *a, double w, double dp, double eps, double dir, pump_state *p)
 {
-	switch (a->pump_type) {
-	case EHA_PUMP_MAP: {
-		double t_loss;
-		p->D = a->pmap.displacement;
-		p->q = eha_pump_map_flow(&a->pmap, w, dp, &p->q_leak);
-		double t = eha_pump_map_torque(&a->pmap, w, dp, &t_loss);
-		p->t_ideal = p->D * dp;
-		p->t_fric = t - p->t_ideal;
-		return;
-	}
-	case EHA_PUMP_LINEAR:
-	case EHA_PUMP_SERVO:
-		p->D = a->pump_type == EHA_PUMP_SERVO ? eps * a->plin.displacement : a->plin.displacement;
-		p->q = eha_pump_linear_flow(&a->plin, p->D, w, dp, &p->q_leak);
-		p->t_ideal = eha_pump_linear_torque(&a->plin, p->D, w, dp, dir, &p->t_fric);
-		return;
-	case EHA_PUMP_GEAR: {
-		double t_loss;
-		p->D = a->gear.displacement;
-		p->q = eha_gear_flow(&a->gear, w, dp, a->mu, &p->q_leak);
-		double t = eha_gear_torque(&a->gear, w, dp, a->mu, &t_loss);
-		p->t_ideal = p->D * dp;
-		p->t_fric = t - p->t_ideal;
-		return;
-	}
-	}
+	a->pump_ops->eval(pump_struct(a), w, dp, eps, dir, a->mu, p);
 }
 
 /* speed at full (or fixed) displacement that delivers the net flow q at dp */
 static double pump_speed_for(const eha_hydrostatic *a, double q, double dp)
 {
-	if (a->pump_type == EHA_PUMP_MAP)
-		return eha_pump_map_speed_for(&a->pmap, q, dp);
-	if (a->pump_type == EHA_PUMP_GEAR)
-		return eha_gear_speed_for(&a->gear, q, dp, a->mu);
-	return eha_pump_linear_speed_for(&a->plin, a->plin.displacement, q, dp);
+	return a->pump_ops->speed_for(pump_struct(a), q, dp, a->mu);
 }
 
 /* ------------------------------------------------------------ output stage */
@@ -319,7 +291,7 @@ typedef struct circuit_flows {
 
 static double pump_drain(const eha_hydrostatic *a)
 {
-	return a->pump_type == EHA_PUMP_MAP ? a->pmap.drain : a->pump_type == EHA_PUMP_GEAR ? 0.0 : a->plin.drain;
+	return a->pump_ops->drain(pump_struct(a));
 }
 
 static void circuit_eval(const eha_hydrostatic *a, double pa, double pb, circuit_flows *f)
@@ -909,7 +881,7 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 		return eha_err_set(err, "%s: control.%s cannot drive a servopump; use flow_gain or displacement_gain", arch, gain);
 	if (a->rod.load.mass <= 0.0)
 		return eha_err_set(err, "%s: the moved mass must be > 0 kg", arch);
-	if (a->pump_type == EHA_PUMP_GEAR) {
+	if (a->pump_ops->needs_viscosity) {
 		double T = a->viscosity.temperature, nu;
 		if (eha_viscosity_check_temperature(&a->viscosity, T, err) < 0)
 			return -1;
@@ -920,8 +892,18 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 	return 0;
 }
 
+/* the operations of each pump kind and the struct each takes */
+static const eha_pump_ops *const pump_ops_of[] = {
+	[EHA_PUMP_MAP] = &eha_pump_map_ops, [EHA_PUMP_LINEAR] = &eha_pump_linear_ops,
+	[EHA_PUMP_SERVO] = &eha_pump_servo_ops, [EHA_PUMP_GEAR] = &eha_pump_gear_ops,
+};
+
+
 int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 {
+	if (!((unsigned)a->pump_type < sizeof pump_ops_of / sizeof pump_ops_of[0]))
+		return eha_err_set(err, "%s: unknown pump kind %d", eha_hyd_arch_name(a->arch), (int)a->pump_type);
+	a->pump_ops = pump_ops_of[a->pump_type];
 	if (check_combination(a, err) < 0)
 		return -1;
 	int servo = is_servo(a), dcm = a->motor_type == EHA_MOTOR_DC;

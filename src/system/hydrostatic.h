@@ -31,6 +31,7 @@
 #include "model/motor_pmsm.h"
 #include "model/pump.h"
 #include "model/pump_gear.h"
+#include "model/pump_ops.h"
 #include "model/supply.h"
 #include "model/valve.h"
 #include "system/rod.h"
@@ -72,6 +73,9 @@ typedef struct eha_hydrostatic {
 	int shaft_hybrid;              /* whether those modes exist */
 	int root_shaft;                /* index of its first root (after the rod's) */
 	/* derived */
+	const eha_pump_ops *pump_ops;  /* the pump's operations (pump_ops.h), from pump_type; they take
+	                                  the struct of that kind (pmap, plin or gear: no pointer is kept,
+	                                  so a copied actuator stays valid) */
 	eha_ctrl_output out_kind;
 	double out_gain;
 	double mu;                     /* dynamic viscosity at the fluid's temperature, Pa s */
