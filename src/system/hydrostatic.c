@@ -402,160 +402,172 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	const double AA = a->rod.cyl.area, m = a->rod.load.mass;
 	double x0 = xref, v = 0.0, z = 0.0, pa = 0.0, pb = 0.0, w = 0.0, eps = servo ? 0.0 : 1.0;
 	double cmd0 = s->open_loop ? eha_system_command(s, s->command_fn ? 0.0 : -INFINITY) : 0.0;
-	double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
-	double u0 = 0.0;         /* the position controller's output that holds this state */
-	double w_req = 0.0;      /* the speed the controller must ask for */
-	double u_dc = 0.0;       /* a DC motor's terminal voltage */
-	pump_state ps;
-	for (int it = 0; it < 60; it++) {
-		/* the rod in this mode at v, and the force its pressures must carry */
-		a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
-		a->rod.stop = 0;
-		if (a->rod.friction_type == EHA_FRICTION_LUGRE && v != 0.0) {
-			double zd0, zd1;  /* dz/dt is linear in z at a given v: its zero */
-			eha_lugre_eval(&a->rod.lugre, v, 0.0, &zd0);
-			eha_lugre_eval(&a->rod.lugre, v, 1e-6, &zd1);
-			z = -zd0 * 1e-6 / (zd1 - zd0);
-		} else
-			z = 0.0;
-		f_ext = eha_system_load(s, 0.0, x0, v);
-		if (s->fn_failed)
-			return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
-		double p_low = low_side(a, f_net, v);
-		carry(a, f_net, p_low, &pa, &pb);
-		eha_rod_forces rf;
-		eha_rod_eval(&a->rod, x0, v, z, pa, pb, f_ext, &rf);
-		f_net -= m * rf.acc;        /* what the pressures must carry for zero acceleration */
-		double dp = pa - pb;
-		circuit_flows cf;
-		circuit_eval(a, pa, pb, &cf);
-		double q_need = AA * v - cf.into_a;   /* the pump's net flow into A */
-		if (closed) {
-			/* at rest: the speed (or displacement) that feeds the leakage */
-			if (!servo)
-				w = pump_speed_for(a, q_need, dp);
-			else {
-				w = a->motor_speed;
-				if (a->motor_type == EHA_MOTOR_INDUCTION && it > 0 &&
-				    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
-					return -1;
-				double w_full = pump_speed_for(a, q_need, dp);
-				if (a->arch == EHA_ARCH_VPVS)
-					w = fmax(fabs(w_full), a->motor_speed);
-				eps = w_full / w;
+	/* a P law rests short of the command, where the load (a spring) may be
+	   another: the state again at the new position until it stays put */
+	for (int pass = 0; pass < 8; pass++) {
+		double x_prev = x0;
+		f_ext = eha_system_load(s, 0.0, x0, 0.0);
+		double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
+		double u0 = 0.0;         /* the position controller's output that holds this state */
+		double w_req = 0.0;      /* the speed the controller must ask for */
+		double u_dc = 0.0;       /* a DC motor's terminal voltage */
+		pump_state ps;
+		for (int it = 0; it < 60; it++) {
+			/* the rod in this mode at v, and the force its pressures must carry */
+			a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
+			a->rod.stop = 0;
+			if (a->rod.friction_type == EHA_FRICTION_LUGRE && v != 0.0) {
+				double zd0, zd1;  /* dz/dt is linear in z at a given v: its zero */
+				eha_lugre_eval(&a->rod.lugre, v, 0.0, &zd0);
+				eha_lugre_eval(&a->rod.lugre, v, 1e-6, &zd1);
+				z = -zd0 * 1e-6 / (zd1 - zd0);
+			} else
+				z = 0.0;
+			f_ext = eha_system_load(s, 0.0, x0, v);
+			if (s->fn_failed)
+				return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
+			double p_low = low_side(a, f_net, v);
+			carry(a, f_net, p_low, &pa, &pb);
+			eha_rod_forces rf;
+			eha_rod_eval(&a->rod, x0, v, z, pa, pb, f_ext, &rf);
+			f_net -= m * rf.acc;        /* what the pressures must carry for zero acceleration */
+			double dp = pa - pb;
+			circuit_flows cf;
+			circuit_eval(a, pa, pb, &cf);
+			double q_need = AA * v - cf.into_a;   /* the pump's net flow into A */
+			if (closed) {
+				/* at rest: the speed (or displacement) that feeds the leakage */
+				if (!servo)
+					w = pump_speed_for(a, q_need, dp);
+				else {
+					w = a->motor_speed;
+					if (a->motor_type == EHA_MOTOR_INDUCTION && it > 0 &&
+					    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
+						return -1;
+					double w_full = pump_speed_for(a, q_need, dp);
+					if (a->arch == EHA_ARCH_VPVS)
+						w = fmax(fabs(w_full), a->motor_speed);
+					eps = w_full / w;
+					if (!(fabs(eps) <= 1.0))
+						return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the servopump "
+						                   "at full displacement cannot feed its leakage (it would need %g of "
+						                   "D_max)", arch, f_ext, eps);
+				}
+			} else {
+				/* the drive's own input: a speed, a voltage or a displacement */
+				if (servo) {
+					eps = fmax(-1.0, fmin(1.0, cmd0 / a->plin.displacement));
+					w = a->motor_speed;
+					if (a->motor_type == EHA_MOTOR_INDUCTION &&
+					    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
+						return -1;
+				} else if (a->motor_type == EHA_MOTOR_DC)
+					w = dc_steady_speed(a, eha_motor_dc_limit(&a->dc, cmd0), dp, 1.0);
+				else
+					w = clamp(cmd0, speed_limit(a));
+				pump_eval(a, w, dp, eps, sgn(w), &ps);
+				v = (ps.q + cf.into_a) / AA;   /* continuity of side A at constant pressure */
 			}
-		} else {
-			/* the drive's own input: a speed, a voltage or a displacement */
-			if (servo) {
-				eps = fmax(-1.0, fmin(1.0, cmd0 / a->plin.displacement));
-				w = a->motor_speed;
-				if (a->motor_type == EHA_MOTOR_INDUCTION &&
-				    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
-					return -1;
-			} else if (a->motor_type == EHA_MOTOR_DC)
-				w = dc_steady_speed(a, eha_motor_dc_limit(&a->dc, cmd0), dp, 1.0);
-			else
-				w = clamp(cmd0, speed_limit(a));
-			pump_eval(a, w, dp, eps, sgn(w), &ps);
-			v = (ps.q + cf.into_a) / AA;   /* continuity of side A at constant pressure */
 		}
-	}
-	if (a->has_relief && (eha_relief_flow(&a->relief, pa - pb) > 0.0 || eha_relief_flow(&a->relief, pb - pa) > 0.0))
-		return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: it needs %g MPa across the "
-		                   "cylinder, above the relief valves' opening of %g MPa", arch, f_ext, fabs(pa - pb) * 1e-6,
-		                   a->relief.p_open * 1e-6);
-	const double dp = pa - pb;
-	double T = pump_torque_at(a, w, dp, eps, &ps);
-	full[V] = v;
-	full[Z] = z;
-	full[PA] = pa;
-	full[PB] = pb;
-	full[W] = w;
-	full[EPS] = eps;
+		if (a->has_relief && (eha_relief_flow(&a->relief, pa - pb) > 0.0 || eha_relief_flow(&a->relief, pb - pa) > 0.0))
+			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: it needs %g MPa across the "
+			                   "cylinder, above the relief valves' opening of %g MPa", arch, f_ext, fabs(pa - pb) * 1e-6,
+			                   a->relief.p_open * 1e-6);
+		const double dp = pa - pb;
+		double T = pump_torque_at(a, w, dp, eps, &ps);
+		full[V] = v;
+		full[Z] = z;
+		full[PA] = pa;
+		full[PB] = pb;
+		full[W] = w;
+		full[EPS] = eps;
 
-	/* the motor carrying the pump at w */
-	switch (a->motor_type) {
-	case EHA_MOTOR_LAG2:
-		w_req = w;
-		break;
-	case EHA_MOTOR_DC: {
-		const eha_motor_dc *dm = &a->dc;
-		double Tm = T + dm->viscous * w + dm->friction * sgn(w);
-		full[I] = Tm / dm->k_m;
-		u_dc = dm->resistance * full[I] + dm->k_m * w;
-		full[U] = u_dc;
-		if (dm->i_max > 0.0 && fabs(full[I]) > dm->i_max)
-			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
-			                   "above its %g N m (k_m i_max)", arch, f_ext, Tm, dm->k_m * dm->i_max);
-		w_req = u_dc / dm->k_m;     /* request_speed: the back-EMF of the wanted speed */
-		break;
-	}
-	case EHA_MOTOR_PMSM: {
-		const eha_motor_pmsm *pm = &a->pmsm;
-		full[I] = T / pm->kt;
-		double lo, hi;
-		eha_pmsm_iq_range(pm, w, &lo, &hi);
-		if (full[I] > hi || full[I] < lo)
-			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
-			                   "above the %g N m its current limit allows at %g rad/s", arch, f_ext, T,
-			                   pm->kt * (full[I] > 0 ? hi : -lo), w);
-		/* the speed PI: its integral gives that current at zero speed error */
-		if (pm->speed_ki > 0.0) {
-			full[WI] = full[I] / pm->speed_ki;
+		/* the motor carrying the pump at w */
+		switch (a->motor_type) {
+		case EHA_MOTOR_LAG2:
 			w_req = w;
-		} else
-			w_req = w + full[I] / pm->speed_kp;
-		break;
-	}
-	case EHA_MOTOR_INDUCTION:
-		break;
-	}
-	eha_rod_reset(&a->rod);
-	a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
-	a->shaft = a->shaft_hybrid ? (int)sgn(w) : 0;
-	if (a->shaft_hybrid && a->shaft == 0 && a->motor_type == EHA_MOTOR_DC)
-		full[I] = ps.t_ideal / a->dc.k_m;     /* stuck shaft: the current that balances the pressure */
+			break;
+		case EHA_MOTOR_DC: {
+			const eha_motor_dc *dm = &a->dc;
+			double Tm = T + dm->viscous * w + dm->friction * sgn(w);
+			full[I] = Tm / dm->k_m;
+			u_dc = dm->resistance * full[I] + dm->k_m * w;
+			full[U] = u_dc;
+			if (dm->i_max > 0.0 && fabs(full[I]) > dm->i_max)
+				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
+				                   "above its %g N m (k_m i_max)", arch, f_ext, Tm, dm->k_m * dm->i_max);
+			w_req = u_dc / dm->k_m;     /* request_speed: the back-EMF of the wanted speed */
+			break;
+		}
+		case EHA_MOTOR_PMSM: {
+			const eha_motor_pmsm *pm = &a->pmsm;
+			full[I] = T / pm->kt;
+			double lo, hi;
+			eha_pmsm_iq_range(pm, w, &lo, &hi);
+			if (full[I] > hi || full[I] < lo)
+				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
+				                   "above the %g N m its current limit allows at %g rad/s", arch, f_ext, T,
+				                   pm->kt * (full[I] > 0 ? hi : -lo), w);
+			/* the speed PI: its integral gives that current at zero speed error */
+			if (pm->speed_ki > 0.0) {
+				full[WI] = full[I] / pm->speed_ki;
+				w_req = w;
+			} else
+				w_req = w + full[I] / pm->speed_kp;
+			break;
+		}
+		case EHA_MOTOR_INDUCTION:
+			break;
+		}
+		eha_rod_reset(&a->rod);
+		a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
+		a->shaft = a->shaft_hybrid ? (int)sgn(w) : 0;
+		if (a->shaft_hybrid && a->shaft == 0 && a->motor_type == EHA_MOTOR_DC)
+			full[I] = ps.t_ideal / a->dc.k_m;     /* stuck shaft: the current that balances the pressure */
 
-	/* the position controller's output that asks for this drive state */
-	if (closed && !s->sample_fn) {
-		double g = a->out_gain;
-		if (!servo) {
-			switch (a->out_kind) {
-			case EHA_CTRL_FLOW: {
-				pump_state pq;
-				pump_eval(a, w_req, dp, 1.0, sgn(w_req), &pq);
+		/* the position controller's output that asks for this drive state */
+		if (closed && !s->sample_fn) {
+			double g = a->out_gain;
+			if (!servo) {
+				switch (a->out_kind) {
+				case EHA_CTRL_FLOW: {
+					pump_state pq;
+					pump_eval(a, w_req, dp, 1.0, sgn(w_req), &pq);
+					u0 = pq.q / g;
+					break;
+				}
+				case EHA_CTRL_SPEED: u0 = w_req / g; break;
+				case EHA_CTRL_VOLTAGE: u0 = u_dc / g; break;
+				case EHA_CTRL_DISPLACEMENT: break;
+				}
+			} else if (a->out_kind == EHA_CTRL_DISPLACEMENT)
+				u0 = eps * a->plin.displacement / g;
+			else {
+				pump_state pq;    /* output_stage: eps = speed_for(q_dem at D_max) / w */
+				double w_full = eps * fmax(fabs(w), 1e-3 * a->motor_speed);
+				pump_eval(a, w_full, dp, 1.0, sgn(w_full), &pq);
 				u0 = pq.q / g;
-				break;
 			}
-			case EHA_CTRL_SPEED: u0 = w_req / g; break;
-			case EHA_CTRL_VOLTAGE: u0 = u_dc / g; break;
-			case EHA_CTRL_DISPLACEMENT: break;
+			if (!isfinite(u0))
+				u0 = 0.0;
+			const eha_pid *c = &a->ctrl;
+			if (c->output_max > 0.0 && fabs(u0) > c->output_max)
+				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: holding it needs a controller "
+				                   "output of %g m, beyond its output_max of %g m", arch, f_ext, u0, c->output_max);
+			if (c->ki > 0.0)
+				full[XI] = u0 / c->ki;
+			else if (c->kp > 0.0 && u0 != 0.0) {
+				/* a P law holds with an error: the rod rests short of the command */
+				double e = u0 / c->kp;
+				e += e > 0.0 ? c->deadband : -c->deadband;
+				x0 = xref - e;
+				if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
+					return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the P controller would "
+					                   "hold the rod at %g m, outside the stroke", arch, f_ext, x0);
 			}
-		} else if (a->out_kind == EHA_CTRL_DISPLACEMENT)
-			u0 = eps * a->plin.displacement / g;
-		else {
-			pump_state pq;    /* output_stage: eps = speed_for(q_dem at D_max) / w */
-			double w_full = eps * fmax(fabs(w), 1e-3 * a->motor_speed);
-			pump_eval(a, w_full, dp, 1.0, sgn(w_full), &pq);
-			u0 = pq.q / g;
 		}
-		if (!isfinite(u0))
-			u0 = 0.0;
-		const eha_pid *c = &a->ctrl;
-		if (c->output_max > 0.0 && fabs(u0) > c->output_max)
-			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: holding it needs a controller "
-			                   "output of %g m, beyond its output_max of %g m", arch, f_ext, u0, c->output_max);
-		if (c->ki > 0.0)
-			full[XI] = u0 / c->ki;
-		else if (c->kp > 0.0 && u0 != 0.0) {
-			/* a P law holds with an error: the rod rests short of the command */
-			double e = u0 / c->kp;
-			e += e > 0.0 ? c->deadband : -c->deadband;
-			x0 = xref - e;
-			if (!(x0 >= a->rod.cyl.x_min && x0 <= a->rod.cyl.x_max))
-				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the P controller would "
-				                   "hold the rod at %g m, outside the stroke", arch, f_ext, x0);
-		}
+		if (fabs(x0 - x_prev) <= 1e-12 * (a->rod.cyl.stroke + fabs(x0)))
+			break;
 	}
 	full[X] = x0;
 	s->u_hold = 0.0;
