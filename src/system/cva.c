@@ -618,95 +618,42 @@ static void cva_stored_energy(const eha_system *s, const double *y, double *E)
 
 /* ------------------------------------------------------------ assembly */
 
-static int check_spool(const char *valve, const eha_spool *sp, eha_err *err)
+/*
+** Each component against its own parameter table and checks (the ranges and
+** the rules within one component live there, model/param.h), named by its
+** slot; then what only the assembly can check.
+*/
+static int check_part(const char *slot, const eha_component_desc *d, void *obj, eha_err *err)
 {
-	if (!(sp->stroke > 0.0) || !isfinite(sp->stroke))
-		return eha_err_set(err, "cva: %s parameter 'stroke' = %g m is out of range (accepted: > 0 m, the spool travel limit)",
-		                   valve, sp->stroke);
-	if (!(sp->command_gain > 0.0) || !isfinite(sp->command_gain))
-		return eha_err_set(err, "cva: %s parameter 'command_gain' = %g m/V is out of range (accepted: > 0 m/V, Yang eq 19)",
-		                   valve, sp->command_gain);
-	int order = eha_spool_order(sp);
-	if (order == 1 && !(sp->time_constant > 0.0 && isfinite(sp->time_constant)))
-		return eha_err_set(err, "cva: %s parameter 'time_constant' = %g s is out of range (accepted: > 0 s)",
-		                   valve, sp->time_constant);
-	if (order == 2 && !(sp->natural_freq > 0.0 && isfinite(sp->natural_freq)))
-		return eha_err_set(err, "cva: %s parameter 'natural_freq' = %g rad/s is out of range (accepted: > 0 rad/s)",
-		                   valve, sp->natural_freq);
-	if (order == 2 && !(sp->damping > 0.0 && isfinite(sp->damping)))
-		return eha_err_set(err, "cva: %s parameter 'damping' = %g is out of range (accepted: > 0, with natural_freq)",
-		                   valve, sp->damping);
-	return 0;
-}
-
-static int check_line(const char *name, const eha_line *l, eha_err *err)
-{
-	if (!(l->diameter > 0.0) || !isfinite(l->diameter))
-		return eha_err_set(err, "cva: %s parameter 'diameter' = %g m is out of range (accepted: > 0 m)", name, l->diameter);
-	if (!(l->length > 0.0) || !isfinite(l->length))
-		return eha_err_set(err, "cva: %s parameter 'length' = %g m is out of range (accepted: > 0 m)", name, l->length);
-	if (!(l->re_turbulent > l->re_laminar))
-		return eha_err_set(err, "cva: %s parameter 're_turbulent' = %g is out of range (accepted: > re_laminar = %g)",
-		                   name, l->re_turbulent, l->re_laminar);
-	if (l->n_adaptors > 0.0 && isnan(l->adaptor_diameter) && (isnan(l->xi_contraction) || isnan(l->xi_expansion)))
-		return eha_err_set(err, "cva: %s: %g adaptors need 'adaptor_diameter' (in m), or both 'xi_contraction' and "
-		                   "'xi_expansion'", name, l->n_adaptors);
-	if (l->n_filters > 0.0 && !isnan(l->filter_dp) && !(l->filter_flow > 0.0))
-		return eha_err_set(err, "cva: %s parameter 'filter_flow' = %g m^3/s is out of range (accepted: > 0, the flow of "
-		                   "the rated filter_dp)", name, l->filter_flow);
-	return 0;
+	eha_err e;
+	if (eha_params_check(d, obj, &e) == 0)
+		return 0;
+	return eha_err_set(err, "cva: %s: %s", slot, e.msg);
 }
 
 static int check_combination(eha_cva *a, eha_err *err)
 {
-	const double pr = a->res.pressure;
-	if (!(pr >= 0.0) || !isfinite(pr))
-		return eha_err_set(err, "cva: reservoir parameter 'pressure' = %g Pa is out of range (accepted: >= 0 Pa, gauge)", pr);
+	if (check_part("reservoir", &eha_reservoir_desc, &a->res, err) < 0 ||
+	    check_part("fluid", &eha_fluid_desc, &a->fluid, err) < 0 ||
+	    check_part("pressure_line", &eha_line_desc, &a->pressure_line, err) < 0 ||
+	    check_part("return_line", &eha_line_desc, &a->return_line, err) < 0)
+		return -1;
 	switch (a->supply_kind) {
 	case EHA_CVA_SUPPLY_CONSTANT:
-		if (!(a->sup_const.pressure > 0.0) || !isfinite(a->sup_const.pressure))
-			return eha_err_set(err, "cva: supply.constant parameter 'pressure' = %g Pa is out of range (accepted: > 0 Pa "
-			                   "above the reservoir pressure %g Pa)", a->sup_const.pressure, pr);
+		if (check_part("supply (pressures above the reservoir's)", &eha_supply_constant_desc, &a->sup_const, err) < 0)
+			return -1;
 		a->p_nominal = a->sup_const.pressure;
 		break;
-	case EHA_CVA_SUPPLY_COMPENSATED: {
-		const eha_supply_compensated *s = &a->sup_comp;
-		if (!(s->p_set > 0.0) || !isfinite(s->p_set))
-			return eha_err_set(err, "cva: supply.compensated parameter 'p_set' = %g Pa is out of range (accepted: > 0 Pa "
-			                   "above the reservoir pressure %g Pa)", s->p_set, pr);
-		if (!(s->q_max > 0.0) || !isfinite(s->q_max))
-			return eha_err_set(err, "cva: supply.compensated parameter 'q_max' = %g m^3/s is out of range (accepted: > 0)", s->q_max);
-		if (!(s->dp_droop > 0.0 && s->dp_droop < s->p_set))
-			return eha_err_set(err, "cva: supply.compensated parameter 'dp_droop' = %g Pa is out of range (accepted: > 0 .. "
-			                   "< p_set = %g Pa)", s->dp_droop, s->p_set);
-		if (!(s->efficiency > 0.0 && s->efficiency <= s->volumetric_efficiency && s->volumetric_efficiency <= 1.0))
-			return eha_err_set(err, "cva: supply.compensated parameter 'efficiency' = %g is out of range (accepted: > 0 .. <= "
-			                   "volumetric_efficiency = %g <= 1)", s->efficiency, s->volumetric_efficiency);
-		if (!isnan(s->volume) && !(s->volume > 0.0))
-			return eha_err_set(err, "cva: supply.compensated parameter 'volume' = %g m^3 is out of range (accepted: > 0 m^3, "
-			                   "or not given for the static characteristic)", s->volume);
-		a->p_nominal = s->p_set;
+	case EHA_CVA_SUPPLY_COMPENSATED:
+		if (check_part("supply (pressures above the reservoir's)", &eha_supply_compensated_desc, &a->sup_comp, err) < 0)
+			return -1;
+		a->p_nominal = a->sup_comp.p_set;
 		break;
-	}
-	case EHA_CVA_SUPPLY_RELIEF: {
-		const eha_supply_relief *s = &a->sup_relief;
-		if (!(s->relief.p_open > 0.0) || !isfinite(s->relief.p_open))
-			return eha_err_set(err, "cva: supply.relief parameter 'p_open' = %g Pa is out of range (accepted: > 0 Pa "
-			                   "above the reservoir pressure %g Pa)", s->relief.p_open, pr);
-		if (!(s->pump_flow > 0.0) || !isfinite(s->pump_flow))
-			return eha_err_set(err, "cva: supply.relief parameter 'pump_flow' = %g m^3/s is out of range (accepted: > 0)", s->pump_flow);
-		if (!(s->volume > 0.0) || !isfinite(s->volume))
-			return eha_err_set(err, "cva: supply.relief parameter 'volume' = %g m^3 is out of range (accepted: > 0 m^3: "
-			                   "the supply pressure is a state)", s->volume);
-		if (!(s->relief.q_nom > 0.0 && s->relief.p_override > 0.0))
-			return eha_err_set(err, "cva: supply.relief parameters 'q_nom' = %g m^3/s and 'p_override' = %g Pa must be > 0",
-			                   s->relief.q_nom, s->relief.p_override);
-		if (!(s->efficiency > 0.0 && s->efficiency <= 1.0))
-			return eha_err_set(err, "cva: supply.relief parameter 'efficiency' = %g is out of range (accepted: > 0 .. <= 1)",
-			                   s->efficiency);
-		a->p_nominal = s->relief.p_open;
+	case EHA_CVA_SUPPLY_RELIEF:
+		if (check_part("supply (pressures above the reservoir's)", &eha_supply_relief_desc, &a->sup_relief, err) < 0)
+			return -1;
+		a->p_nominal = a->sup_relief.relief.p_open;
 		break;
-	}
 	case EHA_CVA_SUPPLY_NONE:
 	default:
 		return eha_err_set(err, "cva: parameter 'supply' is required: supply.constant, supply.compensated or supply.relief");
@@ -714,11 +661,8 @@ static int check_combination(eha_cva *a, eha_err *err)
 	const char *valve = eha_cva_valve_name(a->valve_kind);
 	switch (a->valve_kind) {
 	case EHA_CVA_VALVE_LINEAR:
-		if (check_spool(valve, &a->sv_lin.spool, err) < 0)
+		if (check_part("valve", &eha_servovalve_linear_desc, &a->sv_lin, err) < 0)
 			return -1;
-		if (!(a->sv_lin.flow_gain > 0.0) || !isfinite(a->sv_lin.flow_gain))
-			return eha_err_set(err, "cva: %s parameter 'flow_gain' = %g m^2/s is out of range (accepted: > 0, Yang eq 16)",
-			                   valve, a->sv_lin.flow_gain);
 		/* q_L = K_q x_v - K_c p_L into A and out of B (Yang eq 16) conserves volume only when both
 		   sides move the same: on a single-rod cylinder the mean pressure would run away */
 		if (a->rod.cyl.area_b != a->rod.cyl.area)
@@ -728,7 +672,7 @@ static int check_combination(eha_cva *a, eha_err *err)
 		a->kq0 = a->sv_lin.flow_gain;
 		break;
 	case EHA_CVA_VALVE_ORIFICE: {
-		if (check_spool(valve, &a->sv_orf.spool, err) < 0)
+		if (check_part("valve", &eha_servovalve_orifice_desc, &a->sv_orf, err) < 0)
 			return -1;
 		double k = eha_servovalve_orifice_gain(&a->sv_orf, a->fluid.density);
 		if (!(k > 0.0) || !isfinite(k))
@@ -741,17 +685,11 @@ static int check_combination(eha_cva *a, eha_err *err)
 	default:
 		return eha_err_set(err, "cva: parameter 'valve' is required: servovalve.linear or servovalve.orifice");
 	}
-	if (!(a->fluid.bulk_modulus > 0.0) || !isfinite(a->fluid.bulk_modulus))
-		return eha_err_set(err, "cva: fluid parameter 'bulk_modulus' = %g Pa is out of range (accepted: > 0 Pa)", a->fluid.bulk_modulus);
-	if (!(a->fluid.density > 0.0) || !isfinite(a->fluid.density))
-		return eha_err_set(err, "cva: fluid parameter 'density' = %g kg/m^3 is out of range (accepted: > 0 kg/m^3)", a->fluid.density);
 	if (eha_viscosity_check_temperature(&a->viscosity, a->viscosity.temperature, err) < 0)
 		return -1;
 	eha_viscosity_eval(&a->viscosity, a->viscosity.temperature, a->fluid.density, &a->nu);
 	if (!(a->nu > 0.0) || !isfinite(a->nu))
 		return eha_err_set(err, "cva: the kinematic viscosity at %g K is %g m^2/s (accepted: > 0)", a->viscosity.temperature, a->nu);
-	if (check_line("pressure_line", &a->pressure_line, err) < 0 || check_line("return_line", &a->return_line, err) < 0)
-		return -1;
 	if (!(a->port_volume >= 0.0) || !isfinite(a->port_volume))
 		return eha_err_set(err, "cva: parameter 'port_volume' = %g m^3 is out of range (accepted: >= 0 m^3)", a->port_volume);
 	a->out_kind = eha_pid_output(&a->ctrl, &a->out_gain);
