@@ -137,8 +137,6 @@ local function velocity_step(s, a)
   }
 end
 
-local spec_leak = 4e-14   -- m^3/(Pa s), the cylinder's leakage (Table 2 C_ip, above)
-
 local M = { actuator = act, uncalibrated = uncalibrated, calibrated = have_cal, tests = tests, steps = steps,
             spectrum = spectrum, spectrum_means = spectrum_means, velocity_step = velocity_step, area = A, displacement = D }
 if ... == "yang2024_eha" then return M end
@@ -204,7 +202,8 @@ test.procedure("Yang 2024 EHA: four open-loop velocity steps (Table 4)", functio
     -- 0.1 s (a rod creeping in stick-slip has only a mean velocity)
     local w1, t1 = A * s.v1 / D, r:final("t")
     local v_mean = (r:final("x") - r:value("x", t1 - 0.1)) / 0.1
-    local v_implied = (D * w1 - r:mean("q_leak", t1 - 0.1, t1) - spec_leak * r:mean("dp", t1 - 0.1, t1)) / A
+    local C_ip = act:spec().cylinder.leakage    -- the actuator's own, not a copy of it
+    local v_implied = (D * w1 - r:mean("q_leak", t1 - 0.1, t1) - C_ip * r:mean("dp", t1 - 0.1, t1)) / A
     t:near("EHA-VS-V-" .. s.id, "mean terminal velocity against the command's flow less leakage, step (" .. s.id .. ")",
            v_mean, v_implied, 0.01 * math.max(s.v0, s.v1))
     t:max("EHA-VS-BAL-" .. s.id, "energy balance residual, step (" .. s.id .. ")", math.abs(r.balance.relative), 1e-4)
