@@ -16,7 +16,8 @@ typedef struct lx_actuator {
 	eha_hydrostatic hyd;  /* fpvs, vpfs, vpvs */
 	eha_cva cva;          /* the valve-controlled actuator */
 	double *arena;        /* pump map arrays (also the mark of a live actuator) */
-	double *extra;        /* viscosity table and motor curve arrays */
+	double *extra;        /* viscosity table arrays */
+	double *parts;        /* arrays of a component's nested tables (a motor curve), NULL when none */
 	int lua_control;      /* control.lua: spec.control.law is called at its sample rate */
 } lx_actuator;
 

@@ -14,134 +14,117 @@
 
 #include "lua/l_actuator.h"
 #include "lua/lx.h"
+#include "model/registry.h"
 
 /* ------------------------------------------------------------------ kinds */
 
-typedef struct lx_kind lx_kind;
-struct lx_kind {
-	const char *name;                      /* "motor.lag2" */
-	const eha_component_desc *desc;
-	const char *const *extra;              /* nested fields handled by `nested` */
+/*
+** The kinds come from the registry (model/registry.h): one constructor per
+** row, its parameters read through the row's table.  What a Lua table holds
+** beyond plain parameters -- nested tables and functions -- is the binding's
+** business: those few kinds have a row here, with the fields they take and
+** the function that reads them.
+*/
+typedef struct lx_kind_lua {
+	const char *name;                      /* "pump.map" */
+	const char *const *extra;              /* fields besides the parameters, read by `nested` */
 	/* normalise the nested fields of the table at src into the table at dst */
 	void (*nested)(lua_State *L, int src, int dst);
-};
+	int params_nested;                     /* the parameters are in the nested sets, not flat (friction.lugre) */
+	/* building an actuator: after the parameters of the normalised table at
+	   comp are in obj, the arrays of its nested tables into the actuator */
+	void (*load)(lua_State *L, int comp, lx_actuator *a, void *obj);
+} lx_kind_lua;
 
 static void lugre_nested(lua_State *L, int src, int dst);
 static void pump_nested(lua_State *L, int src, int dst);
 static void cylinder_nested(lua_State *L, int src, int dst);
+static void law_nested(lua_State *L, int src, int dst);
+static void fluid_nested(lua_State *L, int src, int dst);
+static void induction_nested(lua_State *L, int src, int dst);
+static void pump_map_load(lua_State *L, int comp, lx_actuator *a, void *obj);
+static void pump_gear_load(lua_State *L, int comp, lx_actuator *a, void *obj);
+static void induction_load(lua_State *L, int comp, lx_actuator *a, void *obj);
+static void lugre_load(lua_State *L, int comp, lx_actuator *a, void *obj);
 
 static const char *const pump_extra[] = { "kind", "flow_map", "torque_map", "speed_map", NULL };
 static const char *const cyl_extra[] = { "kind", "friction", NULL };
 static const char *const kind_extra[] = { "kind", NULL };
 static const char *const lugre_extra[] = { "kind", "positive", "negative", NULL };
 static const char *const law_extra[] = { "kind", "law", NULL };
-static void law_nested(lua_State *L, int src, int dst);
 static const char *const fluid_extra[] = { "kind", "temperature", "viscosity", "kinematic_viscosity", "viscosity_table", NULL };
 /* the fluid's own parameters, seen from its viscosity part */
 static const char *const visc_extra[] = { "kind", "bulk_modulus", "density", "ambient_pressure", "vapour_pressure",
                                           "gas_release_pressure", "gas_fraction", "viscosity_table", NULL };
-static void fluid_nested(lua_State *L, int src, int dst);
 static const char *const curve_extra[] = { "kind", "curve", NULL };
-static void induction_nested(lua_State *L, int src, int dst);
 
-static const lx_kind kinds[] = {
-	{ "fluid", &eha_fluid_desc, fluid_extra, fluid_nested },
-	{ "motor.lag2", &eha_motor_lag2_desc, kind_extra, NULL },
-	{ "pump.map", &eha_pump_map_desc, pump_extra, pump_nested },
-	{ "cylinder", &eha_cylinder_desc, cyl_extra, cylinder_nested },
-	{ "friction.lugre", NULL, lugre_extra, lugre_nested },
-	{ "load", &eha_load_desc, kind_extra, NULL },
-	{ "valve.relief", &eha_relief_desc, kind_extra, NULL },
-	{ "valve.check", &eha_check_desc, kind_extra, NULL },
-	{ "reservoir", &eha_reservoir_desc, kind_extra, NULL },
-	{ "control.pi", &eha_pi_desc, kind_extra, NULL },
-	{ "motor.dc", &eha_motor_dc_desc, kind_extra, NULL },
-	{ "pump.linear", &eha_pump_linear_desc, kind_extra, NULL },
-	{ "pump.servo", &eha_pump_servo_desc, kind_extra, NULL },
-	{ "friction.coulomb", &eha_coulomb_desc, kind_extra, NULL },
-	{ "friction.stribeck", &eha_stribeck_desc, kind_extra, NULL },
-	{ "damper", &eha_damper_desc, kind_extra, NULL },
-	{ "valve.shuttle", &eha_shuttle_desc, kind_extra, NULL },
-	{ "control.p", &eha_p_desc, kind_extra, NULL },
-	{ "control.pid", &eha_pid_desc, kind_extra, NULL },
-	{ "control.lua", &eha_ctrl_lua_desc, law_extra, law_nested },
-	{ "motor.induction", &eha_motor_induction_desc, curve_extra, induction_nested },
-	{ "motor.pmsm", &eha_motor_pmsm_desc, kind_extra, NULL },
-	{ "pump.gear", &eha_pump_gear_desc, kind_extra, NULL },
-	{ "line", &eha_line_desc, kind_extra, NULL },
-	{ "servovalve.linear", &eha_servovalve_linear_desc, kind_extra, NULL },
-	{ "servovalve.orifice", &eha_servovalve_orifice_desc, kind_extra, NULL },
-	{ "supply.constant", &eha_supply_constant_desc, kind_extra, NULL },
-	{ "supply.compensated", &eha_supply_compensated_desc, kind_extra, NULL },
-	{ "supply.relief", &eha_supply_relief_desc, kind_extra, NULL },
+static const lx_kind_lua lua_kinds[] = {
+	{ "fluid", fluid_extra, fluid_nested, 0, NULL },
+	{ "pump.map", pump_extra, pump_nested, 0, pump_map_load },
+	{ "pump.gear", kind_extra, NULL, 0, pump_gear_load },
+	{ "cylinder", cyl_extra, cylinder_nested, 0, NULL },
+	{ "friction.lugre", lugre_extra, lugre_nested, 1, lugre_load },
+	{ "control.lua", law_extra, law_nested, 0, NULL },
+	{ "motor.induction", curve_extra, induction_nested, 0, induction_load },
 };
 
-static const lx_kind *find_kind(const char *name)
+static const lx_kind_lua plain_kind = { NULL, kind_extra, NULL, 0, NULL };
+
+/* the binding's part of a kind: its row above, or plain parameters */
+static const lx_kind_lua *lua_part(const eha_component_desc *k)
 {
-	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-		if (strcmp(kinds[i].name, name) == 0)
-			return &kinds[i];
-	return NULL;
+	for (size_t i = 0; i < sizeof lua_kinds / sizeof lua_kinds[0]; i++)
+		if (strcmp(lua_kinds[i].name, k->name) == 0)
+			return &lua_kinds[i];
+	return &plain_kind;
 }
 
-/* a scratch struct big enough for any component */
+/* a kind of the registry by name (a part such as "fluid.viscosity" is not one), or NULL */
+static const eha_component_desc *find_kind(const char *name)
+{
+	const eha_component_desc *k = eha_kind_find(name);
+	return k != NULL && k->family != NULL ? k : NULL;
+}
+
+/* a scratch struct big enough for any component (registry.h; test_model checks every kind fits) */
 typedef union lx_scratch {
-	eha_fluid fluid;
-	eha_motor_lag2 motor;
-	eha_pump_map pump;
-	eha_cylinder cyl;
-	eha_lugre_set lugre;
-	eha_load load;
-	eha_relief relief;
-	eha_check check;
-	eha_reservoir res;
-	eha_pid pid;
-	eha_motor_dc dc;
-	eha_pump_linear linear;
-	eha_dry_friction dry;
-	eha_damper damper;
-	eha_shuttle shuttle;
-	eha_motor_induction im;
-	eha_motor_pmsm pmsm;
-	eha_pump_gear gear;
-	eha_viscosity visc;
-	eha_line line;
-	eha_servovalve_linear sv_lin;
-	eha_servovalve_orifice sv_orf;
-	eha_supply_constant sup_const;
-	eha_supply_compensated sup_comp;
-	eha_supply_relief sup_relief;
+	unsigned char bytes[EHA_KIND_MAX_SIZE];
+	double align_d;
+	void *align_p;
 } lx_scratch;
 
 /* read the table at src as a component of kind k; push its normalised copy */
-static void normalise(lua_State *L, int src, const lx_kind *k)
+static void normalise(lua_State *L, int src, const eha_component_desc *k)
 {
+	const lx_kind_lua *lk = lua_part(k);
 	src = lua_absindex(L, src);
 	lua_newtable(L);
 	int dst = lua_gettop(L);
-	if (k->desc != NULL) {
+	if (!lk->params_nested) {
 		lx_scratch obj;
+		if (k->size > sizeof obj)
+			lx_error(L, "%s: internal: the struct (%zu bytes) is larger than EHA_KIND_MAX_SIZE", k->name, k->size);
 		memset(&obj, 0, sizeof obj);
-		lx_read_params(L, src, k->desc, &obj, k->extra);
-		for (int i = 0; i < k->desc->nparams; i++) {
-			double v = *eha_param_ptr(&obj, &k->desc->params[i]);
+		lx_read_params(L, src, k, &obj, lk->extra);
+		for (int i = 0; i < k->nparams; i++) {
+			double v = *eha_param_ptr(&obj, &k->params[i]);
 			if (isnan(v))
 				continue;
 			lua_pushnumber(L, v);
-			lua_setfield(L, dst, k->desc->params[i].name);
+			lua_setfield(L, dst, k->params[i].name);
 		}
 	}
-	if (k->nested)
-		k->nested(L, src, dst);
+	if (lk->nested)
+		lk->nested(L, src, dst);
 	lua_pushstring(L, k->name);
 	lua_setfield(L, dst, "kind");
 	luaL_setmetatable(L, LX_COMPONENT);
 }
 
-/* eha.<family>.<kind>{...}: the closure's upvalue is the kind */
+/* eha.<family>.<kind>{...}: the closure's upvalue is the kind's record */
 static int l_component(lua_State *L)
 {
-	const lx_kind *k = lua_touserdata(L, lua_upvalueindex(1));
+	const eha_component_desc *k = lua_touserdata(L, lua_upvalueindex(1));
 	if (!lua_istable(L, 1))
 		return lx_error(L, "%s: expected a table of parameters, e.g. eha.%s{ ... }", k->name, k->name);
 	if (lua_getmetatable(L, 1)) {
@@ -158,21 +141,19 @@ static int l_component(lua_State *L)
 	return 1;
 }
 
-/* the kind's parameter descriptors: part 0 its own, part 1 the fluid's viscosity; NULL when none */
+/* the kind's parameter descriptors: part 0 its own, part 1 its second table (the fluid's viscosity); NULL when none */
 const eha_component_desc *lx_kind_desc(const char *kind, int part)
 {
-	const lx_kind *k = find_kind(kind);
+	const eha_component_desc *k = find_kind(kind);
 	if (k == NULL)
 		return NULL;
-	if (part == 0)
-		return k->desc ? k->desc : strcmp(kind, "friction.lugre") == 0 ? &eha_lugre_set_desc : NULL;
-	return part == 1 && strcmp(kind, "fluid") == 0 ? &eha_viscosity_desc : NULL;
+	return part == 0 ? k : part == 1 ? k->more : NULL;
 }
 
 /* lua_CFunction: (kind, table) -> the table read as that kind, as its constructor would (act:with) */
 int lx_build_component(lua_State *L)
 {
-	const lx_kind *k = find_kind(luaL_checkstring(L, 1));
+	const eha_component_desc *k = find_kind(luaL_checkstring(L, 1));
 	luaL_checktype(L, 2, LUA_TTABLE);
 	if (k == NULL)
 		return luaL_error(L, "unknown component kind '%s'", lua_tostring(L, 1));
@@ -633,8 +614,9 @@ static int actuator_gc(lua_State *L)
 	lx_actuator *a = luaL_checkudata(L, 1, LX_ACTUATOR);
 	free(a->arena);
 	free(a->extra);
+	free(a->parts);
 	a->arena = NULL;
-	a->extra = NULL;
+	a->extra = a->parts = NULL;
 	return 0;
 }
 
@@ -646,76 +628,96 @@ static int actuator_tostring(lua_State *L)
 	return 1;
 }
 
-/* the kinds a slot of the actuator accepts; the first is the one a plain table is read as */
+/*
+** A slot of an actuator takes a component of one family (any of its kinds)
+** or of one kind; a plain table (no constructor) is read as `plain`.
+*/
 typedef struct slot_spec {
 	const char *slot;
-	const char *const *kinds;
-	const char *hint;
+	const char *family;    /* any kind of this family ... */
+	const char *kind;      /* ... or this kind only (NULL: the family's) */
 	int required;
-	int plain_ok;          /* a plain table (no constructor) is read as kinds[0] */
+	const char *plain;     /* the kind a plain table is read as, NULL: a constructor is needed */
+	const char *also;      /* more of the hint ("or { mass = ..., spring = ... }"), or NULL */
 } slot_spec;
 
-static const char *const k_fluid[] = { "fluid", NULL };
-static const char *const k_motor[] = { "motor.lag2", "motor.dc", "motor.induction", "motor.pmsm", NULL };
-static const char *const k_pump[] = { "pump.map", "pump.linear", "pump.servo", "pump.gear", NULL };
-static const char *const k_cyl[] = { "cylinder", NULL };
-static const char *const k_load[] = { "load", NULL };
-static const char *const k_relief[] = { "valve.relief", NULL };
-static const char *const k_check[] = { "valve.check", NULL };
-static const char *const k_shuttle[] = { "valve.shuttle", NULL };
-static const char *const k_res[] = { "reservoir", NULL };
-static const char *const k_damper[] = { "damper", NULL };
-static const char *const k_ctrl[] = { "control.p", "control.pi", "control.pid", "control.lua", NULL };
-
 static const slot_spec slots[] = {
-	{ "fluid", k_fluid, "eha.fluid{...}", 0, 1 },
-	{ "motor", k_motor, "eha.motor.lag2{...}, .dc{...}, .induction{...} or .pmsm{...}", 1, 0 },
-	{ "pump", k_pump, "eha.pump.map{...}, .linear{...}, .servo{...} or .gear{...}", 1, 0 },
-	{ "cylinder", k_cyl, "eha.cylinder{...}", 1, 1 },
-	{ "load", k_load, "eha.load{...} or { mass = ..., spring = ... }", 1, 1 },
-	{ "relief", k_relief, "eha.valve.relief{...}", 0, 1 },
-	{ "check", k_check, "eha.valve.check{...}", 0, 1 },
-	{ "shuttle", k_shuttle, "eha.valve.shuttle{...}", 0, 1 },
-	{ "reservoir", k_res, "eha.reservoir{...}", 1, 1 },
-	{ "damper", k_damper, "eha.damper{...}", 0, 1 },
-	{ "control", k_ctrl, "eha.control.p{...}, .pi{...}, .pid{...} or .lua{...}", 1, 0 },
+	{ "fluid", "fluid", "fluid", 0, "fluid", NULL },
+	{ "motor", "motor", NULL, 1, NULL, NULL },
+	{ "pump", "pump", NULL, 1, NULL, NULL },
+	{ "cylinder", "cylinder", "cylinder", 1, "cylinder", NULL },
+	{ "load", "load", "load", 1, "load", "or { mass = ..., spring = ... }" },
+	{ "relief", "valve", "valve.relief", 0, "valve.relief", NULL },
+	{ "check", "valve", "valve.check", 0, "valve.check", NULL },
+	{ "shuttle", "valve", "valve.shuttle", 0, "valve.shuttle", NULL },
+	{ "reservoir", "reservoir", "reservoir", 0, "reservoir", NULL },   /* or an accumulator: one of the two */
+	{ "damper", "damper", "damper", 0, "damper", NULL },
+	{ "control", "control", NULL, 1, NULL, NULL },
+	{ "accumulator", "accumulator", "accumulator", 0, "accumulator", NULL },
 };
 
-/* the component in field s->slot of the spec, normalised into norm[slot]; its kind or NULL */
-static const char *spec_component(lua_State *L, int spec, int norm, const slot_spec *s)
+/* the constructors a slot takes, from the registry: "eha.motor.lag2{...}, .dc{...} or .pmsm{...}" */
+static const char *slot_hint(const slot_spec *s, char *buf, size_t n)
 {
+	const eha_component_desc *fits[32];
+	int nf = 0;
+	for (int i = 0; i < eha_registry_count && nf < 32; i++) {
+		const eha_component_desc *k = eha_registry[i];
+		if (k->family && strcmp(k->family, s->family) == 0 && (s->kind == NULL || strcmp(k->name, s->kind) == 0))
+			fits[nf++] = k;
+	}
+	size_t used = 0;
+	buf[0] = '\0';
+	for (int i = 0; i < nf && used < n; i++) {
+		const char *name = fits[i]->name, *dot = strchr(name, '.');
+		int w = i == 0 ? snprintf(buf + used, n - used, "eha.%s{...}", name)
+		              : snprintf(buf + used, n - used, "%s.%s{...}", i == nf - 1 ? " or " : ", ", dot ? dot + 1 : name);
+		if (w < 0)
+			break;
+		used += (size_t)w;
+	}
+	if (s->also && used < n)
+		snprintf(buf + used, n - used, " %s", s->also);
+	return buf;
+}
+
+/* the component in field s->slot of the spec, normalised into norm[slot]; its kind or NULL */
+static const eha_component_desc *spec_component(lua_State *L, int spec, int norm, const slot_spec *s)
+{
+	char hint[160];
 	lua_getfield(L, spec, s->slot);
 	if (lua_isnil(L, -1)) {
 		if (s->required)
-			lx_error(L, "actuator: component '%s' is missing (%s)", s->slot, s->hint);
+			lx_error(L, "actuator: component '%s' is missing (%s)", s->slot, slot_hint(s, hint, sizeof hint));
 		lua_pop(L, 1);
 		return NULL;
 	}
 	if (!lua_istable(L, -1))
-		lx_error(L, "actuator: '%s' must be a component (%s), got a %s", s->slot, s->hint, luaL_typename(L, -1));
+		lx_error(L, "actuator: '%s' must be a component (%s), got a %s", s->slot, slot_hint(s, hint, sizeof hint),
+		         luaL_typename(L, -1));
 	lua_getfield(L, -1, "kind");
-	const char *kind = lua_tostring(L, -1), *found = NULL;
-	for (const char *const *k = s->kinds; kind && *k; k++)
-		if (strcmp(*k, kind) == 0)
-			found = *k;
+	const char *kind = lua_tostring(L, -1);
+	const eha_component_desc *found = kind ? find_kind(kind) : NULL;
+	if (found != NULL && (strcmp(found->family, s->family) != 0 || (s->kind && strcmp(found->name, s->kind) != 0)))
+		found = NULL;
 	if (kind != NULL && found == NULL)
-		lx_error(L, "actuator: '%s' is a %s; it must be %s", s->slot, kind, s->hint);
+		lx_error(L, "actuator: '%s' is a %s; it must be %s", s->slot, kind, slot_hint(s, hint, sizeof hint));
 	lua_pop(L, 1);
 	if (kind == NULL) {
-		if (!s->plain_ok)
-			lx_error(L, "actuator: '%s' must be made with %s", s->slot, s->hint);
-		found = s->kinds[0];
-		normalise(L, -1, find_kind(found));
+		if (!s->plain)
+			lx_error(L, "actuator: '%s' must be made with %s", s->slot, slot_hint(s, hint, sizeof hint));
+		found = find_kind(s->plain);
+		normalise(L, -1, found);
 		lua_remove(L, -2);
 	}
 	lua_setfield(L, norm, s->slot);
 	return found;
 }
 
-/* the parameters of norm[slot] into obj (zeroed first: kinds of one struct read different subsets) */
-static int read_slot(lua_State *L, int norm, const char *slot, const eha_component_desc *d, void *obj, size_t size)
+/* the parameters of norm[slot] into obj, a struct of kind d (zeroed first: kinds of one struct read different subsets) */
+static int read_slot(lua_State *L, int norm, const char *slot, const eha_component_desc *d, void *obj)
 {
-	memset(obj, 0, size);
+	memset(obj, 0, d->size);
 	if (lua_getfield(L, norm, slot) == LUA_TNIL) {
 		eha_params_defaults(d, obj);
 		lua_pop(L, 1);
@@ -730,7 +732,7 @@ static int read_slot(lua_State *L, int norm, const char *slot, const eha_compone
 
 static const char *const actuator_fields[] = {
 	"architecture", "fluid", "motor", "pump", "cylinder", "load", "relief", "check", "shuttle", "reservoir",
-	"damper", "control", "motor_speed", NULL
+	"damper", "control", "accumulator", "motor_speed", NULL
 };
 
 /* refuse a field the architecture does not take, suggesting the nearest */
@@ -765,45 +767,38 @@ static void check_actuator_fields(lua_State *L, const char *const *fields)
 
 static const char *const architectures[] = { "fpvs", "vpfs", "vpvs", NULL };
 
-static int kind_is(const char *kind, const char *name)
-{
-	return kind != NULL && strcmp(kind, name) == 0;
-}
-
-/* cylinder.friction, one of the laws, into the rod */
-static void read_friction(lua_State *L, int norm, eha_rod *rod)
+/* cylinder.friction, one of the laws (its kind's record), into the rod's law union */
+static void read_friction(lua_State *L, int norm, lx_actuator *a, eha_rod *rod)
 {
 	lua_getfield(L, norm, "cylinder");
-	rod->friction_type = EHA_FRICTION_NONE;
+	rod->friction_kind = NULL;
 	if (lua_getfield(L, -1, "friction") == LUA_TTABLE) {
-		lua_getfield(L, -1, "kind");
-		const char *fk = lua_tostring(L, -1);
+		int comp = lua_gettop(L);
+		void *law = &rod->lugre;         /* the union's address (rod.h) */
+		lua_getfield(L, comp, "kind");
+		const eha_component_desc *k = lua_isstring(L, -1) ? eha_kind_in_family(lua_tostring(L, -1), "friction") : NULL;
 		lua_pop(L, 1);
-		if (kind_is(fk, "friction.lugre")) {
-			static const char *const sets[2] = { "positive", "negative" };
-			for (int i = 0; i < 2; i++) {
-				lua_getfield(L, -1, sets[i]);
-				lx_read_params(L, -1, &eha_lugre_set_desc, &rod->lugre.set[i], kind_extra);
-				lua_pop(L, 1);
+		rod->friction_kind = k;          /* cylinder_nested refused any other kind */
+		if (k != NULL) {
+			const lx_kind_lua *lk = lua_part(k);
+			if (!lk->params_nested) {
+				memset(law, 0, k->size);
+				lx_read_params(L, comp, k, law, kind_extra);
 			}
-			rod->friction_type = EHA_FRICTION_LUGRE;
-		} else {
-			const eha_component_desc *d = kind_is(fk, "friction.stribeck") ? &eha_stribeck_desc : &eha_coulomb_desc;
-			memset(&rod->dry, 0, sizeof rod->dry);
-			lx_read_params(L, -1, d, &rod->dry, kind_extra);
-			rod->friction_type = EHA_FRICTION_DRY;
+			if (lk->load)
+				lk->load(L, comp, a, law);
 		}
 	}
 	lua_pop(L, 2);
 }
 
 /* the rod: cylinder, friction, load and the optional damper */
-static void read_rod(lua_State *L, int norm, eha_rod *rod)
+static void read_rod(lua_State *L, int norm, lx_actuator *a, eha_rod *rod)
 {
-	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &rod->cyl, sizeof rod->cyl);
-	read_slot(L, norm, "load", &eha_load_desc, &rod->load, sizeof rod->load);
-	rod->has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &rod->damper, sizeof rod->damper);
-	read_friction(L, norm, rod);
+	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &rod->cyl);
+	read_slot(L, norm, "load", &eha_load_desc, &rod->load);
+	rod->has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &rod->damper);
+	read_friction(L, norm, a, rod);
 }
 
 /* the length of list field `list` of norm[slot][field], 0 when absent */
@@ -819,15 +814,12 @@ static size_t nested_len(lua_State *L, int norm, const char *slot, const char *f
 	return n;
 }
 
-/*
-** The fluid and its viscosity; the viscosity table's arrays and `more`
-** doubles for the caller (a motor curve) in a->extra.  Returns the caller's part.
-*/
-static double *read_fluid(lua_State *L, int norm, lx_actuator *a, eha_fluid *f, eha_viscosity *v, size_t more)
+/* the fluid and its viscosity; the viscosity table's arrays in a->extra */
+static void read_fluid(lua_State *L, int norm, lx_actuator *a, eha_fluid *f, eha_viscosity *v)
 {
-	read_slot(L, norm, "fluid", &eha_fluid_desc, f, sizeof *f);
+	read_slot(L, norm, "fluid", &eha_fluid_desc, f);
 	size_t nvt = nested_len(L, norm, "fluid", "viscosity_table", "temperature");
-	a->extra = malloc(sizeof(double) * (2 * nvt + more + 1));
+	a->extra = malloc(sizeof(double) * (2 * nvt + 1));
 	if (a->extra == NULL)
 		lx_error(L, "actuator: out of memory");
 	eha_viscosity_init(v);
@@ -841,11 +833,11 @@ static double *read_fluid(lua_State *L, int norm, lx_actuator *a, eha_fluid *f, 
 		}
 	}
 	lua_settop(L, top);
-	return a->extra + 2 * nvt;
 }
 
 /* the normalised components of the spec at 1 into a new table at the top; their kinds in kinds_of */
-static int normalise_spec(lua_State *L, const slot_spec *sl, size_t n, const char *arch, const char **kinds_of)
+static int normalise_spec(lua_State *L, const slot_spec *sl, size_t n, const char *arch,
+                          const eha_component_desc **kinds_of)
 {
 	lua_newtable(L);
 	int norm = lua_gettop(L);
@@ -865,13 +857,82 @@ static lx_actuator *new_actuator(lua_State *L)
 	return a;
 }
 
+/* the component of kind k in norm[slot] into obj, with the arrays its kind keeps in the actuator */
+static int read_kind_slot(lua_State *L, int norm, const char *slot, const eha_component_desc *k, lx_actuator *a,
+                          void *obj)
+{
+	int given = read_slot(L, norm, slot, k, obj);
+	const lx_kind_lua *lk = lua_part(k);
+	if (given && lk->load) {
+		lua_getfield(L, norm, slot);
+		lk->load(L, lua_gettop(L), a, obj);
+		lua_pop(L, 1);
+	}
+	return given;
+}
+
+/* pump.map: the maps into the actuator's arena (the speed map derived when not given) */
+static void pump_map_load(lua_State *L, int comp, lx_actuator *a, void *obj)
+{
+	eha_err err;
+	a->arena = load_pump(L, comp, obj, &err);
+	if (a->arena == NULL)
+		lx_raise(L, &err);
+}
+
+/* pump.gear: one density in the circuit, the fluid's (read before the pump) */
+static void pump_gear_load(lua_State *L, int comp, lx_actuator *a, void *obj)
+{
+	((eha_pump_gear *)obj)->density = a->hyd.fluid.density;
+}
+
+/* friction.lugre: its two direction sets into the law (its record describes one set) */
+static void lugre_load(lua_State *L, int comp, lx_actuator *a, void *obj)
+{
+	static const char *const sets[2] = { "positive", "negative" };
+	eha_lugre *law = obj;
+	memset(law, 0, sizeof *law);
+	for (int i = 0; i < 2; i++) {
+		lua_getfield(L, comp, sets[i]);
+		lx_read_params(L, -1, &eha_lugre_set_desc, &law->set[i], kind_extra);
+		lua_pop(L, 1);
+	}
+}
+
+/* motor.induction: a user curve's arrays into the actuator */
+static void induction_load(lua_State *L, int comp, lx_actuator *a, void *obj)
+{
+	eha_motor_induction *m = obj;
+	if (lua_getfield(L, comp, "curve") == LUA_TTABLE) {
+		lua_getfield(L, -1, "speed");
+		int n = (int)luaL_len(L, -1);
+		lua_pop(L, 1);
+		a->parts = malloc(sizeof(double) * (2 * (size_t)n + 1));
+		if (a->parts == NULL)
+			lx_error(L, "actuator: out of memory");
+		copy_list(L, -1, "speed", a->parts, n);
+		copy_list(L, -1, "torque", a->parts + n, n);
+		m->curve = (eha_table1){ n, a->parts, a->parts + n };
+		eha_err err;
+		if (eha_induction_check_curve(m, &err) < 0)
+			lx_raise(L, &err);
+	}
+	lua_pop(L, 1);
+}
+
 /* the EHA architectures: fpvs, vpfs, vpvs */
 static int hydrostatic_actuator(lua_State *L, int ai)
 {
 	check_actuator_fields(L, actuator_fields);
-	const char *kinds_of[sizeof slots / sizeof slots[0]];
+	const eha_component_desc *kinds_of[sizeof slots / sizeof slots[0]];
 	int norm = normalise_spec(L, slots, sizeof slots / sizeof slots[0], architectures[ai], kinds_of);
-	const char *motor = kinds_of[1], *pump = kinds_of[2], *ctrl = kinds_of[10];
+	const eha_component_desc *ctrl = kinds_of[10];
+	/* the circuit's boost source: a pressurised reservoir or a gas-charged accumulator */
+	if (kinds_of[8] == NULL && kinds_of[11] == NULL)
+		lx_error(L, "actuator: component 'reservoir' is missing (eha.reservoir{...}, or accumulator = eha.accumulator{...} "
+		         "as the boost source)");
+	if (kinds_of[8] != NULL && kinds_of[11] != NULL)
+		lx_error(L, "actuator: give the circuit one boost source, 'reservoir' or 'accumulator', not both");
 	double motor_speed = 0.0;
 	if (lua_getfield(L, 1, "motor_speed") != LUA_TNIL) {
 		eha_err e;
@@ -892,65 +953,25 @@ static int hydrostatic_actuator(lua_State *L, int ai)
 	s->arch = (eha_hyd_arch)ai;
 	s->motor_speed = motor_speed;
 
-	/* the motor curve's arrays follow the viscosity table's in a->extra */
-	size_t ncv = nested_len(L, norm, "motor", "curve", "speed");
-	double *curve = read_fluid(L, norm, a, &s->fluid, &s->viscosity, 2 * ncv);
-	if (kind_is(motor, "motor.dc")) {
-		s->motor_type = EHA_MOTOR_DC;
-		read_slot(L, norm, "motor", &eha_motor_dc_desc, &s->dc, sizeof s->dc);
-	} else if (kind_is(motor, "motor.induction")) {
-		s->motor_type = EHA_MOTOR_INDUCTION;
-		read_slot(L, norm, "motor", &eha_motor_induction_desc, &s->im, sizeof s->im);
-		lua_getfield(L, norm, "motor");
-		if (ncv > 0 && lua_getfield(L, -1, "curve") == LUA_TTABLE) {
-			copy_list(L, -1, "speed", curve, (int)ncv);
-			copy_list(L, -1, "torque", curve + ncv, (int)ncv);
-			s->im.curve = (eha_table1){ (int)ncv, curve, curve + ncv };
-			if (eha_induction_check_curve(&s->im, &err) < 0)
-				lx_raise(L, &err);
-		}
-		lua_settop(L, norm + 1);
-	} else if (kind_is(motor, "motor.pmsm")) {
-		s->motor_type = EHA_MOTOR_PMSM;
-		read_slot(L, norm, "motor", &eha_motor_pmsm_desc, &s->pmsm, sizeof s->pmsm);
-	} else {
-		s->motor_type = EHA_MOTOR_LAG2;
-		read_slot(L, norm, "motor", &eha_motor_lag2_desc, &s->lag2, sizeof s->lag2);
-	}
-	read_rod(L, norm, &s->rod);
-	s->has_relief = read_slot(L, norm, "relief", &eha_relief_desc, &s->relief, sizeof s->relief);
-	s->has_check = read_slot(L, norm, "check", &eha_check_desc, &s->check, sizeof s->check);
-	s->has_shuttle = read_slot(L, norm, "shuttle", &eha_shuttle_desc, &s->shuttle, sizeof s->shuttle);
-	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, sizeof s->res);
-	read_slot(L, norm, "control", find_kind(ctrl)->desc, &s->ctrl, sizeof s->ctrl);
-
-	lua_getfield(L, norm, "pump");
-	int pi = lua_gettop(L);
-	if (kind_is(pump, "pump.map")) {
-		s->pump_type = EHA_PUMP_MAP;
-		a->arena = load_pump(L, pi, &s->pmap, &err);
-		if (a->arena == NULL)
-			lx_raise(L, &err);
-	} else {
-		if (kind_is(pump, "pump.gear")) {
-			s->pump_type = EHA_PUMP_GEAR;
-			memset(&s->gear, 0, sizeof s->gear);
-			lx_read_params(L, pi, &eha_pump_gear_desc, &s->gear, pump_extra);
-			s->gear.density = s->fluid.density;   /* one density: the fluid's */
-		} else {
-			s->pump_type = kind_is(pump, "pump.servo") ? EHA_PUMP_SERVO : EHA_PUMP_LINEAR;
-			memset(&s->plin, 0, sizeof s->plin);
-			lx_read_params(L, pi, s->pump_type == EHA_PUMP_SERVO ? &eha_pump_servo_desc : &eha_pump_linear_desc,
-			               &s->plin, pump_extra);
-		}
+	read_fluid(L, norm, a, &s->fluid, &s->viscosity);
+	s->motor_kind = kinds_of[1];
+	read_kind_slot(L, norm, "motor", s->motor_kind, a, &s->lag2);    /* the motor union (hydrostatic.h) */
+	read_rod(L, norm, a, &s->rod);
+	s->has_relief = read_slot(L, norm, "relief", &eha_relief_desc, &s->relief);
+	s->has_check = read_slot(L, norm, "check", &eha_check_desc, &s->check);
+	s->has_shuttle = read_slot(L, norm, "shuttle", &eha_shuttle_desc, &s->shuttle);
+	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res);
+	s->has_accumulator = read_slot(L, norm, "accumulator", &eha_accumulator_desc, &s->acc);
+	read_slot(L, norm, "control", ctrl, &s->ctrl);
+	s->pump_kind = kinds_of[2];
+	read_kind_slot(L, norm, "pump", s->pump_kind, a, &s->pmap);      /* the pump union */
+	if (a->arena == NULL)
 		a->arena = malloc(sizeof(double));   /* no tables; the arena marks the actuator alive */
-		if (a->arena == NULL)
-			lx_error(L, "actuator: out of memory");
-	}
-	lua_pop(L, 1);
+	if (a->arena == NULL)
+		lx_error(L, "actuator: out of memory");
 
 	/* a discrete Lua controller: the study layer calls spec.control.law */
-	a->lua_control = kind_is(ctrl, "control.lua");
+	a->lua_control = strcmp(ctrl->name, "control.lua") == 0;
 	if (eha_hydrostatic_init(s, &err) < 0)
 		lx_error(L, "actuator: %s", err.msg);
 	lua_pushvalue(L, norm);
@@ -960,21 +981,17 @@ static int hydrostatic_actuator(lua_State *L, int ai)
 
 /* ------------------------------------------------------------ the CVA */
 
-static const char *const k_supply[] = { "supply.constant", "supply.compensated", "supply.relief", NULL };
-static const char *const k_line[] = { "line", NULL };
-static const char *const k_valve[] = { "servovalve.linear", "servovalve.orifice", NULL };
-
 static const slot_spec cva_slots[] = {
-	{ "fluid", k_fluid, "eha.fluid{...}", 0, 1 },
-	{ "supply", k_supply, "eha.supply.constant{...}, .compensated{...} or .relief{...}", 1, 0 },
-	{ "pressure_line", k_line, "eha.line{...}", 1, 1 },
-	{ "return_line", k_line, "eha.line{...}", 1, 1 },
-	{ "valve", k_valve, "eha.servovalve.linear{...} or .orifice{...}", 1, 0 },
-	{ "cylinder", k_cyl, "eha.cylinder{...}", 1, 1 },
-	{ "load", k_load, "eha.load{...} or { mass = ..., spring = ... }", 1, 1 },
-	{ "reservoir", k_res, "eha.reservoir{...}", 1, 1 },
-	{ "damper", k_damper, "eha.damper{...}", 0, 1 },
-	{ "control", k_ctrl, "eha.control.p{...}, .pi{...}, .pid{...} or .lua{...}", 0, 0 },
+	{ "fluid", "fluid", "fluid", 0, "fluid", NULL },
+	{ "supply", "supply", NULL, 1, NULL, NULL },
+	{ "pressure_line", "line", "line", 1, "line", NULL },
+	{ "return_line", "line", "line", 1, "line", NULL },
+	{ "valve", "servovalve", NULL, 1, NULL, NULL },
+	{ "cylinder", "cylinder", "cylinder", 1, "cylinder", NULL },
+	{ "load", "load", "load", 1, "load", "or { mass = ..., spring = ... }" },
+	{ "reservoir", "reservoir", "reservoir", 1, "reservoir", NULL },
+	{ "damper", "damper", "damper", 0, "damper", NULL },
+	{ "control", "control", NULL, 0, NULL, NULL },
 };
 
 static const char *const cva_fields[] = {
@@ -990,9 +1007,9 @@ static const char *const cva_fields[] = {
 static int cva_actuator(lua_State *L)
 {
 	check_actuator_fields(L, cva_fields);
-	const char *kinds_of[sizeof cva_slots / sizeof cva_slots[0]];
+	const eha_component_desc *kinds_of[sizeof cva_slots / sizeof cva_slots[0]];
 	int norm = normalise_spec(L, cva_slots, sizeof cva_slots / sizeof cva_slots[0], "cva", kinds_of);
-	const char *supply = kinds_of[1], *valve = kinds_of[4], *ctrl = kinds_of[9];
+	const eha_component_desc *ctrl = kinds_of[9];
 	/* each valve port's passage; 1 cm^3 is a drilling of a servo valve manifold */
 	double port_volume = lx_opt_field(L, 1, "port_volume", &EHA_DIM_VOLUME, 1e-6, "actuator");
 	lua_pushnumber(L, port_volume);
@@ -1003,31 +1020,18 @@ static int cva_actuator(lua_State *L)
 	eha_cva *s = &a->cva;
 	eha_err err;
 	s->port_volume = port_volume;
-	read_fluid(L, norm, a, &s->fluid, &s->viscosity, 0);
-	if (kind_is(supply, "supply.constant")) {
-		s->supply_kind = EHA_CVA_SUPPLY_CONSTANT;
-		read_slot(L, norm, "supply", &eha_supply_constant_desc, &s->sup_const, sizeof s->sup_const);
-	} else if (kind_is(supply, "supply.compensated")) {
-		s->supply_kind = EHA_CVA_SUPPLY_COMPENSATED;
-		read_slot(L, norm, "supply", &eha_supply_compensated_desc, &s->sup_comp, sizeof s->sup_comp);
-	} else {
-		s->supply_kind = EHA_CVA_SUPPLY_RELIEF;
-		read_slot(L, norm, "supply", &eha_supply_relief_desc, &s->sup_relief, sizeof s->sup_relief);
-	}
-	read_slot(L, norm, "pressure_line", &eha_line_desc, &s->pressure_line, sizeof s->pressure_line);
-	read_slot(L, norm, "return_line", &eha_line_desc, &s->return_line, sizeof s->return_line);
-	if (kind_is(valve, "servovalve.linear")) {
-		s->valve_kind = EHA_CVA_VALVE_LINEAR;
-		read_slot(L, norm, "valve", &eha_servovalve_linear_desc, &s->sv_lin, sizeof s->sv_lin);
-	} else {
-		s->valve_kind = EHA_CVA_VALVE_ORIFICE;
-		read_slot(L, norm, "valve", &eha_servovalve_orifice_desc, &s->sv_orf, sizeof s->sv_orf);
-	}
-	read_rod(L, norm, &s->rod);
-	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res, sizeof s->res);
+	read_fluid(L, norm, a, &s->fluid, &s->viscosity);
+	s->supply_kind = kinds_of[1];
+	read_kind_slot(L, norm, "supply", s->supply_kind, a, &s->sup_const);     /* the supply union (cva.h) */
+	read_slot(L, norm, "pressure_line", &eha_line_desc, &s->pressure_line);
+	read_slot(L, norm, "return_line", &eha_line_desc, &s->return_line);
+	s->valve_kind = kinds_of[4];
+	read_kind_slot(L, norm, "valve", s->valve_kind, a, &s->sv_lin);          /* the valve union */
+	read_rod(L, norm, a, &s->rod);
+	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res);
 	/* no controller: open loop only (Yang ran the CVA's velocity steps open loop) */
 	if (ctrl)
-		read_slot(L, norm, "control", find_kind(ctrl)->desc, &s->ctrl, sizeof s->ctrl);
+		read_slot(L, norm, "control", ctrl, &s->ctrl);
 	else {
 		eha_params_defaults(&eha_p_desc, &s->ctrl);
 		s->ctrl.kp = 0.0;
@@ -1035,7 +1039,7 @@ static int cva_actuator(lua_State *L)
 	a->arena = malloc(sizeof(double));       /* no tables; the arena marks the actuator alive */
 	if (a->arena == NULL)
 		lx_error(L, "actuator: out of memory");
-	a->lua_control = kind_is(ctrl, "control.lua");
+	a->lua_control = ctrl != NULL && strcmp(ctrl->name, "control.lua") == 0;
 	if (eha_cva_init(s, &err) < 0)
 		lx_error(L, "actuator: %s", err.msg);
 	lua_pushvalue(L, norm);
@@ -1089,14 +1093,11 @@ static int actuator_index(lua_State *L)
 static int l_describe(lua_State *L)
 {
 	const char *name = luaL_checkstring(L, 1);
-	const lx_kind *k = find_kind(name);
-	const eha_component_desc *d = k ? k->desc : NULL;
-	if (k && strcmp(name, "friction.lugre") == 0)
-		d = &eha_lugre_set_desc;
+	const eha_component_desc *d = find_kind(name);
 	if (d == NULL)
 		return luaL_argerror(L, 1, lua_pushfstring(L, "unknown component kind '%s'", name));
 	/* the fluid's table has its viscosity parameters too (one Lua kind, two C structs) */
-	const eha_component_desc *parts[2] = { d, strcmp(name, "fluid") == 0 ? &eha_viscosity_desc : NULL };
+	const eha_component_desc *parts[2] = { d, d->more };
 	lua_newtable(L);
 	int row = 0;
 	for (int j = 0; j < 2 && parts[j]; j++)
@@ -1124,6 +1125,27 @@ static int l_describe(lua_State *L)
 	return 1;
 }
 
+/* eha.kinds() -> list of { name, family, doc }: the registry, in its order */
+static int l_kinds(lua_State *L)
+{
+	lua_newtable(L);
+	int row = 0;
+	for (int i = 0; i < eha_registry_count; i++) {
+		const eha_component_desc *k = eha_registry[i];
+		if (k->family == NULL)
+			continue;
+		lua_createtable(L, 0, 3);
+		lua_pushstring(L, k->name);
+		lua_setfield(L, -2, "name");
+		lua_pushstring(L, k->family);
+		lua_setfield(L, -2, "family");
+		lua_pushstring(L, k->doc);
+		lua_setfield(L, -2, "doc");
+		lua_rawseti(L, -2, ++row);
+	}
+	return 1;
+}
+
 static int component_tostring(lua_State *L)
 {
 	lua_getfield(L, 1, "kind");
@@ -1147,8 +1169,8 @@ static int family_index(lua_State *L)
 	eha_suggest_init(&sg, key);
 	luaL_Buffer b;
 	luaL_buffinit(L, &b);
-	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
-		const char *name = kinds[i].name;
+	for (int i = 0; i < eha_registry_count; i++) {
+		const char *name = eha_registry[i]->name;
 		if (strncmp(name, family, flen) != 0 || name[flen] != '.')
 			continue;
 		eha_suggest_add(&sg, name + flen + 1);
@@ -1190,8 +1212,11 @@ void lx_open_model(lua_State *L)
 	lua_pop(L, 1);
 
 	/* constructors: core.<family>.<kind> or core.<name> */
-	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
-		const char *name = kinds[i].name, *dot = strchr(name, '.');
+	for (int i = 0; i < eha_registry_count; i++) {
+		const eha_component_desc *k = eha_registry[i];
+		const char *name = k->name, *dot = strchr(name, '.');
+		if (k->family == NULL)
+			continue;              /* a part of another kind (the fluid's viscosity) */
 		if (dot) {
 			lua_pushlstring(L, name, (size_t)(dot - name));
 			if (lua_getfield(L, -2, lua_tostring(L, -1)) != LUA_TTABLE) {
@@ -1206,12 +1231,12 @@ void lx_open_model(lua_State *L)
 				lua_setfield(L, -2, "__index");
 				lua_setmetatable(L, -2);
 			}
-			lua_pushlightuserdata(L, (void *)&kinds[i]);
+			lua_pushlightuserdata(L, (void *)k);
 			lua_pushcclosure(L, l_component, 1);
 			lua_setfield(L, -2, dot + 1);
 			lua_pop(L, 2);
 		} else {
-			lua_pushlightuserdata(L, (void *)&kinds[i]);
+			lua_pushlightuserdata(L, (void *)k);
 			lua_pushcclosure(L, l_component, 1);
 			lua_setfield(L, -2, name);
 		}
@@ -1220,4 +1245,6 @@ void lx_open_model(lua_State *L)
 	lua_setfield(L, -2, "actuator");
 	lua_pushcfunction(L, l_describe);
 	lua_setfield(L, -2, "describe");
+	lua_pushcfunction(L, l_kinds);
+	lua_setfield(L, -2, "kinds");
 }

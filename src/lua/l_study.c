@@ -206,11 +206,11 @@ static const eha_dim *open_loop_dim(const lx_actuator *a, const char **unit)
 		*unit = "a servo valve command, e.g. \"2 V\"";
 		return &EHA_DIM_VOLTAGE;
 	}
-	if (a->hyd.pump_type == EHA_PUMP_SERVO) {
+	if (a->hyd.pump_ops->variable) {
 		*unit = "a servopump displacement, e.g. \"1 cm3/rev\"";
 		return &EHA_DIM_DISPLACEMENT;
 	}
-	if (a->hyd.motor_type == EHA_MOTOR_DC) {
+	if (a->hyd.motor_ops->input == EHA_MOTOR_VOLTAGE) {
 		*unit = "a motor voltage, e.g. \"100 V\"";
 		return &EHA_DIM_VOLTAGE;
 	}

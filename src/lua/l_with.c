@@ -29,7 +29,9 @@ static const eha_param actuator_params[] = {
 	  "constant motor speed of a vpfs actuator" },
 	{ "port_volume", &EHA_DIM_VOLUME, 0, 0, 0, INFINITY, EHA_P_LO_OPEN, "m^3", "volume of each servo valve port (cva)" },
 };
-static const eha_component_desc actuator_desc = { "actuator", actuator_params, EHA_NPARAMS(actuator_params), 0, NULL };
+static const eha_component_desc actuator_desc = {
+	.name = "actuator", .params = actuator_params, .nparams = EHA_NPARAMS(actuator_params)
+};
 
 /* ------------------------------------------------------------ suggestions */
 

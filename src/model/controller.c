@@ -80,9 +80,39 @@ static const eha_param lua_params[] = {
 	GAINS,
 };
 
-const eha_component_desc eha_p_desc = { "control.p", p_params, EHA_NPARAMS(p_params), sizeof(eha_pid), pid_check };
-const eha_component_desc eha_pi_desc = { "control.pi", pi_params, EHA_NPARAMS(pi_params), sizeof(eha_pid), pid_check };
-const eha_component_desc eha_pid_desc = { "control.pid", pid_params, EHA_NPARAMS(pid_params), sizeof(eha_pid), pid_check };
+const eha_component_desc eha_p_desc = {
+	.name = "control.p",
+	.family = "control",
+	.doc = "proportional position controller, one output gain (flow, speed, voltage or displacement)",
+	.params = p_params,
+	.nparams = EHA_NPARAMS(p_params),
+	.size = sizeof(eha_pid),
+	.check = pid_check,
+};
+const eha_component_desc eha_pi_desc = {
+	.name = "control.pi",
+	.family = "control",
+	.doc = "PI position controller with anti-windup and output limit",
+	.params = pi_params,
+	.nparams = EHA_NPARAMS(pi_params),
+	.size = sizeof(eha_pid),
+	.check = pid_check,
+};
+const eha_component_desc eha_pid_desc = {
+	.name = "control.pid",
+	.family = "control",
+	.doc = "PID position controller with filtered derivative",
+	.params = pid_params,
+	.nparams = EHA_NPARAMS(pid_params),
+	.size = sizeof(eha_pid),
+	.check = pid_check,
+};
 const eha_component_desc eha_ctrl_lua_desc = {
-	"control.lua", lua_params, EHA_NPARAMS(lua_params), sizeof(eha_pid), pid_check
+	.name = "control.lua",
+	.family = "control",
+	.doc = "a discrete position control law written in Lua, called at its sample rate",
+	.params = lua_params,
+	.nparams = EHA_NPARAMS(lua_params),
+	.size = sizeof(eha_pid),
+	.check = pid_check,
 };

@@ -63,7 +63,13 @@ static const eha_param cylinder_params[] = {
 };
 
 const eha_component_desc eha_cylinder_desc = {
-	"cylinder", cylinder_params, EHA_NPARAMS(cylinder_params), sizeof(eha_cylinder), cylinder_check
+	.name = "cylinder",
+	.family = "cylinder",
+	.doc = "symmetric or single-rod cylinder with end stops, internal and external leakage",
+	.params = cylinder_params,
+	.nparams = EHA_NPARAMS(cylinder_params),
+	.size = sizeof(eha_cylinder),
+	.check = cylinder_check,
 };
 
 static const eha_dim DIM_QUADRATIC_DAMPING = { -1, 1, 0, 0, 0 };   /* N s^2/m^2 = kg/m */
@@ -74,5 +80,11 @@ static const eha_param damper_params[] = {
 };
 
 const eha_component_desc eha_damper_desc = {
-	"damper", damper_params, EHA_NPARAMS(damper_params), sizeof(eha_damper), NULL
+	.name = "damper",
+	.family = "damper",
+	.doc = "parallel damping cylinder, F = k_by v^2 (Frischemeier's damping mode)",
+	.params = damper_params,
+	.nparams = EHA_NPARAMS(damper_params),
+	.size = sizeof(eha_damper),
+	.check = NULL,
 };

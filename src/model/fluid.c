@@ -62,7 +62,14 @@ static int fluid_check(void *obj, eha_err *err)
 }
 
 const eha_component_desc eha_fluid_desc = {
-	"fluid", fluid_params, EHA_NPARAMS(fluid_params), sizeof(eha_fluid), fluid_check
+	.name = "fluid",
+	.family = "fluid",
+	.doc = "hydraulic oil: bulk modulus, density, viscosity at temperature, cavitation and gas release",
+	.params = fluid_params,
+	.nparams = EHA_NPARAMS(fluid_params),
+	.size = sizeof(eha_fluid),
+	.check = fluid_check,
+	.more = &eha_viscosity_desc,
 };
 
 /* ------------------------------------------------------ Yang Table 22 */
@@ -96,7 +103,11 @@ static const eha_param visc_params[] = {
 static int visc_check(void *obj, eha_err *err);
 
 const eha_component_desc eha_viscosity_desc = {
-	"fluid.viscosity", visc_params, EHA_NPARAMS(visc_params), sizeof(eha_viscosity), visc_check
+	.name = "fluid.viscosity",
+	.params = visc_params,
+	.nparams = EHA_NPARAMS(visc_params),
+	.size = sizeof(eha_viscosity),
+	.check = visc_check,
 };
 
 void eha_viscosity_init(eha_viscosity *v)

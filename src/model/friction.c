@@ -1,9 +1,12 @@
 /*
-** friction.c -- friction parameter tables.
+** friction.c -- friction parameter tables, and each law's operations for
+** the rod (friction_ops.h).
 */
 #include "model/friction.h"
 
 #include <math.h>
+
+#include "model/friction_ops.h"
 
 static int lugre_check(void *obj, eha_err *err)
 {
@@ -24,7 +27,14 @@ static const eha_param lugre_params[] = {
 };
 
 const eha_component_desc eha_lugre_set_desc = {
-	"friction.lugre", lugre_params, EHA_NPARAMS(lugre_params), sizeof(eha_lugre_set), lugre_check
+	.name = "friction.lugre",
+	.family = "friction",
+	.doc = "LuGre dynamic friction of the rod, one parameter set per direction",
+	.params = lugre_params,
+	.nparams = EHA_NPARAMS(lugre_params),
+	.size = sizeof(eha_lugre_set),
+	.check = lugre_check,
+	.ops = &eha_friction_lugre_ops,     /* they take the two sets, eha_lugre */
 };
 
 static int dry_check(void *obj, eha_err *err)
@@ -48,7 +58,14 @@ static const eha_param coulomb_params[] = {
 };
 
 const eha_component_desc eha_coulomb_desc = {
-	"friction.coulomb", coulomb_params, EHA_NPARAMS(coulomb_params), sizeof(eha_dry_friction), dry_check
+	.name = "friction.coulomb",
+	.family = "friction",
+	.doc = "Coulomb and viscous friction with stiction (break-away force)",
+	.params = coulomb_params,
+	.nparams = EHA_NPARAMS(coulomb_params),
+	.size = sizeof(eha_dry_friction),
+	.check = dry_check,
+	.ops = &eha_friction_dry_ops,
 };
 
 static const eha_param stribeck_params[] = {
@@ -63,5 +80,73 @@ static const eha_param stribeck_params[] = {
 };
 
 const eha_component_desc eha_stribeck_desc = {
-	"friction.stribeck", stribeck_params, EHA_NPARAMS(stribeck_params), sizeof(eha_dry_friction), dry_check
+	.name = "friction.stribeck",
+	.family = "friction",
+	.doc = "Stribeck curve friction with stiction (break-away force)",
+	.params = stribeck_params,
+	.nparams = EHA_NPARAMS(stribeck_params),
+	.size = sizeof(eha_dry_friction),
+	.check = dry_check,
+	.ops = &eha_friction_dry_ops,
+};
+
+/* ---------------------------------------------------------- operations */
+
+static double lugre_force(const void *law, double v, double z, double dir, double *zdot)
+{
+	return eha_lugre_eval(law, v, z, zdot);
+}
+
+static double lugre_spring(const void *law, double z)
+{
+	return eha_lugre_sigma0(law, z) * z;
+}
+
+static double lugre_energy(const void *law, double z)
+{
+	return eha_lugre_energy(law, z);
+}
+
+static double lugre_sliding_state(const void *law, double v)
+{
+	if (v == 0.0)
+		return 0.0;
+	double zd0, zd1;     /* dz/dt is linear in z at a given v: its zero */
+	eha_lugre_eval(law, v, 0.0, &zd0);
+	eha_lugre_eval(law, v, 1e-6, &zd1);
+	return -zd0 * 1e-6 / (zd1 - zd0);
+}
+
+/* the laws without bristles: no spring force, no stored energy, no state */
+static double no_bristles(const void *law, double z) { return 0.0; }
+static double no_breakaway(const void *law) { return 0.0; }
+static double no_sliding_state(const void *law, double v) { return 0.0; }
+
+const eha_friction_ops eha_friction_lugre_ops = {
+	1, lugre_force, lugre_spring, lugre_energy, no_breakaway, lugre_sliding_state
+};
+
+static double dry_force(const void *law, double v, double z, double dir, double *zdot)
+{
+	*zdot = 0.0;
+	return eha_dry_slip_force(law, v, dir);
+}
+
+static double dry_breakaway(const void *law)
+{
+	return ((const eha_dry_friction *)law)->breakaway;
+}
+
+const eha_friction_ops eha_friction_dry_ops = {
+	0, dry_force, no_bristles, no_bristles, dry_breakaway, no_sliding_state
+};
+
+static double no_force(const void *law, double v, double z, double dir, double *zdot)
+{
+	*zdot = 0.0;
+	return 0.0;
+}
+
+const eha_friction_ops eha_friction_none_ops = {
+	0, no_force, no_bristles, no_bristles, no_breakaway, no_sliding_state
 };

@@ -65,7 +65,13 @@ static const eha_param line_params[] = {
 };
 
 const eha_component_desc eha_line_desc = {
-	"line", line_params, EHA_NPARAMS(line_params), sizeof(eha_line), line_check
+	.name = "line",
+	.family = "line",
+	.doc = "hydraulic line: lumped capacitance, resistance and inertance",
+	.params = line_params,
+	.nparams = EHA_NPARAMS(line_params),
+	.size = sizeof(eha_line),
+	.check = line_check,
 };
 
 /* ------------------------------------------------------------- the laws */

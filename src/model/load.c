@@ -17,5 +17,11 @@ static const eha_param load_params[] = {
 };
 
 const eha_component_desc eha_load_desc = {
-	"load", load_params, EHA_NPARAMS(load_params), sizeof(eha_load), NULL
+	.name = "load",
+	.family = "load",
+	.doc = "the moved mass and its spring, damping and constant force",
+	.params = load_params,
+	.nparams = EHA_NPARAMS(load_params),
+	.size = sizeof(eha_load),
+	.check = NULL,
 };

@@ -4,8 +4,10 @@
 ** power split and the stable steady-state speed.
 */
 #include "model/motor_induction.h"
+#include "model/motor_ops.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #define PI 3.14159265358979323846
 
@@ -63,8 +65,14 @@ static int induction_check(void *obj, eha_err *err)
 }
 
 const eha_component_desc eha_motor_induction_desc = {
-	"motor.induction", induction_params, EHA_NPARAMS(induction_params), sizeof(eha_motor_induction),
-	induction_check
+	.name = "motor.induction",
+	.family = "motor",
+	.doc = "fixed-speed induction motor on its stationary torque curve (Kloss or given)",
+	.params = induction_params,
+	.nparams = EHA_NPARAMS(induction_params),
+	.size = sizeof(eha_motor_induction),
+	.check = induction_check,
+	.ops = &eha_motor_induction_ops,
 };
 
 int eha_induction_check_curve(eha_motor_induction *m, eha_err *err)
@@ -208,3 +216,79 @@ int eha_induction_steady_speed(const eha_motor_induction *m, double t_load, doub
 	*w = m->w_syn * (1.0 - s);
 	return 0;
 }
+
+/* ------------------------------------------------------------ operations */
+
+#define RPM (60.0 / (2.0 * PI))
+
+static double im_inertia(const void *m) { return ((const eha_motor_induction *)m)->inertia; }
+static double im_zero(const void *m) { return 0.0; }
+static double im_same(const void *m, double v) { return v; }
+static double im_w_syn(const void *m) { return ((const eha_motor_induction *)m)->w_syn; }
+
+/* on its stationary curve, friction included (Frischemeier 5.4) */
+static void im_eval(const void *mv, const double *ms, const eha_motor_in *in, double *dms, eha_motor_out *out)
+{
+	const eha_motor_induction *m = mv;
+	double p_elec, p_slip, p_stator;
+	out->t_motor = eha_induction_power(m, in->w, &p_elec, &p_slip, &p_stator);
+	out->wdot = (out->t_motor - in->t_load) / (m->inertia + in->j_load);
+	out->pw[EHA_MT_ELECTRICAL] = p_elec;
+	out->pw[EHA_MT_SLIP] = p_slip;
+	out->pw[EHA_MT_STATOR] = p_stator;
+}
+
+/* no states: its speed is where its curve meets the load (steady_speed) */
+static int im_hold(const void *m, double w, double t_load, double *ms, double *cmd, double *w_req, eha_err *err)
+{
+	*cmd = *w_req = 0.0;
+	return 0;
+}
+
+static double im_rest_torque(const void *m, const double *ms) { return 0.0; }
+
+/* the load taken at the first guess (the system iterates) */
+static int im_steady_speed(const void *mv, double cmd, eha_shaft_load_fn load, void *ctx, double *w, eha_err *err)
+{
+	return eha_induction_steady_speed(mv, load(ctx, *w), w, err);
+}
+
+/* no envelope: the stationary curve M(w) */
+static int im_torque_range(const void *mv, double w, double *lo, double *hi)
+{
+	*lo = *hi = eha_induction_torque(mv, w);
+	return 0;
+}
+
+static double im_peak_torque(const void *mv) { return eha_induction_breakdown_torque(mv); }
+
+static const char *im_describe(const void *mv, char *buf, size_t n)
+{
+	const eha_motor_induction *m = mv;
+	snprintf(buf, n, "motor.induction: %s curve, M_k = %.3g N m at %.0f rpm, n_syn %.0f rpm",
+	         m->curve.n > 0 ? "stationary" : "Kloss", eha_induction_breakdown_torque(m),
+	         eha_induction_breakdown_speed(m) * RPM, m->w_syn * RPM);
+	return buf;
+}
+
+const eha_motor_ops eha_motor_induction_ops = {
+	.input = EHA_MOTOR_FIXED,
+	.speed_source = 0,
+	.states = 0,
+	.terms = EHA_MT_BIT(EHA_MT_ELECTRICAL) | EHA_MT_BIT(EHA_MT_SLIP) | EHA_MT_BIT(EHA_MT_STATOR),
+	.inertia = im_inertia,
+	.breakaway = im_zero,
+	.command_for_speed = im_same,
+	.command_limit = im_same,
+	.base_speed = im_w_syn,
+	.eval = im_eval,
+	.hold = im_hold,
+	.stuck_state = NULL,
+	.rest_torque = im_rest_torque,
+	.stored = NULL,
+	.steady_speed = im_steady_speed,
+	.torque_range = im_torque_range,
+	.peak_torque = im_peak_torque,
+	.speed_max = im_w_syn,
+	.describe = im_describe,
+};

@@ -4,8 +4,10 @@
 ** speed PI and current lag, and Yang 2024's loss models (eqs 29-35).
 */
 #include "model/motor_pmsm.h"
+#include "model/motor_ops.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #define PI 3.14159265358979323846
 #define PHASES 3.0   /* n_p (Yang Table 2); eq. (45)'s factor 1.5 is n_p/2 */
@@ -134,7 +136,14 @@ static int pmsm_check(void *obj, eha_err *err)
 }
 
 const eha_component_desc eha_motor_pmsm_desc = {
-	"motor.pmsm", pmsm_params, EHA_NPARAMS(pmsm_params), sizeof(eha_motor_pmsm), pmsm_check
+	.name = "motor.pmsm",
+	.family = "motor",
+	.doc = "PMSM with vector control: speed PI, current lag, copper, iron and driver losses (Yang 2024)",
+	.params = pmsm_params,
+	.nparams = EHA_NPARAMS(pmsm_params),
+	.size = sizeof(eha_motor_pmsm),
+	.check = pmsm_check,
+	.ops = &eha_motor_pmsm_ops,
 };
 
 /* ------------------------------------------------------------ control */
@@ -252,3 +261,116 @@ int eha_pmsm_check_point(const eha_motor_pmsm *m, double w, double t, eha_err *e
 		                   "more than the bus gives (u_dc/sqrt(3) = %g V at %g V)", t, w, rpm, v, vmax, m->u_dc);
 	return 0;
 }
+
+/* ------------------------------------------------------------ operations */
+
+#define RPM (60.0 / (2.0 * PI))
+
+static double pm_inertia(const void *m) { return ((const eha_motor_pmsm *)m)->inertia; }
+static double pm_zero(const void *m) { return 0.0; }
+static double pm_same(const void *m, double w) { return w; }
+/* the drive cannot turn faster than the bus voltage allows: a command
+   above it only winds up the position controller's integral */
+static double pm_command_limit(const void *mv, double w)
+{
+	double lim = eha_pmsm_no_load_speed(mv);
+	return w > lim ? lim : w < -lim ? -lim : w;
+}
+static double pm_no_load_speed(const void *mv) { return eha_pmsm_no_load_speed(mv); }
+
+/* speed PI and current lag of the vector control (i_d = 0), Yang eqs 29-35 */
+static void pm_eval(const void *mv, const double *ms, const eha_motor_in *in, double *dms, eha_motor_out *out)
+{
+	const eha_motor_pmsm *m = mv;
+	double iq = ms[EHA_MS_CURRENT], w = in->w;
+	double p_copper, p_iron, p_switch, p_cond;
+	eha_pmsm_control(m, in->cmd, w, ms[EHA_MS_INTEGRAL], iq, &dms[EHA_MS_INTEGRAL], &dms[EHA_MS_CURRENT]);
+	out->t_motor = eha_pmsm_torque(m, 0.0, iq);
+	out->wdot = (out->t_motor - in->t_load) / (m->inertia + in->j_load);
+	eha_pmsm_losses(m, w, iq, &p_copper, &p_iron, &p_switch, &p_cond);
+	out->pw[EHA_MT_ELECTRICAL] = out->t_motor * w + p_copper + p_iron + p_switch + p_cond;
+	out->pw[EHA_MT_COPPER] = p_copper;
+	out->pw[EHA_MT_IRON] = p_iron;
+	out->pw[EHA_MT_SWITCH] = p_switch;
+	out->pw[EHA_MT_COND] = p_cond;
+}
+
+/* the q current that carries the load, and the speed PI's integral that asks for it */
+static int pm_hold(const void *mv, double w, double t_load, double *ms, double *cmd, double *w_req, eha_err *err)
+{
+	const eha_motor_pmsm *m = mv;
+	ms[EHA_MS_CURRENT] = t_load / m->kt;
+	double lo, hi, iq = ms[EHA_MS_CURRENT];
+	eha_pmsm_iq_range(m, w, &lo, &hi);
+	if (iq > hi || iq < lo)
+		return eha_err_set(err, "the motor must carry %g N m, above the %g N m its current limit allows at %g rad/s",
+		                   t_load, m->kt * (iq > 0 ? hi : -lo), w);
+	/* the speed PI: its integral gives that current at zero speed error */
+	if (m->speed_ki > 0.0) {
+		ms[EHA_MS_INTEGRAL] = iq / m->speed_ki;
+		*w_req = w;
+	} else
+		*w_req = w + iq / m->speed_kp;
+	*cmd = *w_req;
+	return 0;
+}
+
+static double pm_rest_torque(const void *m, const double *ms) { return 0.0; }
+
+static int pm_steady_speed(const void *m, double cmd, eha_shaft_load_fn load, void *ctx, double *w, eha_err *err)
+{
+	*w = cmd;
+	return 0;
+}
+
+/* 1.5 p psi_f times the q current range at w, within the steady-state
+   voltage limit even when the drive's `voltage_limit` is 0: the machine
+   cannot pass the bus voltage either way */
+static int pm_torque_range(const void *mv, double w, double *lo, double *hi)
+{
+	eha_motor_pmsm m = *(const eha_motor_pmsm *)mv;
+	double ilo, ihi;
+	m.voltage_limit = 1.0;
+	int rc = eha_pmsm_iq_range(&m, w, &ilo, &ihi);
+	double kt = eha_pmsm_kt(&m);
+	*lo = kt * ilo;
+	*hi = kt * ihi;
+	return rc;
+}
+
+static double pm_peak_torque(const void *mv)
+{
+	const eha_motor_pmsm *m = mv;
+	return eha_pmsm_kt(m) * m->i_lim;
+}
+
+static const char *pm_describe(const void *mv, char *buf, size_t n)
+{
+	const eha_motor_pmsm *m = mv;
+	snprintf(buf, n, "motor.pmsm: peak %.3g N m (1.5 p psi_f i_max), voltage u_dc/sqrt(3) = %.0f V, no-load %.0f rpm",
+	         pm_peak_torque(m), eha_pmsm_voltage_max(m), eha_pmsm_no_load_speed(m) * RPM);
+	return buf;
+}
+
+const eha_motor_ops eha_motor_pmsm_ops = {
+	.input = EHA_MOTOR_SPEED,
+	.speed_source = 0,
+	.states = EHA_MS_BIT(EHA_MS_CURRENT) | EHA_MS_BIT(EHA_MS_INTEGRAL),
+	.terms = EHA_MT_BIT(EHA_MT_ELECTRICAL) | EHA_MT_BIT(EHA_MT_COPPER) | EHA_MT_BIT(EHA_MT_IRON) |
+	         EHA_MT_BIT(EHA_MT_SWITCH) | EHA_MT_BIT(EHA_MT_COND),
+	.inertia = pm_inertia,
+	.breakaway = pm_zero,
+	.command_for_speed = pm_same,
+	.command_limit = pm_command_limit,
+	.base_speed = pm_no_load_speed,
+	.eval = pm_eval,
+	.hold = pm_hold,
+	.stuck_state = NULL,
+	.rest_torque = pm_rest_torque,
+	.stored = NULL,
+	.steady_speed = pm_steady_speed,
+	.torque_range = pm_torque_range,
+	.peak_torque = pm_peak_torque,
+	.speed_max = pm_no_load_speed,
+	.describe = pm_describe,
+};

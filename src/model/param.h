@@ -36,13 +36,27 @@ typedef struct eha_param {
 	const char *doc;      /* one line for the man page and the workbench */
 } eha_param;
 
+/*
+** A component kind: one record, defined next to its model and registered by
+** one row of the registry (model/registry.c).  The name is what the engineer
+** writes (eha.pump.gear{...}); the family says which slot of an actuator it
+** fills and which operations table `ops` points at (eha_pump_ops for the
+** pumps, eha_motor_ops for the motors, ...; NULL for families whose systems
+** need no kind-specific code).
+*/
 typedef struct eha_component_desc {
 	const char *name;              /* "cylinder", "pump.map", ... */
+	const char *family;            /* "pump", "motor", ...; NULL for a part that is not a kind of its own */
+	const char *doc;               /* one line for eha.kinds(), the man page and the workbench */
 	const eha_param *params;
 	int nparams;
 	size_t size;                   /* sizeof the struct */
 	/* cross-parameter checks after every value passed its range; may be NULL */
 	int (*check)(void *obj, eha_err *err);
+	const void *ops;               /* the family's operations of this kind, or NULL */
+	/* a second parameter table read from the same Lua table into a second
+	   struct (the fluid's viscosity law), or NULL */
+	const struct eha_component_desc *more;
 } eha_component_desc;
 
 #define EHA_NPARAMS(a) ((int)(sizeof(a) / sizeof((a)[0])))

@@ -15,7 +15,14 @@ static const eha_param map_params[] = {
 };
 
 const eha_component_desc eha_pump_map_desc = {
-	"pump.map", map_params, EHA_NPARAMS(map_params), sizeof(eha_pump_map), NULL
+	.name = "pump.map",
+	.family = "pump",
+	.doc = "fixed-displacement pump from measured flow and torque maps",
+	.params = map_params,
+	.nparams = EHA_NPARAMS(map_params),
+	.size = sizeof(eha_pump_map),
+	.check = NULL,
+	.ops = &eha_pump_map_ops,
 };
 
 static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
@@ -171,7 +178,14 @@ static const eha_param linear_params[] = {
 };
 
 const eha_component_desc eha_pump_linear_desc = {
-	"pump.linear", linear_params, EHA_NPARAMS(linear_params), sizeof(eha_pump_linear), NULL
+	.name = "pump.linear",
+	.family = "pump",
+	.doc = "fixed-displacement pump with linear leakage and friction",
+	.params = linear_params,
+	.nparams = EHA_NPARAMS(linear_params),
+	.size = sizeof(eha_pump_linear),
+	.check = NULL,
+	.ops = &eha_pump_linear_ops,
 };
 
 static const eha_param servo_params[] = {
@@ -189,7 +203,14 @@ static const eha_param servo_params[] = {
 };
 
 const eha_component_desc eha_pump_servo_desc = {
-	"pump.servo", servo_params, EHA_NPARAMS(servo_params), sizeof(eha_pump_linear), NULL
+	.name = "pump.servo",
+	.family = "pump",
+	.doc = "variable-displacement servopump with a rate-limited displacement lag",
+	.params = servo_params,
+	.nparams = EHA_NPARAMS(servo_params),
+	.size = sizeof(eha_pump_linear),
+	.check = NULL,
+	.ops = &eha_pump_servo_ops,
 };
 
 /* ------------------------------------------------------------ operations */

@@ -96,7 +96,14 @@ static int gear_check(void *obj, eha_err *err)
 }
 
 const eha_component_desc eha_pump_gear_desc = {
-	"pump.gear", gear_params, EHA_NPARAMS(gear_params), sizeof(eha_pump_gear), gear_check
+	.name = "pump.gear",
+	.family = "pump",
+	.doc = "external gear pump with gap-flow leakage and viscous friction (Yang 2024)",
+	.params = gear_params,
+	.nparams = EHA_NPARAMS(gear_params),
+	.size = sizeof(eha_pump_gear),
+	.check = gear_check,
+	.ops = &eha_pump_gear_ops,
 };
 
 /* x / x_reg limited to -1 .. 1: a sign that turns linearly over |x| < x_reg */

@@ -34,6 +34,8 @@
 
 #include <math.h>
 
+#include "model/servovalve_ops.h"
+
 /* spool position per volt: m/V = kg^-1 m^-1 s^3 A */
 static const eha_dim DIM_M_PER_V = { -1, -1, 3, 1, 0 };
 /* the spool parameters, shared by both models (offsets into the first member) */
@@ -140,7 +142,14 @@ static const eha_param linear_params[] = {
 };
 
 const eha_component_desc eha_servovalve_linear_desc = {
-	"servovalve.linear", linear_params, EHA_NPARAMS(linear_params), sizeof(eha_servovalve_linear), linear_check
+	.name = "servovalve.linear",
+	.family = "servovalve",
+	.doc = "servo valve with a linearised flow gain and pressure gain",
+	.params = linear_params,
+	.nparams = EHA_NPARAMS(linear_params),
+	.size = sizeof(eha_servovalve_linear),
+	.check = linear_check,
+	.ops = &eha_servovalve_linear_ops,
 };
 
 double eha_servovalve_linear_kc(const eha_servovalve_linear *sv, double dp_s)
@@ -256,7 +265,14 @@ static const eha_param orifice_params[] = {
 };
 
 const eha_component_desc eha_servovalve_orifice_desc = {
-	"servovalve.orifice", orifice_params, EHA_NPARAMS(orifice_params), sizeof(eha_servovalve_orifice), orifice_check
+	.name = "servovalve.orifice",
+	.family = "servovalve",
+	.doc = "four-way servo valve as sharp-edged orifices with spool dynamics",
+	.params = orifice_params,
+	.nparams = EHA_NPARAMS(orifice_params),
+	.size = sizeof(eha_servovalve_orifice),
+	.check = orifice_check,
+	.ops = &eha_servovalve_orifice_ops,
 };
 
 double eha_servovalve_orifice_gain(const eha_servovalve_orifice *sv, double rho)
@@ -310,3 +326,66 @@ void eha_servovalve_orifice_flows(const eha_servovalve_orifice *sv, double rho, 
 	o->loss_total = o->loss[0] + o->loss[1] + o->loss[2] + o->loss[3];
 	o->loss_throttle = o->loss_total - o->loss_leak;
 }
+
+/* ---------------------------------------------------------- operations */
+
+static const eha_spool *linear_spool(const void *valve)
+{
+	return &((const eha_servovalve_linear *)valve)->spool;
+}
+
+static void linear_flows(const void *valve, double rho, double xv, double ps, double pt, double pa, double pb,
+                         eha_servovalve_flows *f)
+{
+	eha_servovalve_linear_flows(valve, xv, ps, pt, pa, pb, f);
+}
+
+static int linear_assembly_check(const void *valve, double area_a, double area_b, double rho, eha_err *err)
+{
+	/* q_L = K_q x_v - K_c p_L into A and out of B (Yang eq 16) conserves volume only when both
+	   sides move the same: on a single-rod cylinder the mean pressure would run away */
+	if (area_b != area_a)
+		return eha_err_set(err, "servovalve.linear (the load flow q_L of Yang eq 16) needs a symmetric cylinder, "
+		                   "'area_b' = 'area' (here %g and %g m^2); use servovalve.orifice for a single-rod cylinder",
+		                   area_b, area_a);
+	return 0;
+}
+
+static double linear_flow_gain(const void *valve, double rho, double p_nominal)
+{
+	return ((const eha_servovalve_linear *)valve)->flow_gain;
+}
+
+const eha_servovalve_ops eha_servovalve_linear_ops = {
+	&eha_servovalve_linear_desc, linear_spool, linear_flows, linear_assembly_check, linear_flow_gain
+};
+
+static const eha_spool *orifice_spool(const void *valve)
+{
+	return &((const eha_servovalve_orifice *)valve)->spool;
+}
+
+static void orifice_flows(const void *valve, double rho, double xv, double ps, double pt, double pa, double pb,
+                          eha_servovalve_flows *f)
+{
+	eha_servovalve_orifice_flows(valve, rho, xv, ps, pt, pa, pb, f);
+}
+
+static int orifice_assembly_check(const void *valve, double area_a, double area_b, double rho, eha_err *err)
+{
+	double k = eha_servovalve_orifice_gain(valve, rho);
+	if (!(k > 0.0) || !isfinite(k))
+		return eha_err_set(err, "servovalve.orifice needs 'area_gradient' (> 0 m) or 'rated_flow' (> 0 m^3/s at "
+		                   "rated_dp > 0 Pa)");
+	return 0;
+}
+
+static double orifice_flow_gain(const void *valve, double rho, double p_nominal)
+{
+	/* no load, each of the two open edges takes half the supply drop */
+	return eha_servovalve_orifice_gain(valve, rho) * sqrt(0.5 * p_nominal);
+}
+
+const eha_servovalve_ops eha_servovalve_orifice_ops = {
+	&eha_servovalve_orifice_desc, orifice_spool, orifice_flows, orifice_assembly_check, orifice_flow_gain
+};

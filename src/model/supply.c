@@ -18,6 +18,9 @@
 #include "model/supply.h"
 
 #include <math.h>
+#include <string.h>
+
+#include "model/supply_ops.h"
 
 static const eha_param reservoir_params[] = {
 	{ "pressure", &EHA_DIM_PRESSURE, offsetof(eha_reservoir, pressure), 0, 0, INFINITY,
@@ -25,7 +28,13 @@ static const eha_param reservoir_params[] = {
 };
 
 const eha_component_desc eha_reservoir_desc = {
-	"reservoir", reservoir_params, EHA_NPARAMS(reservoir_params), sizeof(eha_reservoir), NULL
+	.name = "reservoir",
+	.family = "reservoir",
+	.doc = "pressurised reservoir (boost pressure) of a closed circuit",
+	.params = reservoir_params,
+	.nparams = EHA_NPARAMS(reservoir_params),
+	.size = sizeof(eha_reservoir),
+	.check = NULL,
 };
 
 /* ------------------------------------------------------------ constant */
@@ -36,7 +45,14 @@ static const eha_param constant_params[] = {
 };
 
 const eha_component_desc eha_supply_constant_desc = {
-	"supply.constant", constant_params, EHA_NPARAMS(constant_params), sizeof(eha_supply_constant), NULL
+	.name = "supply.constant",
+	.family = "supply",
+	.doc = "hydraulic supply at a constant pressure",
+	.params = constant_params,
+	.nparams = EHA_NPARAMS(constant_params),
+	.size = sizeof(eha_supply_constant),
+	.check = NULL,
+	.ops = &eha_supply_constant_ops,
 };
 
 double eha_supply_constant_power(const eha_supply_constant *s, double q)
@@ -80,8 +96,14 @@ static const eha_param compensated_params[] = {
 };
 
 const eha_component_desc eha_supply_compensated_desc = {
-	"supply.compensated", compensated_params, EHA_NPARAMS(compensated_params), sizeof(eha_supply_compensated),
-	compensated_check
+	.name = "supply.compensated",
+	.family = "supply",
+	.doc = "pressure-compensated pump supply with an accumulator volume",
+	.params = compensated_params,
+	.nparams = EHA_NPARAMS(compensated_params),
+	.size = sizeof(eha_supply_compensated),
+	.check = compensated_check,
+	.ops = &eha_supply_compensated_ops,
 };
 
 double eha_supply_compensated_flow(const eha_supply_compensated *s, double p)
@@ -150,8 +172,14 @@ static const eha_param relief_supply_params[] = {
 };
 
 const eha_component_desc eha_supply_relief_desc = {
-	"supply.relief", relief_supply_params, EHA_NPARAMS(relief_supply_params), sizeof(eha_supply_relief),
-	relief_supply_check
+	.name = "supply.relief",
+	.family = "supply",
+	.doc = "fixed pump supply held by a relief valve",
+	.params = relief_supply_params,
+	.nparams = EHA_NPARAMS(relief_supply_params),
+	.size = sizeof(eha_supply_relief),
+	.check = relief_supply_check,
+	.ops = &eha_supply_relief_ops,
 };
 
 double eha_supply_relief_dpdt(const eha_supply_relief *s, double beta, double p, double q_out)
@@ -180,3 +208,188 @@ double eha_supply_relief_input_power(const eha_supply_relief *s, double p, doubl
 		*relief_loss = p * eha_supply_relief_flow(s, p);
 	return p * s->pump_flow / s->efficiency;
 }
+
+/* ---------------------------------------------------------- operations */
+
+/* flow into the pressure line from the outlet at ps to its far end at pp */
+static double line_flow(const eha_supply_env *env, double ps, double pp)
+{
+	return eha_line_flow(env->line, env->nu, env->rho, ps - pp);
+}
+
+static double no_volume(const void *supply) { return 0.0; }
+
+/* constant: an ideal source, its pressure whatever the flow */
+
+static double constant_nominal(const void *supply)
+{
+	return ((const eha_supply_constant *)supply)->pressure;
+}
+
+static void constant_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+{
+	const eha_supply_constant *s = supply;
+	memset(o, 0, sizeof *o);
+	o->ps = env->p_res + s->pressure;
+	o->q_line = line_flow(env, o->ps, pp);
+	o->q_pump = o->q_line;
+	o->p_in = eha_supply_constant_power(s, o->q_line);
+}
+
+static double constant_initial(const void *supply, const eha_supply_env *env)
+{
+	return env->p_res + ((const eha_supply_constant *)supply)->pressure;
+}
+
+static double constant_rest(const void *supply, const eha_supply_env *env, double q, double pp)
+{
+	return constant_initial(supply, env);
+}
+
+const eha_supply_ops eha_supply_constant_ops = {
+	&eha_supply_constant_desc, 0, 0, constant_nominal, no_volume, constant_eval, constant_initial, constant_rest
+};
+
+/* compensated: the characteristic, with `volume` through a pressure state */
+
+static double compensated_nominal(const void *supply)
+{
+	return ((const eha_supply_compensated *)supply)->p_set;
+}
+
+static double compensated_volume(const void *supply)
+{
+	const eha_supply_compensated *s = supply;
+	return isnan(s->volume) ? 0.0 : s->volume;
+}
+
+/*
+** The compensated pump without a volume, on its static characteristic
+** p(q) in series with the pressure line: the q where
+**     p_res + p_set - dp_droop q / q_max - dp_line(q) = p_P
+** (the left side falls strictly with q).  At q <= 0 the compensator holds
+** p_set; a demand beyond q_max saturates the pump at q_max and the outlet
+** pressure falls to what the consumer lets it have.  Returns q, *ps the
+** outlet pressure.  Safeguarded Newton, no allocation.
+*/
+static double compensated_on_line(const eha_supply_compensated *s, const eha_supply_env *env, double pp, double *ps)
+{
+	const eha_line *line = env->line;
+	double pr = env->p_res, head = pr + s->p_set - pp, qm = s->q_max, droop = s->dp_droop;
+	if (head <= 0.0) {
+		*ps = pr + s->p_set;
+		return eha_line_flow(line, env->nu, env->rho, head);
+	}
+	double dp_qm = eha_line_dp(line, env->nu, env->rho, qm, NULL);
+	if (dp_qm + droop <= head) {
+		*ps = pp + dp_qm;
+		return qm;
+	}
+	double lo = 0.0, hi = fmin(qm, head * qm / droop), slope;
+	eha_line_dp(line, env->nu, env->rho, 0.0, &slope);
+	double x = fmin(hi, head / (slope + droop / qm));
+	for (int it = 0; it < 100; it++) {
+		double g, f = eha_line_dp(line, env->nu, env->rho, x, &g) + droop * x / qm - head;
+		if (f == 0.0)
+			break;
+		if (f > 0.0)
+			hi = x;
+		else
+			lo = x;
+		double xn = x - f / (g + droop / qm);
+		if (!(xn > lo && xn < hi))
+			xn = 0.5 * (lo + hi);
+		if (fabs(xn - x) <= 1e-14 * xn || hi - lo <= 1e-14 * hi) {
+			x = xn;
+			break;
+		}
+		x = xn;
+	}
+	*ps = pr + s->p_set - droop * x / qm;
+	return x;
+}
+
+static void compensated_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+{
+	const eha_supply_compensated *s = supply;
+	const double pr = env->p_res;
+	memset(o, 0, sizeof *o);
+	if (!isnan(s->volume)) {
+		o->ps = ps_state;
+		o->q_line = line_flow(env, o->ps, pp);
+		o->q_pump = eha_supply_compensated_flow(s, o->ps - pr);
+		o->dps = eha_supply_volume_dpdt(env->beta, env->volume, o->q_pump, 0.0, o->q_line);
+	} else {
+		o->q_line = compensated_on_line(s, env, pp, &o->ps);
+		o->q_pump = o->q_line;
+	}
+	o->p_in = eha_supply_compensated_input_power(s, o->ps - pr, o->q_pump, &o->loss_pump);
+}
+
+static double compensated_initial(const void *supply, const eha_supply_env *env)
+{
+	return env->p_res + eha_supply_compensated_pressure(supply, 0.0);
+}
+
+/* with a volume on the characteristic at the demand q; without, in series with the line */
+static double compensated_rest(const void *supply, const eha_supply_env *env, double q, double pp)
+{
+	const eha_supply_compensated *s = supply;
+	if (isnan(s->volume)) {
+		double ps;
+		compensated_on_line(s, env, pp, &ps);
+		return ps;
+	}
+	return env->p_res + eha_supply_compensated_pressure(s, fmin(q, s->q_max));
+}
+
+const eha_supply_ops eha_supply_compensated_ops = {
+	&eha_supply_compensated_desc, 1, 0, compensated_nominal, compensated_volume, compensated_eval,
+	compensated_initial, compensated_rest
+};
+
+/* relief: the fixed pump into the supply volume, always a pressure state */
+
+static double relief_nominal(const void *supply)
+{
+	return ((const eha_supply_relief *)supply)->relief.p_open;
+}
+
+static double relief_volume(const void *supply)
+{
+	return ((const eha_supply_relief *)supply)->volume;
+}
+
+static void relief_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+{
+	const eha_supply_relief *s = supply;
+	const double pr = env->p_res;
+	memset(o, 0, sizeof *o);
+	o->ps = ps_state;
+	o->q_line = line_flow(env, o->ps, pp);
+	o->q_pump = s->pump_flow;
+	o->q_relief = eha_supply_relief_flow(s, o->ps - pr);
+	o->p_in = eha_supply_relief_input_power(s, o->ps - pr, &o->loss_relief);
+	o->loss_pump = o->p_in - (o->ps - pr) * o->q_pump;
+	o->dps = eha_supply_volume_dpdt(env->beta, env->volume, o->q_pump, o->q_relief, o->q_line);
+}
+
+/* p_initial when given, else the relief's steady pressure at the demand q
+   (at its opening pressure when the consumers take more than the pump gives) */
+static double relief_rest(const void *supply, const eha_supply_env *env, double q, double pp)
+{
+	const eha_supply_relief *s = supply;
+	if (!isnan(s->p_initial))
+		return env->p_res + s->p_initial;
+	double p = eha_supply_relief_steady(s, q);
+	return env->p_res + (isnan(p) ? s->relief.p_open : p);
+}
+
+static double relief_initial(const void *supply, const eha_supply_env *env)
+{
+	return relief_rest(supply, env, 0.0, NAN);
+}
+
+const eha_supply_ops eha_supply_relief_ops = {
+	&eha_supply_relief_desc, 1, 1, relief_nominal, relief_volume, relief_eval, relief_initial, relief_rest
+};

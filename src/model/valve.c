@@ -24,7 +24,13 @@ static const eha_param relief_params[] = {
 };
 
 const eha_component_desc eha_relief_desc = {
-	"valve.relief", relief_params, EHA_NPARAMS(relief_params), sizeof(eha_relief), relief_fill
+	.name = "valve.relief",
+	.family = "valve",
+	.doc = "cross-port relief valves",
+	.params = relief_params,
+	.nparams = EHA_NPARAMS(relief_params),
+	.size = sizeof(eha_relief),
+	.check = relief_fill,
 };
 
 static const eha_param check_params[] = {
@@ -37,7 +43,13 @@ static const eha_param check_params[] = {
 };
 
 const eha_component_desc eha_check_desc = {
-	"valve.check", check_params, EHA_NPARAMS(check_params), sizeof(eha_check), NULL
+	.name = "valve.check",
+	.family = "valve",
+	.doc = "make-up check valves from the reservoir",
+	.params = check_params,
+	.nparams = EHA_NPARAMS(check_params),
+	.size = sizeof(eha_check),
+	.check = NULL,
 };
 
 static const eha_param shuttle_params[] = {
@@ -49,5 +61,11 @@ static const eha_param shuttle_params[] = {
 };
 
 const eha_component_desc eha_shuttle_desc = {
-	"valve.shuttle", shuttle_params, EHA_NPARAMS(shuttle_params), sizeof(eha_shuttle), NULL
+	.name = "valve.shuttle",
+	.family = "valve",
+	.doc = "shuttle valve connecting the low side to the reservoir",
+	.params = shuttle_params,
+	.nparams = EHA_NPARAMS(shuttle_params),
+	.size = sizeof(eha_shuttle),
+	.check = NULL,
 };

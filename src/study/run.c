@@ -250,6 +250,7 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 		return eha_err_set(err, "%s: too many states or channels for this build", cls->architecture);
 	if (r->data == NULL || r->cap < nout)
 		return eha_err_set(err, "run: result buffer too small (%d samples, %d needed)", r->cap, nout);
+	s->stop_reason[0] = '\0';
 	if (cls->initial(s, y0, err) < 0)
 		return -1;
 	memcpy(y, y0, sizeof(double) * (size_t)cls->nstates);
@@ -291,7 +292,10 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	free(tstops);
 	close_ledger(s, e0, y, r);
 	if (r->status != EHA_ODE_OK) {
-		snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);
+		if (s->stop_reason[0])     /* the model said why it stopped */
+			snprintf(r->message, sizeof r->message, "%s: %s: %s", cls->architecture, e.msg, s->stop_reason);
+		else
+			snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);
 		eha_err_set(err, "%s", r->message);
 		return -1;
 	}

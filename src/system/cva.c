@@ -35,6 +35,8 @@
 */
 #include "system/cva.h"
 
+#include "model/registry.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -108,31 +110,13 @@ static const eha_power_term terms[NPOWER] = {
 	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, EHA_STAGE_CYLINDER, "end stop contact spring energy" },
 };
 
-const char *eha_cva_supply_name(eha_cva_supply k)
-{
-	switch (k) {
-	case EHA_CVA_SUPPLY_CONSTANT: return "supply.constant";
-	case EHA_CVA_SUPPLY_COMPENSATED: return "supply.compensated";
-	case EHA_CVA_SUPPLY_RELIEF: return "supply.relief";
-	case EHA_CVA_SUPPLY_NONE: break;
-	}
-	return "(none)";
-}
-
-const char *eha_cva_valve_name(eha_cva_valve k)
-{
-	switch (k) {
-	case EHA_CVA_VALVE_LINEAR: return "servovalve.linear";
-	case EHA_CVA_VALVE_ORIFICE: return "servovalve.orifice";
-	case EHA_CVA_VALVE_NONE: break;
-	}
-	return "(none)";
-}
-
+/* the structs their operations take: every member of a union sits at its address */
+static const void *supply_struct(const eha_cva *a) { return &a->sup_const; }
+static const void *valve_struct(const eha_cva *a) { return &a->sv_lin; }
 
 static const eha_spool *spool_of(const eha_cva *a)
 {
-	return a->valve_kind == EHA_CVA_VALVE_LINEAR ? &a->sv_lin.spool : &a->sv_orf.spool;
+	return a->valve_ops->spool(valve_struct(a));
 }
 
 static int has_supply_state(const eha_cva *a) { return a->vol_s > 0.0; }
@@ -160,131 +144,29 @@ static double rline_dp(const eha_cva *a, double q)
 
 /* ------------------------------------------------------------ the supply */
 
-typedef struct supply_state {
-	double ps;          /* outlet pressure, gauge */
-	double q_line;      /* into the pressure line */
-	double q_pump;      /* delivered by the pump (drawn from the reservoir) */
-	double q_relief;    /* back to the reservoir through the relief valve */
-	double p_in;        /* input power (ledger "supply") */
-	double loss_pump, loss_relief;
-	double dps;         /* dp_S/dt of a supply state */
-} supply_state;
-
-/*
-** The compensated pump without a volume, on its static characteristic
-** p(q) in series with the pressure line: the q where
-**     p_res + p_set - dp_droop q / q_max - dp_line(q) = p_P
-** (the left side falls strictly with q).  At q <= 0 the compensator holds
-** p_set; a demand beyond q_max saturates the pump at q_max and the outlet
-** pressure falls to what the consumer lets it have.  Returns q, *ps the
-** outlet pressure.  Safeguarded Newton, no allocation.
-*/
-static double compensated_static(const eha_cva *a, double pp, double *ps)
+/* what surrounds the supply: the pressure line, the oil, the reservoir, V_S */
+static void supply_env(const eha_cva *a, eha_supply_env *env)
 {
-	const eha_supply_compensated *s = &a->sup_comp;
-	double pr = a->res.pressure, head = pr + s->p_set - pp, qm = s->q_max, droop = s->dp_droop;
-	if (head <= 0.0) {
-		*ps = pr + s->p_set;
-		return eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, head);
-	}
-	double dp_qm = pline_dp(a, qm);
-	if (dp_qm + droop <= head) {
-		*ps = pp + dp_qm;
-		return qm;
-	}
-	double lo = 0.0, hi = fmin(qm, head * qm / droop), slope;
-	eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, 0.0, &slope);
-	double x = fmin(hi, head / (slope + droop / qm));
-	for (int it = 0; it < 100; it++) {
-		double g, f = eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, x, &g) + droop * x / qm - head;
-		if (f == 0.0)
-			break;
-		if (f > 0.0)
-			hi = x;
-		else
-			lo = x;
-		double xn = x - f / (g + droop / qm);
-		if (!(xn > lo && xn < hi))
-			xn = 0.5 * (lo + hi);
-		if (fabs(xn - x) <= 1e-14 * xn || hi - lo <= 1e-14 * hi) {
-			x = xn;
-			break;
-		}
-		x = xn;
-	}
-	*ps = pr + s->p_set - droop * x / qm;
-	return x;
+	env->line = &a->pressure_line;
+	env->nu = a->nu;
+	env->rho = a->fluid.density;
+	env->beta = a->fluid.bulk_modulus;
+	env->p_res = a->res.pressure;
+	env->volume = a->vol_s;
 }
 
-static void supply_eval(const eha_cva *a, double ps_state, double pp, supply_state *o)
+static void supply_eval(const eha_cva *a, double ps_state, double pp, eha_supply_point *o)
 {
-	const double pr = a->res.pressure, beta = a->fluid.bulk_modulus;
-	memset(o, 0, sizeof *o);
-	switch (a->supply_kind) {
-	case EHA_CVA_SUPPLY_CONSTANT:
-		o->ps = pr + a->sup_const.pressure;
-		o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
-		o->q_pump = o->q_line;
-		o->p_in = eha_supply_constant_power(&a->sup_const, o->q_line);
-		break;
-	case EHA_CVA_SUPPLY_COMPENSATED:
-		if (has_supply_state(a)) {
-			o->ps = ps_state;
-			o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
-			o->q_pump = eha_supply_compensated_flow(&a->sup_comp, o->ps - pr);
-			o->dps = eha_supply_volume_dpdt(beta, a->vol_s, o->q_pump, 0.0, o->q_line);
-		} else {
-			o->q_line = compensated_static(a, pp, &o->ps);
-			o->q_pump = o->q_line;
-		}
-		o->p_in = eha_supply_compensated_input_power(&a->sup_comp, o->ps - pr, o->q_pump, &o->loss_pump);
-		break;
-	case EHA_CVA_SUPPLY_RELIEF:
-		o->ps = ps_state;
-		o->q_line = eha_line_flow(&a->pressure_line, a->nu, a->fluid.density, o->ps - pp);
-		o->q_pump = a->sup_relief.pump_flow;
-		o->q_relief = eha_supply_relief_flow(&a->sup_relief, o->ps - pr);
-		o->p_in = eha_supply_relief_input_power(&a->sup_relief, o->ps - pr, &o->loss_relief);
-		o->loss_pump = o->p_in - (o->ps - pr) * o->q_pump;
-		o->dps = eha_supply_volume_dpdt(beta, a->vol_s, o->q_pump, o->q_relief, o->q_line);
-		break;
-	case EHA_CVA_SUPPLY_NONE:
-		break;
-	}
-}
-
-/* the supply's steady outlet pressure while the consumers draw q (for the initial state) */
-static double supply_steady(const eha_cva *a, double q)
-{
-	const double pr = a->res.pressure;
-	switch (a->supply_kind) {
-	case EHA_CVA_SUPPLY_CONSTANT:
-		return pr + a->sup_const.pressure;
-	case EHA_CVA_SUPPLY_COMPENSATED: {
-		const eha_supply_compensated *s = &a->sup_comp;
-		return pr + eha_supply_compensated_pressure(s, fmin(q, s->q_max));
-	}
-	case EHA_CVA_SUPPLY_RELIEF: {
-		const eha_supply_relief *s = &a->sup_relief;
-		if (!isnan(s->p_initial))
-			return pr + s->p_initial;
-		double p = eha_supply_relief_steady(s, q);
-		return pr + (isnan(p) ? s->relief.p_open : p);
-	}
-	case EHA_CVA_SUPPLY_NONE:
-		break;
-	}
-	return pr;
+	eha_supply_env env;
+	supply_env(a, &env);
+	a->supply_ops->eval(supply_struct(a), &env, ps_state, pp, o);
 }
 
 /* ------------------------------------------------------------ the valve */
 
 static void valve_eval(const eha_cva *a, double xv, double pp, double pt, double pa, double pb, eha_servovalve_flows *f)
 {
-	if (a->valve_kind == EHA_CVA_VALVE_LINEAR)
-		eha_servovalve_linear_flows(&a->sv_lin, xv, pp, pt, pa, pb, f);
-	else
-		eha_servovalve_orifice_flows(&a->sv_orf, a->fluid.density, xv, pp, pt, pa, pb, f);
+	a->valve_ops->flows(valve_struct(a), a->fluid.density, xv, pp, pt, pa, pb, f);
 }
 
 /* controller output u (m) -> valve command (V); sets *limited when the spool
@@ -346,7 +228,9 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	const double pr = a->res.pressure, AA = a->rod.cyl.area, AB = a->rod.cyl.area_b;
 	const double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
 	const eha_spool *sp = spool_of(a);
-	double ps = supply_steady(a, 0.0), pp = ps, pt = pr, pa, pb, xv = 0.0;
+	eha_supply_env env;
+	supply_env(a, &env);
+	double ps = a->supply_ops->initial(supply_struct(a), &env), pp = ps, pt = pr, pa, pb, xv = 0.0;
 	eha_rod_rest_pressures(&a->rod, x0, f_ext, 0.5 * (pp + pt), &pa, &pb);
 	for (int it = 0; it < 30; it++) {
 		eha_servovalve_flows vf;
@@ -381,10 +265,7 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 				break;
 		}
 		valve_eval(a, xv, pp, pt, pa, pb, &vf);
-		if (a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED && !has_supply_state(a))
-			compensated_static(a, pp, &ps);
-		else
-			ps = supply_steady(a, vf.q_p);
+		ps = a->supply_ops->rest(supply_struct(a), &env, vf.q_p, pp);
 		pp = ps - pline_dp(a, vf.q_p);
 		pt = pr + rline_dp(a, vf.q_t);
 	}
@@ -457,7 +338,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double xv = eha_spool_position(sp, uv, &Y[XV]);
 
 	/* flows (m^3/s) */
-	supply_state ss;
+	eha_supply_point ss;
 	supply_eval(a, Y[PS], pp, &ss);
 	double q_ret = eha_line_flow(&a->return_line, a->nu, a->fluid.density, pt - pr);
 	eha_servovalve_flows vf;
@@ -604,6 +485,26 @@ static int cva_event(eha_system *s, double t, double *y, const int *dir)
 	return 0;
 }
 
+/* the parts by slot (system.h): the supply and the valve of their kinds, the cylinder, the lines */
+static const void *cva_component(const eha_system *s, const char *slot, const eha_component_desc **kind)
+{
+	const eha_cva *a = (const eha_cva *)s;
+	const struct { const char *slot; const eha_component_desc *kind; const void *obj; } parts[] = {
+		{ "supply", a->supply_kind, supply_struct(a) },
+		{ "valve", a->valve_kind, valve_struct(a) },
+		{ "cylinder", &eha_cylinder_desc, &a->rod.cyl },
+		{ "pressure_line", &eha_line_desc, &a->pressure_line },
+		{ "return_line", &eha_line_desc, &a->return_line },
+	};
+	for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+		if (strcmp(parts[i].slot, slot) == 0) {
+			*kind = parts[i].kind;
+			return parts[i].obj;
+		}
+	*kind = NULL;
+	return NULL;
+}
+
 static void cva_stored_energy(const eha_system *s, const double *y, double *E)
 {
 	const eha_cva *a = (const eha_cva *)s;
@@ -638,53 +539,21 @@ static int check_combination(eha_cva *a, eha_err *err)
 	    check_part("pressure_line", &eha_line_desc, &a->pressure_line, err) < 0 ||
 	    check_part("return_line", &eha_line_desc, &a->return_line, err) < 0)
 		return -1;
-	switch (a->supply_kind) {
-	case EHA_CVA_SUPPLY_CONSTANT:
-		if (check_part("supply (pressures above the reservoir's)", &eha_supply_constant_desc, &a->sup_const, err) < 0)
-			return -1;
-		a->p_nominal = a->sup_const.pressure;
-		break;
-	case EHA_CVA_SUPPLY_COMPENSATED:
-		if (check_part("supply (pressures above the reservoir's)", &eha_supply_compensated_desc, &a->sup_comp, err) < 0)
-			return -1;
-		a->p_nominal = a->sup_comp.p_set;
-		break;
-	case EHA_CVA_SUPPLY_RELIEF:
-		if (check_part("supply (pressures above the reservoir's)", &eha_supply_relief_desc, &a->sup_relief, err) < 0)
-			return -1;
-		a->p_nominal = a->sup_relief.relief.p_open;
-		break;
-	case EHA_CVA_SUPPLY_NONE:
-	default:
+	/* the supply's and the valve's own checks on the struct their union holds, then the valve's
+	   needs of the assembly */
+	if (a->supply_ops == NULL)
 		return eha_err_set(err, "cva: parameter 'supply' is required: supply.constant, supply.compensated or supply.relief");
-	}
-	const char *valve = eha_cva_valve_name(a->valve_kind);
-	switch (a->valve_kind) {
-	case EHA_CVA_VALVE_LINEAR:
-		if (check_part("valve", &eha_servovalve_linear_desc, &a->sv_lin, err) < 0)
-			return -1;
-		/* q_L = K_q x_v - K_c p_L into A and out of B (Yang eq 16) conserves volume only when both
-		   sides move the same: on a single-rod cylinder the mean pressure would run away */
-		if (a->rod.cyl.area_b != a->rod.cyl.area)
-			return eha_err_set(err, "cva: %s (the load flow q_L of Yang eq 16) needs a symmetric cylinder, 'area_b' = 'area' "
-			                   "(here %g and %g m^2); use servovalve.orifice for a single-rod cylinder",
-			                   valve, a->rod.cyl.area_b, a->rod.cyl.area);
-		a->kq0 = a->sv_lin.flow_gain;
-		break;
-	case EHA_CVA_VALVE_ORIFICE: {
-		if (check_part("valve", &eha_servovalve_orifice_desc, &a->sv_orf, err) < 0)
-			return -1;
-		double k = eha_servovalve_orifice_gain(&a->sv_orf, a->fluid.density);
-		if (!(k > 0.0) || !isfinite(k))
-			return eha_err_set(err, "cva: %s needs 'area_gradient' (> 0 m) or 'rated_flow' (> 0 m^3/s at rated_dp > 0 Pa)", valve);
-		/* no load, each of the two open edges takes half the supply drop */
-		a->kq0 = k * sqrt(0.5 * a->p_nominal);
-		break;
-	}
-	case EHA_CVA_VALVE_NONE:
-	default:
+	if (check_part("supply (pressures above the reservoir's)", a->supply_ops->desc, &a->sup_const, err) < 0)
+		return -1;
+	a->p_nominal = a->supply_ops->nominal(supply_struct(a));
+	if (a->valve_ops == NULL)
 		return eha_err_set(err, "cva: parameter 'valve' is required: servovalve.linear or servovalve.orifice");
-	}
+	if (check_part("valve", a->valve_ops->desc, &a->sv_lin, err) < 0)
+		return -1;
+	eha_err e;
+	if (a->valve_ops->check(valve_struct(a), a->rod.cyl.area, a->rod.cyl.area_b, a->fluid.density, &e) < 0)
+		return eha_err_set(err, "cva: %s", e.msg);
+	a->kq0 = a->valve_ops->flow_gain(valve_struct(a), a->fluid.density, a->p_nominal);
 	if (eha_viscosity_check_temperature(&a->viscosity, a->viscosity.temperature, err) < 0)
 		return -1;
 	eha_viscosity_eval(&a->viscosity, a->viscosity.temperature, a->fluid.density, &a->nu);
@@ -709,32 +578,32 @@ static int check_combination(eha_cva *a, eha_err *err)
 
 int eha_cva_init(eha_cva *a, eha_err *err)
 {
+	a->supply_ops = eha_kind_ops(a->supply_kind, "supply");
+	a->valve_ops = eha_kind_ops(a->valve_kind, "servovalve");
 	if (check_combination(a, err) < 0)
 		return -1;
 	/* the port nodes: each line's volume split between its ends (pi-section) */
 	a->vol_p = a->port_volume + 0.5 * eha_line_volume(&a->pressure_line);
 	a->vol_t = a->port_volume + 0.5 * eha_line_volume(&a->return_line);
-	a->vol_s = 0.0;
-	if (a->supply_kind == EHA_CVA_SUPPLY_RELIEF)
-		a->vol_s = a->sup_relief.volume + 0.5 * eha_line_volume(&a->pressure_line);
-	else if (a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED && !isnan(a->sup_comp.volume))
-		a->vol_s = a->sup_comp.volume + 0.5 * eha_line_volume(&a->pressure_line);
+	/* a supply volume takes the supply's half of the pressure line */
+	double v_supply = a->supply_ops->volume(supply_struct(a));
+	a->vol_s = v_supply > 0.0 ? v_supply + 0.5 * eha_line_volume(&a->pressure_line) : 0.0;
 	eha_rod_setup(&a->rod);
 	int order = eha_spool_order(spool_of(a));
-	int comp = a->supply_kind == EHA_CVA_SUPPLY_COMPENSATED, relief = a->supply_kind == EHA_CVA_SUPPLY_RELIEF;
+	int pump = a->supply_ops->has_pump, relief = a->supply_ops->has_relief;
 
 	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [PP] = 1, [PT] = 1 };
 	keep_s[PS] = has_supply_state(a);
 	keep_s[XV] = order >= 1;
 	keep_s[XVD] = order >= 2;
-	keep_s[Z] = a->rod.friction_type == EHA_FRICTION_LUGRE;
+	keep_s[Z] = a->rod.friction_ops->has_state;
 	keep_s[XI] = a->ctrl.ki > 0.0;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
 		keep_o[i] = 1;
 	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW && !isnan(a->out_gain);
-	keep_o[O_QPUMP] = comp || relief;
+	keep_o[O_QPUMP] = pump;
 	keep_o[O_QRELIEF] = relief;
 	keep_o[O_QEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_o[O_FDAMP] = a->rod.has_damper;
@@ -745,7 +614,7 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)
 		keep_p[i] = 1;
-	keep_p[P_PUMP] = comp || relief;
+	keep_p[P_PUMP] = pump;
 	keep_p[P_RELIEF] = relief;
 	keep_p[P_CEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_p[P_DAMP] = a->rod.has_damper;
@@ -761,6 +630,7 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	a->cls.roots = cva_roots;
 	a->cls.event = cva_event;
 	a->cls.stored_energy = cva_stored_energy;
+	a->cls.component = cva_component;
 	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_cva_output(a, "x");
 	a->cls.out_command = eha_cva_output(a, "x_ref");

@@ -46,12 +46,12 @@
 #include "model/fluid.h"
 #include "model/line.h"
 #include "model/servovalve.h"
+#include "model/servovalve_ops.h"
 #include "model/supply.h"
+#include "model/supply_ops.h"
 #include "system/rod.h"
 #include "system/system.h"
 
-typedef enum { EHA_CVA_SUPPLY_NONE, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_SUPPLY_COMPENSATED, EHA_CVA_SUPPLY_RELIEF } eha_cva_supply;
-typedef enum { EHA_CVA_VALVE_NONE, EHA_CVA_VALVE_LINEAR, EHA_CVA_VALVE_ORIFICE } eha_cva_valve;
 
 typedef struct eha_cva {
 	eha_system base;
@@ -59,22 +59,30 @@ typedef struct eha_cva {
 	eha_layout layout;
 	eha_fluid fluid;
 	eha_viscosity viscosity;       /* at viscosity.temperature, constant over a run */
-	/* the supply: supply_kind says which one is used */
-	eha_cva_supply supply_kind;
-	eha_supply_constant sup_const;
-	eha_supply_compensated sup_comp;
-	eha_supply_relief sup_relief;
+	/* the supply: its kind's record (model/registry.h) says which one the union holds */
+	const eha_component_desc *supply_kind;
+	union {
+		eha_supply_constant sup_const;
+		eha_supply_compensated sup_comp;
+		eha_supply_relief sup_relief;
+	};
 	eha_reservoir res;             /* the tank the return line ends in and the pump draws from */
 	eha_line pressure_line;        /* supply -> valve port P */
 	eha_line return_line;          /* valve port T -> reservoir */
-	/* the servo valve: valve_kind says which one is used */
-	eha_cva_valve valve_kind;
-	eha_servovalve_linear sv_lin;
-	eha_servovalve_orifice sv_orf;
+	/* the servo valve: its kind's record says which one the union holds */
+	const eha_component_desc *valve_kind;
+	union {
+		eha_servovalve_linear sv_lin;
+		eha_servovalve_orifice sv_orf;
+	};
 	double port_volume;            /* fluid volume of each valve port passage, P and T, m^3 (>= 0) */
 	eha_rod rod;                   /* cylinder, friction, damper, load, end stops */
 	eha_pid ctrl;                  /* voltage_gain or flow_gain; none needed open loop */
 	/* derived by eha_cva_init */
+	const eha_supply_ops *supply_ops;      /* the supply's operations (supply_ops.h), from its kind */
+	const eha_servovalve_ops *valve_ops;   /* the valve's (servovalve_ops.h), from its kind; both take
+	                                          the struct their union holds (no pointer into the actuator
+	                                          is kept, so a copied actuator stays valid) */
 	double nu;                     /* kinematic viscosity at the temperature, m^2/s */
 	double vol_p, vol_t, vol_s;    /* port node volumes and supply volume (0: no supply state), m^3 */
 	double kq0;                    /* no-load valve flow gain at the nominal supply, m^2/s */
@@ -94,8 +102,6 @@ typedef struct eha_cva {
 */
 int eha_cva_init(eha_cva *a, eha_err *err);
 
-const char *eha_cva_supply_name(eha_cva_supply k);   /* "supply.constant", ... */
-const char *eha_cva_valve_name(eha_cva_valve k);     /* "servovalve.linear", ... */
 
 /* the index of an output by name in this instance's layout, -1 if absent */
 int eha_cva_output(const eha_cva *a, const char *name);

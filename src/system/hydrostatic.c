@@ -10,6 +10,9 @@
 **   wi            PMSM speed controller integral
 **   eps, eps_r    servopump displacement (fraction of D_max) and its rate state
 **   xi            integral of the position error
+**   dV_acc        liquid the boost accumulator took in since the start (when the
+**                 circuit has one: a change, so that small flows keep their
+**                 precision on a large accumulator)
 ** and each actuator keeps the states its components have (eha_layout).
 ** eval() works on the full vectors; the layout maps them to the solver's.
 **
@@ -22,14 +25,17 @@
 */
 #include "system/hydrostatic.h"
 
+#include "model/registry.h"
+
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, NFULL };
+enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, NFULL };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, NOUT };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, NOUT };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
@@ -65,11 +71,13 @@ static const eha_channel outputs[NOUT] = {
 	[O_XI] = { "error_integral", "m s", "integral of the position error" },
 	[O_GASA] = { "gas_A", "1", "free gas and vapour per liquid volume of side A (cavitation, fluid.h)" },
 	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of side B" },
+	[O_PACC] = { "p_accumulator", "Pa", "pressure of the boost accumulator (gauge)" },
+	[O_VACC] = { "V_accumulator", "m^3", "liquid stored in the boost accumulator" },
 };
 
 enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_SWITCH, P_COND, P_COPPER, P_IRON, P_SLIP, P_STATOR, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
        P_CLEAK, P_CEXT, P_CHECK, P_RELIEF, P_SHUTTLE, P_FRIC, P_DAMP, P_STOPD,
-       P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_GAS, P_BRISTLE, P_STOPK, NPOWER };
+       P_INDUCT, P_ROTOR, P_KIN, P_HYD, P_GAS, P_BRISTLE, P_STOPK, P_ACC, NPOWER };
 
 static const eha_power_term terms[NPOWER] = {
 	[P_ELEC] = { "electrical", EHA_PW_INPUT, EHA_STAGE_DRIVE, "electrical power drawn by the motor drive" },
@@ -102,6 +110,7 @@ static const eha_power_term terms[NPOWER] = {
 	[P_GAS] = { "gas", EHA_PW_STORED, EHA_STAGE_CYLINDER, "p q of the flow that fills or empties free gas and vapour (cavitation)" },
 	[P_BRISTLE] = { "bristle", EHA_PW_STORED, EHA_STAGE_CYLINDER, "LuGre bristle spring energy" },
 	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, EHA_STAGE_CYLINDER, "end stop contact spring energy" },
+	[P_ACC] = { "accumulator_gas", EHA_PW_STORED, EHA_STAGE_LINES, "energy stored in the boost accumulator's gas (gauge basis)" },
 };
 
 const char *eha_hyd_arch_name(eha_hyd_arch arch)
@@ -113,33 +122,30 @@ const char *eha_hyd_arch_name(eha_hyd_arch arch)
 static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
 static double clamp(double v, double lim) { return v > lim ? lim : v < -lim ? -lim : v; }
 
-/* the struct of the pump's kind, which its operations take */
-static const void *pump_struct(const eha_hydrostatic *a)
-{
-	return a->pump_type == EHA_PUMP_MAP ? (const void *)&a->pmap
-	     : a->pump_type == EHA_PUMP_GEAR ? (const void *)&a->gear : (const void *)&a->plin;
-}
+/* the parameters of the pump's and the motor's kinds, which their operations
+   take: the anonymous unions of hydrostatic.h, whose members all sit at the
+   union's address */
+static const void *pump_struct(const eha_hydrostatic *a) { return &a->pmap; }
+static const void *motor_struct(const eha_hydrostatic *a) { return &a->lag2; }
 
 static int is_servo(const eha_hydrostatic *a) { return a->pump_ops->variable; }
 
-/* rotor inertia on the motor shaft (motor and pump, Frischemeier 5.3) */
+/* the motor takes a voltage, not a speed */
+static int voltage_driven(const eha_hydrostatic *a) { return a->motor_ops->input == EHA_MOTOR_VOLTAGE; }
+
+/* rotor inertia on the motor shaft (motor and pump, Frischemeier 5.3); a
+   speed source has none of its own, the pump's is in its shaft power */
 static double shaft_inertia(const eha_hydrostatic *a)
 {
-	double jp = a->pump_ops->inertia(pump_struct(a));
-	switch (a->motor_type) {
-	case EHA_MOTOR_DC: return a->dc.inertia + jp;
-	case EHA_MOTOR_INDUCTION: return a->im.inertia + jp;
-	case EHA_MOTOR_PMSM: return a->pmsm.inertia + jp;
-	case EHA_MOTOR_LAG2: break;
-	}
-	return jp;     /* a speed source: the pump's inertia is in its shaft power */
+	return a->motor_ops->inertia(motor_struct(a)) + a->pump_ops->inertia(pump_struct(a));
 }
 
-/* static torque that holds the shaft (motor and pump break-away) */
+/* static torque that holds the shaft (motor and pump break-away), where the
+   motor has a stuck mode */
 static double shaft_breakaway(const eha_hydrostatic *a)
 {
 	double pump = a->pump_ops->breakaway(pump_struct(a));
-	return a->motor_type == EHA_MOTOR_DC ? a->dc.breakaway + pump : 0.0;
+	return a->motor_ops->stuck_state != NULL ? a->motor_ops->breakaway(motor_struct(a)) + pump : 0.0;
 }
 
 /* full-vector helpers */
@@ -171,37 +177,23 @@ static double pump_speed_for(const eha_hydrostatic *a, double q, double dp)
 /* ------------------------------------------------------------ output stage */
 
 typedef struct drive_cmd {
-	double w_cmd;      /* speed command of a speed-controlled motor, rad/s */
-	double u_cmd;      /* voltage command of a DC motor, V */
+	double cmd;        /* the motor's command: a speed (rad/s) or a voltage (V), motor_ops.h */
 	double eps_cmd;    /* servopump displacement command, fraction of D_max */
 	double q_dem;      /* flow demand (flow gain), m^3/s */
 	int limited;       /* a limit is active */
 } drive_cmd;
 
-/* the motor's speed limit for a speed command */
-static double speed_limit(const eha_hydrostatic *a)
+/* the motor's own command after its drive's limit; sets limited */
+static void request_command(const eha_hydrostatic *a, double cmd, drive_cmd *c)
 {
-	if (a->motor_type == EHA_MOTOR_LAG2)
-		return a->lag2.speed_max;
-	/* the PMSM's drive cannot turn faster than the bus voltage allows: a
-	   command above it only winds up the position controller's integral */
-	if (a->motor_type == EHA_MOTOR_PMSM)
-		return eha_pmsm_no_load_speed(&a->pmsm);
-	return INFINITY;
+	c->cmd = a->motor_ops->command_limit(motor_struct(a), cmd);
+	c->limited |= c->cmd != cmd;
 }
 
-/* a speed request as the motor's command; sets limited */
+/* a speed request as the motor's command (a speed, or the voltage that asks for it) */
 static void request_speed(const eha_hydrostatic *a, double w_req, drive_cmd *c)
 {
-	if (a->motor_type == EHA_MOTOR_DC) {
-		/* the DC motor takes a voltage: the back-EMF of the wanted speed */
-		double u = a->dc.k_m * w_req;
-		c->u_cmd = eha_motor_dc_limit(&a->dc, u);
-		c->limited |= c->u_cmd != u;
-		return;
-	}
-	c->w_cmd = clamp(w_req, speed_limit(a));
-	c->limited |= c->w_cmd != w_req;
+	request_command(a, a->motor_ops->command_for_speed(motor_struct(a), w_req), c);
 }
 
 /* a displacement request (fraction of D_max); sets limited */
@@ -225,8 +217,7 @@ static void output_stage(const eha_hydrostatic *a, double u, double w, double dp
 			request_speed(a, g * u, c);
 			break;
 		case EHA_CTRL_VOLTAGE:
-			c->u_cmd = eha_motor_dc_limit(&a->dc, g * u);
-			c->limited |= c->u_cmd != g * u;
+			request_command(a, g * u, c);
 			break;
 		case EHA_CTRL_DISPLACEMENT:
 			break;   /* refused by init */
@@ -241,7 +232,7 @@ static void output_stage(const eha_hydrostatic *a, double u, double w, double dp
 		if (a->arch == EHA_ARCH_VPVS)
 			request_speed(a, a->motor_speed, c);
 		else
-			c->w_cmd = a->motor_speed;
+			c->cmd = a->motor_speed;
 		return;
 	}
 	c->q_dem = g * u;
@@ -249,7 +240,7 @@ static void output_stage(const eha_hydrostatic *a, double u, double w, double dp
 	if (a->arch == EHA_ARCH_VPVS) {
 		request_speed(a, fmax(fabs(w_full), a->motor_speed), c);
 	} else
-		c->w_cmd = a->motor_speed;
+		c->cmd = a->motor_speed;
 	request_displacement(c, w_full / w_floor);
 }
 
@@ -273,6 +264,10 @@ static void hyd_tolerances(const eha_system *s, double *nominal)
 	full[EPS] = 0.01;               /* of D_max */
 	full[EPSR] = 1.0;               /* 1/s */
 	full[XI] = 1e-3 * stroke;       /* m s */
+	/* the liquid 10 MPa compresses in the circuit's chambers and lines: the
+	   volume precision of the pressures' nominal size */
+	full[DVACC] = (2.0 * (a->rod.cyl.dead_volume + a->rod.cyl.line_volume) + a->rod.cyl.area * stroke) *
+	              full[PA] / a->fluid.bulk_modulus;
 	compress(a, full, nominal);
 }
 
@@ -294,9 +289,20 @@ static double pump_drain(const eha_hydrostatic *a)
 	return a->pump_ops->drain(pump_struct(a));
 }
 
-static void circuit_eval(const eha_hydrostatic *a, double pa, double pb, circuit_flows *f)
+/* the liquid in the accumulator after it took in dv since the start */
+static double acc_liquid(const eha_hydrostatic *a, double dv) { return a->acc_start + dv; }
+
+/* the boost pressure: the reservoir's, or the accumulator's at the liquid it holds (dv: its state) */
+static double boost_pressure(const eha_hydrostatic *a, double dv)
 {
-	const double pr = a->res.pressure, drain = pump_drain(a), dp = pa - pb;
+	return a->has_accumulator ? eha_accumulator_pressure(&a->acc, a->fluid.ambient, acc_liquid(a, dv), NULL)
+	                          : a->res.pressure;
+}
+
+/* the circuit's flows at the side pressures and the boost pressure pr */
+static void circuit_eval(const eha_hydrostatic *a, double pa, double pb, double pr, circuit_flows *f)
+{
+	const double drain = pump_drain(a), dp = pa - pb;
 	f->qd_a = drain * (pa - pr);
 	f->qd_b = drain * (pb - pr);
 	f->qc_a = a->has_check ? eha_check_flow(&a->check, pr - pa) : 0.0;
@@ -336,13 +342,13 @@ static void carry(const eha_hydrostatic *a, double f_net, double p_low, double *
 ** reservoir by what they need.  Bisection on the circuit's net inflow,
 ** which rises as the low side falls (the make-up valves open).
 */
-static double low_side(const eha_hydrostatic *a, double f_net, double v)
+static double low_side(const eha_hydrostatic *a, double f_net, double v, double pr)
 {
-	const double pr = a->res.pressure, dAv = (a->rod.cyl.area - a->rod.cyl.area_b) * v;
+	const double dAv = (a->rod.cyl.area - a->rod.cyl.area_b) * v;
 	double pa, pb;
 	circuit_flows cf;
 	carry(a, f_net, pr, &pa, &pb);
-	circuit_eval(a, pa, pb, &cf);
+	circuit_eval(a, pa, pb, pr, &cf);
 	double net = cf.into_a + cf.into_b - dAv;
 	if (net >= 0.0 || !(a->has_check || a->has_shuttle))
 		return pr;      /* nothing to make up, or no way to: the reservoir's pressure */
@@ -350,7 +356,7 @@ static double low_side(const eha_hydrostatic *a, double f_net, double v)
 	for (int it = 0; it < 200 && hi - lo > 1e-9 * (fabs(pr) + 1.0); it++) {
 		double mid = 0.5 * (lo + hi);
 		carry(a, f_net, mid, &pa, &pb);
-		circuit_eval(a, pa, pb, &cf);
+		circuit_eval(a, pa, pb, pr, &cf);
 		if (cf.into_a + cf.into_b - dAv < 0.0)
 			hi = mid;
 		else
@@ -366,17 +372,21 @@ static double pump_torque_at(const eha_hydrostatic *a, double w, double dp, doub
 	return ps->t_ideal + ps->t_fric;
 }
 
-/* the steady speed of a DC motor at terminal voltage u, carrying the pump at dp */
-static double dc_steady_speed(const eha_hydrostatic *a, double u, double dp, double eps)
+/* the pump as the motor's shaft load at a pressure (motor_ops.h steady_speed) */
+typedef struct shaft_load { const eha_hydrostatic *a; double dp, eps; } shaft_load;
+
+static double shaft_load_torque(void *ctx, double w)
 {
-	const eha_motor_dc *m = &a->dc;
-	double w = u / m->k_m;
+	const shaft_load *l = ctx;
 	pump_state ps;
-	for (int it = 0; it < 50; it++) {
-		double T = pump_torque_at(a, w, dp, eps, &ps) + m->viscous * w + m->friction * sgn(w);
-		w = (u - m->resistance * T / m->k_m) / m->k_m;
-	}
-	return w;
+	return pump_torque_at(l->a, w, l->dp, l->eps, &ps);
+}
+
+/* the motor's steady speed under its command cmd (after the limit), carrying the pump at dp; w a first guess */
+static int steady_speed(const eha_hydrostatic *a, double cmd, double dp, double eps, double *w, eha_err *err)
+{
+	shaft_load l = { a, dp, eps };
+	return a->motor_ops->steady_speed(motor_struct(a), cmd, shaft_load_torque, &l, w, err);
 }
 
 /*
@@ -398,10 +408,11 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	double xref, f_ext;
 	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &xref, &f_ext, err) < 0)
 		return -1;
-	const int servo = is_servo(a), closed = !s->open_loop;
+	const int servo = is_servo(a), closed = !s->open_loop, fixed_speed = a->motor_ops->input == EHA_MOTOR_FIXED;
 	const double AA = a->rod.cyl.area, m = a->rod.load.mass;
 	double x0 = xref, v = 0.0, z = 0.0, pa = 0.0, pb = 0.0, w = 0.0, eps = servo ? 0.0 : 1.0;
 	double cmd0 = s->open_loop ? eha_system_command(s, s->command_fn ? 0.0 : -INFINITY) : 0.0;
+	const double pr = boost_pressure(a, 0.0);    /* the accumulator at its filling pressure */
 	/* a P law rests short of the command, where the load (a spring) may be
 	   another: the state again at the new position until it stays put */
 	for (int pass = 0; pass < 8; pass++) {
@@ -410,30 +421,25 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 		double f_net = f_ext + eha_load_force(&a->rod.load, x0, 0.0);
 		double u0 = 0.0;         /* the position controller's output that holds this state */
 		double w_req = 0.0;      /* the speed the controller must ask for */
-		double u_dc = 0.0;       /* a DC motor's terminal voltage */
+		double m_cmd = 0.0;      /* the motor's command that holds it (a speed or a voltage) */
 		pump_state ps;
 		for (int it = 0; it < 60; it++) {
 			/* the rod in this mode at v, and the force its pressures must carry */
 			a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
 			a->rod.stop = 0;
-			if (a->rod.friction_type == EHA_FRICTION_LUGRE && v != 0.0) {
-				double zd0, zd1;  /* dz/dt is linear in z at a given v: its zero */
-				eha_lugre_eval(&a->rod.lugre, v, 0.0, &zd0);
-				eha_lugre_eval(&a->rod.lugre, v, 1e-6, &zd1);
-				z = -zd0 * 1e-6 / (zd1 - zd0);
-			} else
-				z = 0.0;
+			/* a friction law with a state (LuGre's bristles) in steady sliding at v */
+			z = v != 0.0 ? a->rod.friction_ops->sliding_state(eha_rod_friction_law(&a->rod), v) : 0.0;
 			f_ext = eha_system_load(s, 0.0, x0, v);
 			if (s->fn_failed)
 				return eha_err_set(err, "%s: the load function failed at t = 0 s", arch);
-			double p_low = low_side(a, f_net, v);
+			double p_low = low_side(a, f_net, v, pr);
 			carry(a, f_net, p_low, &pa, &pb);
 			eha_rod_forces rf;
 			eha_rod_eval(&a->rod, x0, v, z, pa, pb, f_ext, &rf);
 			f_net -= m * rf.acc;        /* what the pressures must carry for zero acceleration */
 			double dp = pa - pb;
 			circuit_flows cf;
-			circuit_eval(a, pa, pb, &cf);
+			circuit_eval(a, pa, pb, pr, &cf);
 			double q_need = AA * v - cf.into_a;   /* the pump's net flow into A */
 			if (closed) {
 				/* at rest: the speed (or displacement) that feeds the leakage */
@@ -441,8 +447,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 					w = pump_speed_for(a, q_need, dp);
 				else {
 					w = a->motor_speed;
-					if (a->motor_type == EHA_MOTOR_INDUCTION && it > 0 &&
-					    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
+					if (fixed_speed && it > 0 && steady_speed(a, 0.0, dp, eps, &w, err) < 0)
 						return -1;
 					double w_full = pump_speed_for(a, q_need, dp);
 					if (a->arch == EHA_ARCH_VPVS)
@@ -458,13 +463,10 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 				if (servo) {
 					eps = fmax(-1.0, fmin(1.0, cmd0 / a->plin.displacement));
 					w = a->motor_speed;
-					if (a->motor_type == EHA_MOTOR_INDUCTION &&
-					    eha_induction_steady_speed(&a->im, pump_torque_at(a, w, dp, eps, &ps), &w, err) < 0)
+					if (fixed_speed && steady_speed(a, 0.0, dp, eps, &w, err) < 0)
 						return -1;
-				} else if (a->motor_type == EHA_MOTOR_DC)
-					w = dc_steady_speed(a, eha_motor_dc_limit(&a->dc, cmd0), dp, 1.0);
-				else
-					w = clamp(cmd0, speed_limit(a));
+				} else if (steady_speed(a, a->motor_ops->command_limit(motor_struct(a), cmd0), dp, 1.0, &w, err) < 0)
+					return -1;
 				pump_eval(a, w, dp, eps, sgn(w), &ps);
 				v = (ps.q + cf.into_a) / AA;   /* continuity of side A at constant pressure */
 			}
@@ -483,47 +485,14 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 		full[EPS] = eps;
 
 		/* the motor carrying the pump at w */
-		switch (a->motor_type) {
-		case EHA_MOTOR_LAG2:
-			w_req = w;
-			break;
-		case EHA_MOTOR_DC: {
-			const eha_motor_dc *dm = &a->dc;
-			double Tm = T + dm->viscous * w + dm->friction * sgn(w);
-			full[I] = Tm / dm->k_m;
-			u_dc = dm->resistance * full[I] + dm->k_m * w;
-			full[U] = u_dc;
-			if (dm->i_max > 0.0 && fabs(full[I]) > dm->i_max)
-				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
-				                   "above its %g N m (k_m i_max)", arch, f_ext, Tm, dm->k_m * dm->i_max);
-			w_req = u_dc / dm->k_m;     /* request_speed: the back-EMF of the wanted speed */
-			break;
-		}
-		case EHA_MOTOR_PMSM: {
-			const eha_motor_pmsm *pm = &a->pmsm;
-			full[I] = T / pm->kt;
-			double lo, hi;
-			eha_pmsm_iq_range(pm, w, &lo, &hi);
-			if (full[I] > hi || full[I] < lo)
-				return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: the motor must carry %g N m, "
-				                   "above the %g N m its current limit allows at %g rad/s", arch, f_ext, T,
-				                   pm->kt * (full[I] > 0 ? hi : -lo), w);
-			/* the speed PI: its integral gives that current at zero speed error */
-			if (pm->speed_ki > 0.0) {
-				full[WI] = full[I] / pm->speed_ki;
-				w_req = w;
-			} else
-				w_req = w + full[I] / pm->speed_kp;
-			break;
-		}
-		case EHA_MOTOR_INDUCTION:
-			break;
-		}
+		eha_err why;
+		if (a->motor_ops->hold(motor_struct(a), w, T, &full[WD], &m_cmd, &w_req, &why) < 0)
+			return eha_err_set(err, "%s: no equilibrium under the initial load of %g N: %s", arch, f_ext, why.msg);
 		eha_rod_reset(&a->rod);
 		a->rod.mode = a->rod.hybrid ? (int)sgn(v) : 0;
 		a->shaft = a->shaft_hybrid ? (int)sgn(w) : 0;
-		if (a->shaft_hybrid && a->shaft == 0 && a->motor_type == EHA_MOTOR_DC)
-			full[I] = ps.t_ideal / a->dc.k_m;     /* stuck shaft: the current that balances the pressure */
+		if (a->shaft_hybrid && a->shaft == 0)   /* stuck shaft: the states that balance the pressure */
+			a->motor_ops->stuck_state(motor_struct(a), ps.t_ideal, &full[WD]);
 
 		/* the position controller's output that asks for this drive state */
 		if (closed && !s->sample_fn) {
@@ -537,7 +506,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 					break;
 				}
 				case EHA_CTRL_SPEED: u0 = w_req / g; break;
-				case EHA_CTRL_VOLTAGE: u0 = u_dc / g; break;
+				case EHA_CTRL_VOLTAGE: u0 = m_cmd / g; break;
 				case EHA_CTRL_DISPLACEMENT: break;
 				}
 			} else if (a->out_kind == EHA_CTRL_DISPLACEMENT)
@@ -570,6 +539,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 			break;
 	}
 	full[X] = x0;
+	full[DVACC] = 0.0;
 	s->u_hold = 0.0;
 	compress(a, full, y);
 	if (eha_system_sample(s, 0.0, y, 1) < 0)
@@ -583,11 +553,12 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double Y[NFULL], D_[NFULL] = { 0 };
 	expand(a, y, Y);
 	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], w = Y[W];
-	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
+	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus;
+	const double pr = boost_pressure(a, Y[DVACC]);
 	const double dp = pa - pb;
 
 	/* controller and output stage */
-	drive_cmd dc = { .w_cmd = 0.0, .u_cmd = 0.0, .eps_cmd = 0.0, .q_dem = NAN, .limited = 0 };
+	drive_cmd dc = { .cmd = 0.0, .eps_cmd = 0.0, .q_dem = NAN, .limited = 0 };
 	double cmd = eha_system_command(s, t);
 	double xref = NAN, e = 0.0, u = NAN;
 	if (s->open_loop) {
@@ -597,11 +568,9 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 			if (a->arch == EHA_ARCH_VPVS)
 				request_speed(a, a->motor_speed, &dc);
 			else
-				dc.w_cmd = a->motor_speed;
-		} else if (a->motor_type == EHA_MOTOR_DC)
-			dc.u_cmd = eha_motor_dc_limit(&a->dc, cmd);
-		else
-			dc.w_cmd = clamp(cmd, speed_limit(a));
+				dc.cmd = a->motor_speed;
+		} else
+			dc.cmd = a->motor_ops->command_limit(motor_struct(a), cmd);
 	} else {
 		xref = cmd;
 		e = xref - x;
@@ -628,62 +597,18 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double t_pump = ps.t_ideal + ps.t_fric;
 
 	/* the motor */
-	double t_motor = 0.0, p_elec = 0.0, p_stage = 0.0, p_copper = 0.0, p_mfric = 0.0, p_induct = 0.0;
-	double p_iron = 0.0, p_switch = 0.0, p_cond = 0.0, p_slip_loss = 0.0, p_stator_loss = 0.0;
-	double wdot = 0.0;
-	switch (a->motor_type) {
-	case EHA_MOTOR_LAG2:
-		wdot = Y[WD];
-		D_[WD] = eha_motor_lag2_accel(&a->lag2, w, Y[WD], dc.w_cmd);
-		break;
-	case EHA_MOTOR_DC: {
-		const eha_motor_dc *m = &a->dc;
-		double i = Y[I], uv = Y[U];
-		double u_lim = eha_motor_dc_current_limit(m, dc.u_cmd, w);
-		if (u_lim != dc.u_cmd && e * u > 0.0)
-			windup = a->ctrl.anti_windup > 0.5;
-		D_[U] = (u_lim - uv) / m->t_pwm;
-		D_[I] = eha_motor_dc_current_rate(m, uv, i, w);
-		t_motor = m->k_m * i;
-		double t_mfric = m->viscous * w + m->friction * dir;
-		if (a->shaft_hybrid && a->shaft == 0) {
-			wdot = 0.0;             /* stuck: w is exactly 0 */
-			t_mfric = 0.0;
-		} else
-			wdot = (t_motor - t_pump - t_mfric) / shaft_inertia(a);
-		p_elec = eha_motor_dc_input(m, uv * i);
-		p_stage = p_elec - uv * i;
-		p_copper = m->resistance * i * i;
-		p_induct = m->inductance * i * D_[I];
-		p_mfric = t_mfric * w;
-		break;
-	}
-	case EHA_MOTOR_INDUCTION: {
-		/* on its stationary curve, friction included (Frischemeier 5.4) */
-		double p_slip, p_stator;
-		t_motor = eha_induction_power(&a->im, w, &p_elec, &p_slip, &p_stator);
-		wdot = (t_motor - t_pump) / shaft_inertia(a);
-		p_slip_loss = p_slip;
-		p_stator_loss = p_stator;
-		break;
-	}
-	case EHA_MOTOR_PMSM: {
-		/* speed PI and current lag of the vector control (i_d = 0), Yang eqs 29-35 */
-		const eha_motor_pmsm *m = &a->pmsm;
-		double iq = Y[I];
-		eha_pmsm_control(m, dc.w_cmd, w, Y[WI], iq, &D_[WI], &D_[I]);
-		t_motor = eha_pmsm_torque(m, 0.0, iq);
-		wdot = (t_motor - t_pump) / shaft_inertia(a);
-		eha_pmsm_losses(m, w, iq, &p_copper, &p_iron, &p_switch, &p_cond);
-		p_elec = t_motor * w + p_copper + p_iron + p_switch + p_cond;
-		break;
-	}
-	}
+	eha_motor_in mi = { .w = w, .cmd = dc.cmd, .t_load = t_pump, .j_load = a->pump_ops->inertia(pump_struct(a)),
+	                    .dir = dir, .stuck = a->shaft_hybrid && a->shaft == 0 };
+	eha_motor_out mo = { 0 };
+	a->motor_ops->eval(motor_struct(a), &Y[WD], &mi, &D_[WD], &mo);
+	if (mo.limited && e * u > 0.0)
+		windup = a->ctrl.anti_windup > 0.5;
+	const double t_motor = mo.t_motor, wdot = mo.wdot;
 	D_[W] = wdot;
 
 	/* flows (m^3/s) */
 	circuit_flows cf;
-	circuit_eval(a, pa, pb, &cf);
+	circuit_eval(a, pa, pb, pr, &cf);
 	const double qd_a = cf.qd_a, qd_b = cf.qd_b, qc_a = cf.qc_a, qc_b = cf.qc_b, qr_ab = cf.qr_ab, qr_ba = cf.qr_ba;
 	const double qs_a = cf.qs_a, qs_b = cf.qs_b, qe_a = cf.qe_a, qe_b = cf.qe_b, q_cl = cf.q_cl;
 	double q_a = ps.q + cf.into_a;
@@ -710,6 +635,9 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	D_[PB] = (q_b + AB * v) / (vb * (1.0 / beta + cb));
 	D_[Z] = rf.zd;
 	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
+	/* the accumulator takes what the make-up valves do not draw and the drain returns */
+	const double q_boost = qc_a + qc_b + qs_a + qs_b - qd_a - qd_b;     /* from the boost source into the circuit */
+	D_[DVACC] = a->has_accumulator ? -q_boost : 0.0;
 	compress(a, D_, ydot);
 	if (out == NULL && pw == NULL)
 		return 0;
@@ -718,19 +646,19 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		double full[NPOWER] = { 0 };
 		eha_rod_power rp;
 		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
-		full[P_ELEC] = p_elec;
-		/* a speed source also accelerates the pump's rotor */
-		full[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2 ? (t_pump + shaft_inertia(a) * wdot) * w : 0.0;
-		full[P_RES] = pr * (qc_a + qc_b + qs_a + qs_b - qd_a - qd_b);
+		full[P_ELEC] = mo.pw[EHA_MT_ELECTRICAL];
+		full[P_SHAFT] = mo.pw[EHA_MT_SHAFT];   /* a speed source also accelerates the pump's rotor */
+		full[P_RES] = pr * q_boost;
+		full[P_ACC] = pr * D_[DVACC];      /* dE/dt = p q into the gas (accumulator.h (5)) */
 		full[P_LOAD] = rp.load;
-		full[P_STAGE] = p_stage;
-		full[P_SWITCH] = p_switch;
-		full[P_COND] = p_cond;
-		full[P_COPPER] = p_copper;
-		full[P_IRON] = p_iron;
-		full[P_SLIP] = p_slip_loss;
-		full[P_STATOR] = p_stator_loss;
-		full[P_MFRIC] = p_mfric;
+		full[P_STAGE] = mo.pw[EHA_MT_STAGE];
+		full[P_SWITCH] = mo.pw[EHA_MT_SWITCH];
+		full[P_COND] = mo.pw[EHA_MT_COND];
+		full[P_COPPER] = mo.pw[EHA_MT_COPPER];
+		full[P_IRON] = mo.pw[EHA_MT_IRON];
+		full[P_SLIP] = mo.pw[EHA_MT_SLIP];
+		full[P_STATOR] = mo.pw[EHA_MT_STATOR];
+		full[P_MFRIC] = mo.pw[EHA_MT_FRICTION];
 		full[P_PFRIC] = ps.t_fric * w;
 		full[P_PLEAK] = ps.q_leak * dp;
 		full[P_DRAIN] = qd_a * (pa - pr) + qd_b * (pb - pr);
@@ -742,7 +670,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_FRIC] = rp.friction;
 		full[P_DAMP] = rp.damper;
 		full[P_STOPD] = rp.end_stop;
-		full[P_INDUCT] = p_induct;
+		full[P_INDUCT] = mo.pw[EHA_MT_INDUCTANCE];
 		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
 		full[P_KIN] = rp.kinetic;
 		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
@@ -761,7 +689,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_PB] = pb;
 		full[O_DP] = dp;
 		full[O_W] = w;
-		full[O_WCMD] = dc.w_cmd;
+		full[O_WCMD] = dc.cmd;
 		full[O_UCTRL] = u;
 		full[O_QDEM] = dc.q_dem;
 		full[O_UMOT] = Y[U];
@@ -787,6 +715,8 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_XI] = Y[XI];
 		full[O_GASA] = gas_a;
 		full[O_GASB] = gas_b;
+		full[O_PACC] = pr;
+		full[O_VACC] = acc_liquid(a, Y[DVACC]);
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
 	}
@@ -799,10 +729,10 @@ static void driving(eha_hydrostatic *a, double t, const double *Y, double *f_res
 	double x = Y[X], pa = Y[PA], pb = Y[PB];
 	*f_rest = eha_rod_drive_at_rest(&a->rod, x, pa, pb, eha_system_load(&a->base, t, x, 0.0));
 	*t_rest = 0.0;
-	if (a->motor_type == EHA_MOTOR_DC) {
+	if (a->shaft_hybrid) {
 		pump_state ps;
 		pump_eval(a, 0.0, pa - pb, is_servo(a) ? Y[EPS] : 1.0, 0.0, &ps);
-		*t_rest = a->dc.k_m * Y[I] - ps.t_ideal;
+		*t_rest = a->motor_ops->rest_torque(motor_struct(a), &Y[WD]) - ps.t_ideal;
 	}
 }
 
@@ -818,6 +748,8 @@ static int hyd_roots(eha_system *s, double t, const double *y, double *g)
 	eha_rod_roots(&a->rod, Y[X], Y[V], f_rest, g);
 	if (a->shaft_hybrid)
 		eha_stick_roots(a->shaft, t_rest, Y[W], shaft_breakaway(a), &g[a->root_shaft]);
+	if (a->has_accumulator)
+		g[a->root_acc] = acc_liquid(a, Y[DVACC]);      /* the accumulator runs dry */
 	return 0;
 }
 
@@ -830,6 +762,13 @@ static int hyd_event(eha_system *s, double t, double *y, const int *dir)
 		return -1;
 	double Y[NFULL], f_rest = 0.0, t_rest = 0.0;
 	expand(a, y, Y);
+	/* an empty accumulator cannot make up the circuit's losses: the low side
+	   would fall to the vapour pressure, which a design must not rely on */
+	if (a->has_accumulator && dir != NULL && dir[a->root_acc] < 0) {
+		snprintf(s->stop_reason, sizeof s->stop_reason, "the boost accumulator ran dry (it held %.4g cm^3 at %.4g MPa "
+		         "at the start)", 1e6 * a->acc_start, a->acc.pressure * 1e-6);
+		return -1;
+	}
 	if (a->rod.hybrid || a->shaft_hybrid)
 		driving(a, t, Y, &f_rest, &t_rest);
 	eha_rod_event(&a->rod, dir, f_rest, &Y[V]);
@@ -851,9 +790,33 @@ static void hyd_stored_energy(const eha_system *s, const double *y, double *E)
 		full[i] = NAN;
 	eha_rod_stored(&a->rod, Y[X], Y[V], Y[Z], &full[P_KIN], &full[P_BRISTLE], &full[P_STOPK]);
 	full[P_ROTOR] = 0.5 * shaft_inertia(a) * Y[W] * Y[W];
-	full[P_INDUCT] = a->motor_type == EHA_MOTOR_DC ? 0.5 * a->dc.inductance * Y[I] * Y[I] : 0.0;
+	full[P_INDUCT] = a->motor_ops->stored ? a->motor_ops->stored(motor_struct(a), &Y[WD]) : 0.0;
+	full[P_ACC] = a->has_accumulator ? eha_accumulator_energy(&a->acc, a->fluid.ambient, acc_liquid(a, Y[DVACC])) : 0.0;
 	for (int k = 0; k < a->layout.npower; k++)
 		E[k] = full[a->layout.pw[k]];
+}
+
+static const void *hyd_component(const eha_system *s, const char *slot, const eha_component_desc **kind)
+{
+	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
+	if (strcmp(slot, "motor") == 0) {
+		*kind = a->motor_kind;
+		return motor_struct(a);
+	}
+	if (strcmp(slot, "pump") == 0) {
+		*kind = a->pump_kind;
+		return pump_struct(a);
+	}
+	if (strcmp(slot, "cylinder") == 0) {
+		*kind = &eha_cylinder_desc;
+		return &a->rod.cyl;
+	}
+	if (strcmp(slot, "accumulator") == 0 && a->has_accumulator) {
+		*kind = &eha_accumulator_desc;
+		return &a->acc;
+	}
+	*kind = NULL;
+	return NULL;
 }
 
 /* ------------------------------------------------------------ assembly */
@@ -866,26 +829,28 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 		return eha_err_set(err, "%s: a servopump (pump.servo) needs architecture \"vpfs\" or \"vpvs\"", arch);
 	if (a->arch != EHA_ARCH_FPVS && !servo)
 		return eha_err_set(err, "%s: this architecture varies the displacement: it needs pump.servo", arch);
-	if (!servo && a->motor_type == EHA_MOTOR_INDUCTION)
-		return eha_err_set(err, "%s: motor.induction runs at a fixed speed; with a fixed pump use architecture \"vpfs\" "
-		                   "and pump.servo", arch);
-	if (a->arch == EHA_ARCH_VPVS && a->motor_type == EHA_MOTOR_INDUCTION)
-		return eha_err_set(err, "%s: motor.induction cannot vary its speed; use \"vpfs\", or a speed-controlled "
-		                   "motor (motor.lag2, motor.pmsm)", arch);
-	if (a->motor_type == EHA_MOTOR_INDUCTION && !(a->motor_speed > 0.0))
-		a->motor_speed = a->im.w_syn;   /* the speed the displacement command is scaled with */
-	if (servo && a->motor_type == EHA_MOTOR_DC)
-		return eha_err_set(err, "%s: a DC motor under a servopump needs a speed controller; use motor.lag2 "
-		                   "(a speed-controlled motor) or drive it from fpvs", arch);
+	const eha_motor_ops *mo = a->motor_ops;
+	const char *motor = a->motor_kind->name;
+	if (!servo && mo->input == EHA_MOTOR_FIXED)
+		return eha_err_set(err, "%s: %s runs at a fixed speed; with a fixed pump use architecture \"vpfs\" "
+		                   "and pump.servo", arch, motor);
+	if (a->arch == EHA_ARCH_VPVS && mo->input == EHA_MOTOR_FIXED)
+		return eha_err_set(err, "%s: %s cannot vary its speed; use \"vpfs\", or a speed-controlled "
+		                   "motor (motor.lag2, motor.pmsm)", arch, motor);
+	if (mo->input == EHA_MOTOR_FIXED && !(a->motor_speed > 0.0))
+		a->motor_speed = mo->base_speed(motor_struct(a));   /* the speed the displacement command is scaled with */
+	if (servo && mo->input == EHA_MOTOR_VOLTAGE)
+		return eha_err_set(err, "%s: a voltage-driven motor (%s) under a servopump needs a speed controller; use "
+		                   "motor.lag2 (a speed-controlled motor) or drive it from fpvs", arch, motor);
 	if (servo && !(a->motor_speed > 0.0))
 		return eha_err_set(err, "%s: 'motor_speed' (the %s motor speed, rad/s) is required and must be > 0",
 		                   arch, a->arch == EHA_ARCH_VPFS ? "constant" : "least");
-	if (servo && a->motor_type == EHA_MOTOR_LAG2 && a->motor_speed > a->lag2.speed_max)
-		return eha_err_set(err, "%s: 'motor_speed' = %g rad/s is above the motor's speed_max = %g rad/s",
-		                   arch, a->motor_speed, a->lag2.speed_max);
+	if (servo && mo->input == EHA_MOTOR_SPEED && a->motor_speed > mo->speed_max(motor_struct(a)))
+		return eha_err_set(err, "%s: 'motor_speed' = %g rad/s is above the motor's speed limit = %g rad/s (%s)",
+		                   arch, a->motor_speed, mo->speed_max(motor_struct(a)), motor);
 	a->out_kind = eha_pid_output(&a->ctrl, &a->out_gain);
 	const char *gain = eha_ctrl_output_name(a->out_kind);
-	if (a->out_kind == EHA_CTRL_VOLTAGE && a->motor_type != EHA_MOTOR_DC)
+	if (a->out_kind == EHA_CTRL_VOLTAGE && !voltage_driven(a))
 		return eha_err_set(err, "%s: control.%s needs a DC motor (motor.dc); this motor takes a speed", arch, gain);
 	if (a->out_kind == EHA_CTRL_DISPLACEMENT && !servo)
 		return eha_err_set(err, "%s: control.%s needs a servopump (pump.servo)", arch, gain);
@@ -904,44 +869,42 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 	return 0;
 }
 
-/* the operations of each pump kind and the struct each takes */
-static const eha_pump_ops *const pump_ops_of[] = {
-	[EHA_PUMP_MAP] = &eha_pump_map_ops, [EHA_PUMP_LINEAR] = &eha_pump_linear_ops,
-	[EHA_PUMP_SERVO] = &eha_pump_servo_ops, [EHA_PUMP_GEAR] = &eha_pump_gear_ops,
-};
-
-
 int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 {
-	if (!((unsigned)a->pump_type < sizeof pump_ops_of / sizeof pump_ops_of[0]))
-		return eha_err_set(err, "%s: unknown pump kind %d", eha_hyd_arch_name(a->arch), (int)a->pump_type);
-	a->pump_ops = pump_ops_of[a->pump_type];
+	const char *arch = eha_hyd_arch_name(a->arch);
+	a->pump_ops = eha_kind_ops(a->pump_kind, "pump");
+	a->motor_ops = eha_kind_ops(a->motor_kind, "motor");
+	if (a->pump_ops == NULL)
+		return eha_err_set(err, "%s: the pump is not a pump kind (%s)", arch, a->pump_kind ? a->pump_kind->name : "none");
+	if (a->motor_ops == NULL)
+		return eha_err_set(err, "%s: the motor is not a motor kind (%s)", arch, a->motor_kind ? a->motor_kind->name : "none");
 	if (check_combination(a, err) < 0)
 		return -1;
-	int servo = is_servo(a), dcm = a->motor_type == EHA_MOTOR_DC;
+	const eha_motor_ops *mo = a->motor_ops;
+	int servo = is_servo(a);
 	eha_rod_setup(&a->rod);
-	a->shaft_hybrid = dcm && shaft_breakaway(a) > 0.0;
+	a->shaft_hybrid = shaft_breakaway(a) > 0.0;
 	int nroots = eha_rod_nroots(&a->rod);
 	a->root_shaft = a->shaft_hybrid ? nroots : -1;
 	nroots += a->shaft_hybrid ? 2 : 0;
+	a->root_acc = a->has_accumulator ? nroots++ : -1;
+	a->acc_start = a->has_accumulator ? eha_accumulator_start_volume(&a->acc, a->fluid.ambient) : 0.0;
 
 	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [W] = 1 };
-	keep_s[Z] = a->rod.friction_type == EHA_FRICTION_LUGRE;
-	keep_s[WD] = a->motor_type == EHA_MOTOR_LAG2;
-	int pmsm = a->motor_type == EHA_MOTOR_PMSM, im = a->motor_type == EHA_MOTOR_INDUCTION;
-	keep_s[I] = dcm || pmsm;
-	keep_s[U] = dcm;
-	keep_s[WI] = pmsm;
+	keep_s[Z] = a->rod.friction_ops->has_state;
+	for (int k = 0; k < EHA_MS_COUNT; k++)       /* the motor's states: WD, I, U, WI */
+		keep_s[WD + k] = (mo->states & EHA_MS_BIT(k)) != 0;
 	keep_s[EPS] = keep_s[EPSR] = servo;
 	keep_s[XI] = a->ctrl.ki > 0.0;
+	keep_s[DVACC] = a->has_accumulator;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
 		keep_o[i] = 1;
-	keep_o[O_WCMD] = !dcm && !im;
-	keep_o[O_UMOT] = dcm;
-	keep_o[O_IMOT] = dcm || pmsm;
-	keep_o[O_TMOT] = dcm || pmsm || im;
+	keep_o[O_WCMD] = mo->input == EHA_MOTOR_SPEED;
+	keep_o[O_UMOT] = keep_s[U];
+	keep_o[O_IMOT] = keep_s[I];
+	keep_o[O_TMOT] = !mo->speed_source;
 	keep_o[O_DISP] = keep_o[O_DISPCMD] = servo;
 	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW;
 	keep_o[O_QSHUTTLE] = a->has_shuttle;
@@ -949,21 +912,28 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	keep_o[O_FDAMP] = a->rod.has_damper;
 	keep_o[O_Z] = keep_s[Z];
 	keep_o[O_XI] = keep_s[XI];
+	keep_o[O_PACC] = keep_o[O_VACC] = a->has_accumulator;
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)
 		keep_p[i] = 1;
-	keep_p[P_ELEC] = dcm || pmsm || im;
-	keep_p[P_STAGE] = keep_p[P_MFRIC] = keep_p[P_INDUCT] = dcm;
-	keep_p[P_COPPER] = dcm || pmsm;
-	keep_p[P_IRON] = keep_p[P_SWITCH] = keep_p[P_COND] = pmsm;
-	keep_p[P_SLIP] = keep_p[P_STATOR] = im;
-	keep_p[P_SHAFT] = a->motor_type == EHA_MOTOR_LAG2;
+	/* the motor's terms: the ledger row of each of motor_ops.h's */
+	static const int motor_term[EHA_MT_COUNT] = {
+		[EHA_MT_ELECTRICAL] = P_ELEC, [EHA_MT_SHAFT] = P_SHAFT, [EHA_MT_STAGE] = P_STAGE,
+		[EHA_MT_SWITCH] = P_SWITCH, [EHA_MT_COND] = P_COND, [EHA_MT_COPPER] = P_COPPER, [EHA_MT_IRON] = P_IRON,
+		[EHA_MT_SLIP] = P_SLIP, [EHA_MT_STATOR] = P_STATOR, [EHA_MT_FRICTION] = P_MFRIC,
+		[EHA_MT_INDUCTANCE] = P_INDUCT,
+	};
+	for (int k = 0; k < EHA_MT_COUNT; k++)
+		keep_p[motor_term[k]] = (mo->terms & EHA_MT_BIT(k)) != 0;
 	keep_p[P_ROTOR] = shaft_inertia(a) > 0.0;
 	keep_p[P_CEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_p[P_SHUTTLE] = a->has_shuttle;
 	keep_p[P_DAMP] = a->rod.has_damper;
 	keep_p[P_BRISTLE] = keep_s[Z];
+	/* the boost source: a reservoir's pressure is an input, an accumulator's gas a store */
+	keep_p[P_RES] = !a->has_accumulator;
+	keep_p[P_ACC] = a->has_accumulator;
 
 	memset(&a->cls, 0, sizeof a->cls);
 	a->cls.architecture = eha_hyd_arch_name(a->arch);
@@ -974,6 +944,7 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	a->cls.roots = hyd_roots;
 	a->cls.event = hyd_event;
 	a->cls.stored_energy = hyd_stored_energy;
+	a->cls.component = hyd_component;
 	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_hydrostatic_output(a, "x");
 	a->cls.out_command = eha_hydrostatic_output(a, "x_ref");

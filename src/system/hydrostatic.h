@@ -23,11 +23,13 @@
 #ifndef EHA_HYDROSTATIC_H
 #define EHA_HYDROSTATIC_H
 
+#include "model/accumulator.h"
 #include "model/controller.h"
 #include "model/fluid.h"
 #include "model/motor.h"
 #include "model/motor_dc.h"
 #include "model/motor_induction.h"
+#include "model/motor_ops.h"
 #include "model/motor_pmsm.h"
 #include "model/pump.h"
 #include "model/pump_gear.h"
@@ -35,12 +37,9 @@
 #include "model/supply.h"
 #include "model/valve.h"
 #include "system/rod.h"
-#include "system/rod.h"
 #include "system/system.h"
 
 typedef enum { EHA_ARCH_FPVS, EHA_ARCH_VPFS, EHA_ARCH_VPVS } eha_hyd_arch;
-typedef enum { EHA_MOTOR_LAG2, EHA_MOTOR_DC, EHA_MOTOR_INDUCTION, EHA_MOTOR_PMSM } eha_motor_type;
-typedef enum { EHA_PUMP_MAP, EHA_PUMP_LINEAR, EHA_PUMP_SERVO, EHA_PUMP_GEAR } eha_pump_type;
 
 typedef struct eha_hydrostatic {
 	eha_system base;
@@ -49,15 +48,22 @@ typedef struct eha_hydrostatic {
 	eha_hyd_arch arch;
 	eha_fluid fluid;
 	eha_viscosity viscosity;       /* the oil's viscosity at its temperature (gear pump losses) */
-	eha_motor_type motor_type;
-	eha_motor_lag2 lag2;
-	eha_motor_dc dc;
-	eha_motor_induction im;
-	eha_motor_pmsm pmsm;
-	eha_pump_type pump_type;
-	eha_pump_map pmap;
-	eha_pump_linear plin;          /* pump.linear and pump.servo */
-	eha_pump_gear gear;
+	/* the motor and the pump: each its kind's record (model/registry.h), and
+	   the parameters of that kind in a union (every member at the union's
+	   address, which the kind's operations take) */
+	const eha_component_desc *motor_kind;
+	union {
+		eha_motor_lag2 lag2;
+		eha_motor_dc dc;
+		eha_motor_induction im;
+		eha_motor_pmsm pmsm;
+	};
+	const eha_component_desc *pump_kind;
+	union {
+		eha_pump_map pmap;
+		eha_pump_linear plin;      /* pump.linear and pump.servo */
+		eha_pump_gear gear;
+	};
 	eha_rod rod;                   /* cylinder, friction, damper, load, end stops */
 	eha_relief relief;
 	int has_relief;
@@ -65,17 +71,20 @@ typedef struct eha_hydrostatic {
 	int has_check;
 	eha_shuttle shuttle;
 	int has_shuttle;
-	eha_reservoir res;
+	eha_reservoir res;             /* the boost source, unless the circuit has an accumulator: */
+	eha_accumulator acc;           /* then it draws from and returns to the accumulator */
+	int has_accumulator;
 	eha_pid ctrl;
 	double motor_speed;            /* vpfs: the constant speed; vpvs: the least speed; rad/s */
 	/* the shaft's modes, switched at roots (the rod has its own) */
 	int shaft;                     /* motor shaft with break-away torque: 0 stuck, +1/-1 */
 	int shaft_hybrid;              /* whether those modes exist */
 	int root_shaft;                /* index of its first root (after the rod's) */
+	int root_acc;                  /* the accumulator's root (it runs dry), -1 without one */
+	double acc_start;              /* the liquid in the accumulator at the start, m^3 */
 	/* derived */
-	const eha_pump_ops *pump_ops;  /* the pump's operations (pump_ops.h), from pump_type; they take
-	                                  the struct of that kind (pmap, plin or gear: no pointer is kept,
-	                                  so a copied actuator stays valid) */
+	const eha_pump_ops *pump_ops;  /* the kinds' operations (pump_ops.h, motor_ops.h); they take the */
+	const eha_motor_ops *motor_ops; /* unions above (no pointer into the struct is kept: a copy stays valid) */
 	eha_ctrl_output out_kind;
 	double out_gain;
 	double mu;                     /* dynamic viscosity at the fluid's temperature, Pa s */

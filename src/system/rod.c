@@ -3,13 +3,23 @@
 */
 #include "system/rod.h"
 
+#include "model/registry.h"
+
 #include <math.h>
 
 static double sgn(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
 
+/* the static force that holds the rod in its stuck mode (dry friction) */
+static double breakaway(const eha_rod *r)
+{
+	return r->friction_ops->breakaway(eha_rod_friction_law(r));
+}
+
 void eha_rod_setup(eha_rod *r)
 {
-	r->hybrid = r->friction_type == EHA_FRICTION_DRY && r->dry.breakaway > 0.0;
+	const eha_friction_ops *ops = eha_kind_ops(r->friction_kind, "friction");
+	r->friction_ops = ops != NULL ? ops : &eha_friction_none_ops;    /* no law: no friction */
+	r->hybrid = breakaway(r) > 0.0;
 }
 
 int eha_rod_nroots(const eha_rod *r)
@@ -30,28 +40,19 @@ void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, dou
 	f->f_stop = eha_cylinder_stop_force(&r->cyl, r->stop, x, v);
 	f->f_damp = r->has_damper ? eha_damper_force(&r->damper, v) : 0.0;
 	f->f_drive = r->cyl.area * pa - r->cyl.area_b * pb - f->f_load - f->f_stop - f->f_damp;
-	f->f_fric = 0.0;
-	f->zd = 0.0;
 	int stuck = r->hybrid && r->mode == 0;
-	switch (r->friction_type) {
-	case EHA_FRICTION_LUGRE:
-		f->f_fric = eha_lugre_eval(&r->lugre, v, z, &f->zd);
-		break;
-	case EHA_FRICTION_DRY:
-		/* stuck: friction takes whatever drives; sliding: the law in the mode's direction */
-		if (stuck)
+	if (stuck) {
+		/* stuck: friction takes whatever drives */
+		f->f_fric = f->f_drive;
+		f->zd = 0.0;
+	} else {
+		/* sliding: the law in the mode's direction (with stick/slip modes), else in v's */
+		double dir = r->hybrid ? (double)r->mode : sgn(v);
+		f->f_fric = r->friction_ops->force(eha_rod_friction_law(r), v, z, dir, &f->zd);
+		/* just released (v not yet in the mode's direction): friction
+		   cannot exceed what drives, or it would push the rod backwards */
+		if (r->hybrid && r->mode * v <= 0.0 && fabs(f->f_fric) > fabs(f->f_drive))
 			f->f_fric = f->f_drive;
-		else if (r->hybrid) {
-			f->f_fric = eha_dry_slip_force(&r->dry, v, (double)r->mode);
-			/* just released (v not yet in the mode's direction): friction
-			   cannot exceed what drives, or it would push the rod backwards */
-			if (r->mode * v <= 0.0 && fabs(f->f_fric) > fabs(f->f_drive))
-				f->f_fric = f->f_drive;
-		} else
-			f->f_fric = eha_dry_slip_force(&r->dry, v, sgn(v));
-		break;
-	case EHA_FRICTION_NONE:
-		break;
 	}
 	f->xdot = stuck ? 0.0 : v;
 	f->acc = stuck ? 0.0 : (f->f_drive - f->f_fric) / r->load.mass;
@@ -60,7 +61,7 @@ void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, dou
 void eha_rod_power_terms(const eha_rod *r, double v, double z, const eha_rod_forces *f, eha_rod_power *p)
 {
 	/* LuGre: sigma0 z dz/dt is the bristle spring's, the rest of F v dissipates */
-	double s0z = r->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_sigma0(&r->lugre, z) * z : 0.0;
+	double s0z = r->friction_ops->spring(eha_rod_friction_law(r), z);
 	p->load = f->f_load * v;
 	p->friction = f->f_fric * v - s0z * f->zd;
 	p->damper = f->f_damp * v;
@@ -87,7 +88,7 @@ void eha_rod_roots(const eha_rod *r, double x, double v, double f_rest, double *
 	g[1] = x - r->cyl.x_min;
 	if (!r->hybrid)
 		return;
-	eha_stick_roots(r->mode, f_rest, v, r->dry.breakaway, &g[2]);
+	eha_stick_roots(r->mode, f_rest, v, breakaway(r), &g[2]);
 }
 
 void eha_stick_roots(int mode, double drive, double v, double fb, double *g)
@@ -125,13 +126,13 @@ void eha_rod_event(eha_rod *r, const int *dir, double f_rest, double *v)
 	/* at rest: exactly zero velocity (a stuck rod keeps it; at the zero of
 	   a sliding one it crossed it), then stick, slide or reverse */
 	*v = 0.0;
-	r->mode = eha_stick_next(r->mode, f_rest, r->dry.breakaway);
+	r->mode = eha_stick_next(r->mode, f_rest, breakaway(r));
 }
 
 void eha_rod_stored(const eha_rod *r, double x, double v, double z, double *kinetic, double *bristle, double *stop_spring)
 {
 	*kinetic = 0.5 * r->load.mass * v * v;
-	*bristle = r->friction_type == EHA_FRICTION_LUGRE ? eha_lugre_energy(&r->lugre, z) : 0.0;
+	*bristle = r->friction_ops->energy(eha_rod_friction_law(r), z);
 	double d = r->stop > 0 ? x - r->cyl.x_max : r->stop < 0 ? x - r->cyl.x_min : 0.0;
 	*stop_spring = 0.5 * r->cyl.stop_stiffness * d * d;
 }

@@ -18,15 +18,20 @@
 
 #include "model/cylinder.h"
 #include "model/friction.h"
+#include "model/friction_ops.h"
 #include "model/load.h"
-
-typedef enum { EHA_FRICTION_NONE, EHA_FRICTION_LUGRE, EHA_FRICTION_DRY } eha_friction_type;
 
 typedef struct eha_rod {
 	eha_cylinder cyl;
-	eha_friction_type friction_type;
-	eha_lugre lugre;
-	eha_dry_friction dry;
+	const eha_component_desc *friction_kind;   /* the law's record (model/registry.h), NULL: no friction */
+	union {                        /* the law's parameters: one struct at a time */
+		eha_lugre lugre;
+		eha_dry_friction dry;
+	};
+	/* the law's operations (friction_ops.h), from its kind by eha_rod_setup;
+	   they take the union's struct (no pointer into the rod is kept, so a
+	   copied actuator stays valid) */
+	const eha_friction_ops *friction_ops;
 	eha_damper damper;
 	int has_damper;
 	eha_load load;
@@ -50,8 +55,13 @@ typedef struct eha_rod_power {
 	double kinetic, bristle, end_stop_spring;         /* stored */
 } eha_rod_power;
 
-/* after the parameters are set: which modes exist */
+/* after the parameters are set: the friction law's operations, and which modes exist */
 void eha_rod_setup(eha_rod *r);
+/* the friction law's struct, which its operations take (every member of the union sits at its address) */
+static inline const void *eha_rod_friction_law(const eha_rod *r)
+{
+	return &r->lugre;
+}
 /* number of root functions: 2 end stops, 2 more with stick/slip */
 int eha_rod_nroots(const eha_rod *r);
 /* modes at rest at t = 0 */

@@ -76,6 +76,10 @@ typedef struct eha_system_class {
 	int (*event)(eha_system *s, double t, double *y, const int *dir);
 	/* stored energies E[npower] for the STORED terms with a closed form, NAN otherwise */
 	void (*stored_energy)(const eha_system *s, const double *y, double *E);
+	/* the component in a slot ("motor", "pump", "cylinder", ...): its
+	   parameters, which its kind's operations take, and *kind; NULL when the
+	   architecture has no such slot (may itself be NULL: none is exposed) */
+	const void *(*component)(const eha_system *s, const char *slot, const eha_component_desc **kind);
 } eha_system_class;
 
 /* a function of time supplied by the caller (a Lua function); sets *fail on error */
@@ -105,6 +109,7 @@ struct eha_system {
 	double sample_period;   /* s */
 	double u_hold;          /* the discrete controller's output, held between samples */
 	int fn_failed;          /* a callback failed: the run stops (its message is the caller's) */
+	char stop_reason[128];  /* why the model stopped the run at an event ("" otherwise; eha_run clears it) */
 };
 
 /* the command and the external load at t (0 N without a load); a failed

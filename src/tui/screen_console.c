@@ -21,9 +21,6 @@
 #include "tui/canvas.h"
 #include "tui/tui.h"
 
-static char g_line[TUI_LOG_WIDTH], g_saved[TUI_LOG_WIDTH];
-static int g_pos, g_focus = 1, g_browsing = -1;
-
 /* one log line with tabs expanded (8-column stops) into out; its cells */
 static int expand(const char *in, char *out, size_t n)
 {
@@ -66,6 +63,7 @@ static int log_role(int kind)
 static void draw(tui *t, int rows, int cols)
 {
 	tui_session *s = t->s;
+	tui_console_screen *cs = &t->screens.console;
 	char buf[TUI_LOG_WIDTH * 2 + 64];
 	int k = snprintf(buf, sizeof buf, "Console  Lua %s.%s", LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
 	for (int i = 0; i < s->nact && k < (int)sizeof buf - 80; i++)
@@ -76,12 +74,12 @@ static void draw(tui *t, int rows, int cols)
 
 	/* the log: rows 1 .. rows - 2, newest at the bottom, scrolled back by console_scroll lines */
 	int bottom = rows - 2, top = 1;
-	if (t->console_scroll > s->log_count - 1)
-		t->console_scroll = s->log_count > 0 ? s->log_count - 1 : 0;
-	if (t->console_scroll < 0)
-		t->console_scroll = 0;
+	if (cs->scroll > s->log_count - 1)
+		cs->scroll = s->log_count > 0 ? s->log_count - 1 : 0;
+	if (cs->scroll < 0)
+		cs->scroll = 0;
 	int y = bottom;
-	for (int i = t->console_scroll; y >= top; i++) {
+	for (int i = cs->scroll; y >= top; i++) {
 		const char *line = tui_session_log_line(s, i);
 		if (line == NULL)
 			break;
@@ -99,73 +97,72 @@ static void draw(tui *t, int rows, int cols)
 	}
 	if (s->log_count == 0)
 		tui_text(t, bottom, 0, TUI_ROLE_DIM, "Type Lua at the prompt: act:spec().cylinder.area, act:step{ to = \"5 mm\" }.metrics ...");
-	if (t->console_scroll > 0) {
-		snprintf(buf, sizeof buf, "[%d lines back: PgDn]", t->console_scroll);
+	if (cs->scroll > 0) {
+		snprintf(buf, sizeof buf, "[%d lines back: PgDn]", cs->scroll);
 		tui_text(t, top, cols - (int)strlen(buf) - 1, TUI_ROLE_DIM, buf);
 	}
 
 	/* the prompt */
 	int yp = rows - 1;
-	if (!g_focus) {
-		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-5 switch screens)  %s", g_line);
+	if (!cs->focus) {
+		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-5 switch screens)  %s", cs->line);
 		tui_text(t, yp, 0, TUI_ROLE_DIM, buf);
 		return;
 	}
 	tui_text(t, yp, 0, TUI_ROLE_KEY, "> ");
 	int x = 2, width = cols - x - 1, first = 0;
 	int cells = 0;
-	for (int i = 0; i < g_pos; i++)
-		cells += ((unsigned char)g_line[i] & 0xC0) != 0x80;
+	for (int i = 0; i < cs->pos; i++)
+		cells += ((unsigned char)cs->line[i] & 0xC0) != 0x80;
 	if (width < 4)
 		width = 4;
 	if (cells > width)
-		first = (int)cell_offset(g_line, cells - width);
-	tui_text(t, yp, x, TUI_ROLE_NONE, g_line + first);
+		first = (int)cell_offset(cs->line, cells - width);
+	tui_text(t, yp, x, TUI_ROLE_NONE, cs->line + first);
 	char cur[8] = " ";
-	if (g_line[g_pos]) {
+	if (cs->line[cs->pos]) {
 		int len = 1;
-		while (((unsigned char)g_line[g_pos + len] & 0xC0) == 0x80 && len < 4)
+		while (((unsigned char)cs->line[cs->pos + len] & 0xC0) == 0x80 && len < 4)
 			len++;
-		memcpy(cur, g_line + g_pos, (size_t)len);
+		memcpy(cur, cs->line + cs->pos, (size_t)len);
 		cur[len] = '\0';
 	}
 	int before = 0;
-	for (int i = first; i < g_pos; i++)
-		before += ((unsigned char)g_line[i] & 0xC0) != 0x80;
+	for (int i = first; i < cs->pos; i++)
+		before += ((unsigned char)cs->line[i] & 0xC0) != 0x80;
 	tui_text(t, yp, x + before, TUI_ROLE_SELECT, cur);
 }
 
 /* history: k = 0 the newest entry, -1 the line being typed */
-static void browse(tui *t, int dir)
+static void browse(tui_console_screen *cs, const tui_session *s, int dir)
 {
-	tui_session *s = t->s;
-	int k = g_browsing + dir;
+	int k = cs->browsing + dir;
 	if (k >= s->hist_count || k < -1)
 		return;
-	if (g_browsing == -1)
-		memcpy(g_saved, g_line, sizeof g_saved);
-	g_browsing = k;
-	t->hist_pos = k;
-	snprintf(g_line, sizeof g_line, "%s", k < 0 ? g_saved : tui_session_history(s, k));
-	g_pos = (int)strlen(g_line);
+	if (cs->browsing == -1)
+		memcpy(cs->saved, cs->line, sizeof cs->saved);
+	cs->browsing = k;
+	snprintf(cs->line, sizeof cs->line, "%s", k < 0 ? cs->saved : tui_session_history(s, k));
+	cs->pos = (int)strlen(cs->line);
 }
 
 static int on_key(tui *t, int ch)
 {
 	tui_session *s = t->s;
+	tui_console_screen *cs = &t->screens.console;
 	int page = t->rows - 5 > 1 ? t->rows - 5 : 1;
 	/* the log scrolls with or without the prompt */
 	if (ch == KEY_PPAGE) {
-		t->console_scroll += page;
+		cs->scroll += page;
 		return 1;
 	}
 	if (ch == KEY_NPAGE) {
-		t->console_scroll = t->console_scroll > page ? t->console_scroll - page : 0;
+		cs->scroll = cs->scroll > page ? cs->scroll - page : 0;
 		return 1;
 	}
-	if (!g_focus) {
+	if (!cs->focus) {
 		if (ch == '\r' || ch == '\n' || ch == KEY_ENTER || ch == 'i' || ch == ':') {
-			g_focus = 1;
+			cs->focus = 1;
 			return 1;
 		}
 		return 0;
@@ -174,33 +171,41 @@ static int on_key(tui *t, int ch)
 	case KEY_RESIZE: case '\t': case KEY_BTAB:
 		return 0;
 	case 27:
-		g_focus = 0;
+		cs->focus = 0;
 		tui_status(t, 0, "left the prompt: q quits, 1-5 switch screens, Enter returns to the prompt");
 		return 1;
 	case '\r': case '\n': case KEY_ENTER:
 		if (s->running)
 			return 1;
-		if (g_line[0]) {
-			tui_session_eval(s, g_line);
+		if (cs->line[0]) {
+			tui_session_eval(s, cs->line);
 			if (tui_session_log_role(s, 0) == TUI_LOG_ERROR)
 				tui_status(t, 1, "%s", tui_session_log_line(s, 0));
 		}
-		g_line[0] = '\0';
-		g_pos = 0;
-		g_browsing = t->hist_pos = -1;
-		t->console_scroll = 0;
+		cs->line[0] = '\0';
+		cs->pos = 0;
+		cs->browsing = -1;
+		cs->scroll = 0;
 		return 1;
 	case KEY_UP:
-		browse(t, 1);
+		browse(cs, s, 1);
 		return 1;
 	case KEY_DOWN:
-		browse(t, -1);
+		browse(cs, s, -1);
 		return 1;
 	}
-	if ((ch >= KEY_F(1) && ch <= KEY_F(12)) || (ch == '?' && g_line[0] == '\0'))
+	if ((ch >= KEY_F(1) && ch <= KEY_F(12)) || (ch == '?' && cs->line[0] == '\0'))
 		return 0;                       /* the framework's screen and help keys (Lua has no '?') */
-	tui_line_key(g_line, sizeof g_line, &g_pos, ch);
+	tui_line_key(cs->line, sizeof cs->line, &cs->pos, ch);
 	return 1;                               /* every other key belongs to the prompt */
+}
+
+/* the prompt has the keys, on a new line (not a history entry) */
+static void init(tui *t)
+{
+	tui_console_screen *cs = &t->screens.console;
+	cs->focus = 1;
+	cs->browsing = -1;
 }
 
 const tui_screen tui_screen_console = {
@@ -210,5 +215,5 @@ const tui_screen tui_screen_console = {
 	"PgUp/PgDn  scroll the log\n"
 	"Esc        leave the prompt (then q quits, 1-5 switch screens; Enter returns)\n"
 	"           in scope: the script's actuators by name, act = the selected one\n",
-	draw, on_key, NULL
+	draw, on_key, NULL, init
 };

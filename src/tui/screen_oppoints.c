@@ -3,10 +3,11 @@
 **
 ** Two planes, side by side (stacked when the terminal is narrow):
 **   the motor's torque over speed: the run's trajectory (T_motor, or the
-**   shaft torque of a speed-source motor, over w), the motor's peak limit
-**   curves from its parameters (limits.c), and the operating points OP0..OP2
-**   of the script's requirements mapped through the pump and the cylinder
-**   (T = D F/A, w = A v/D);
+**   shaft torque of a speed-source motor, over w), the motor's envelope as
+**   its kind's operations compute it (study/envelope.h: the peak limit
+**   curves, a stationary curve, or a speed source's speed limit), and the
+**   operating points OP0..OP2 of the script's requirements mapped through the
+**   pump and the cylinder (T = D F/A, w = A v/D);
 **   the actuator's force over velocity: the trajectory (F_load, v) and the
 **   requirement envelope (0, F0) - (v1, F1) - (v2, F2) - (v2, 0) through the
 **   points the script states, Frischemeier Fig. 3 b).
@@ -19,57 +20,33 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <lauxlib.h>
-
 #include "plot/gnuplot.h"
+#include "study/envelope.h"
 #include "tui/canvas.h"
-#include "tui/limits.h"
 #include "tui/tui.h"
 
 #define PI 3.14159265358979323846
 #define RPM (60.0 / (2.0 * PI))
 #define NCURVE 400
 
-/* the limits of the selected actuator, read again whenever no run is going */
-static eha_motor_limits lim;
-static int lim_ok;                /* the motor's curves are known */
-static char lim_msg[EHA_ERR_MSG]; /* why not */
-
-/* act:spec() of the actuator at 1 (protected: the spec may be anything) */
-static int push_spec(lua_State *L)
+/*
+** The envelope of the selected actuator into os (env_ok, or env_msg says
+** why not), from the system the session holds.  The envelope points into
+** that actuator, which an edit or a load replaces between frames: every
+** frame and every export calls this first, and nothing keeps the envelope
+** across them.  While a run goes, the actuator running is the selected one,
+** and the session refuses edits and loads until it ends.
+*/
+static void read_envelope(tui_oppoints_screen *os, const tui_session *s)
 {
-	if (lua_isnil(L, 1))
-		return luaL_error(L, "no actuator");
-	lua_getfield(L, 1, "spec");
-	lua_pushvalue(L, 1);
-	lua_call(L, 1, 1);
-	return 1;
-}
-
-static void read_limits(tui_session *s)
-{
-	lua_State *L = s->L;
-	lim_ok = 0;
-	lim_msg[0] = '\0';
-	memset(&lim, 0, sizeof lim);
-	lim.displacement = lim.area = NAN;
-	if (L == NULL || s->nact <= 0) {
-		snprintf(lim_msg, sizeof lim_msg, "no actuator loaded");
-		return;
-	}
-	int top = lua_gettop(L);
-	lua_pushcfunction(L, push_spec);
-	tui_session_push_actuator(s);
-	if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
-		snprintf(lim_msg, sizeof lim_msg, "spec: %s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
-	} else {
-		eha_err err;
-		if (eha_limits_from_spec(L, -1, &lim, &err) == 0)
-			lim_ok = 1;
-		else
-			snprintf(lim_msg, sizeof lim_msg, "%s", err.msg);
-	}
-	lua_settop(L, top);
+	os->env_ok = 0;
+	os->env_msg[0] = '\0';
+	const eha_system *sys = tui_session_system(s);
+	eha_err err;
+	if (eha_envelope_from_system(&os->env, sys, &err) == 0)
+		os->env_ok = 1;
+	else
+		snprintf(os->env_msg, sizeof os->env_msg, "%s", sys ? err.msg : "no actuator loaded");
 }
 
 /* the channel named, else the other one */
@@ -84,16 +61,17 @@ static const double *series2(const eha_result *r, const char *a, const char *b, 
 static const char *const op_label[3] = { "OP0", "OP1", "OP2" };
 
 /* the motor plane in the rectangle; returns 0 or -1 (message drawn) */
-static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
+static void motor_plane(tui *t, const tui_oppoints_screen *os, eha_canvas *cv, int x, int y, int w, int h)
 {
 	const tui_session *s = t->s;
 	const eha_result *r = tui_result(t, 0), *pr = tui_result(t, 1);
 	char buf[EHA_ERR_MSG + 64];
 	int caption = 1;
 	eha_canvas_clip(cv, x, y, w, h);
-	if (lim_ok) {
-		eha_limits_describe(&lim, buf, sizeof buf);
+	if (os->env_ok) {
+		eha_envelope_describe(&os->env, buf, sizeof buf);
 		size_t l = strlen(buf);
+		/* no model carries a thermal rating (os->env.continuous is 0): say so rather than draw one */
 		const char *cont = "continuous: not rated";
 		if ((int)(l + 2 + strlen(cont)) <= w) {
 			snprintf(buf + l, sizeof buf - l, "; %s", cont);
@@ -103,9 +81,9 @@ static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
 			caption = 2;
 		}
 	} else {
-		snprintf(buf, sizeof buf, "motor limits: %s", lim_msg);
+		snprintf(buf, sizeof buf, "motor limits: %s", os->env_msg);
 	}
-	eha_canvas_text(cv, x, y, buf, lim_ok ? EHA_ROLE_LABEL : EHA_ROLE_WARNING);
+	eha_canvas_text(cv, x, y, buf, os->env_ok ? EHA_ROLE_LABEL : EHA_ROLE_WARNING);
 	eha_canvas_noclip(cv);
 	y += caption - 1;
 	h -= caption - 1;
@@ -119,7 +97,7 @@ static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
 		n = nt;
 	if (pnt < pn)
 		pn = pnt;
-	if (!lim_ok && ws == NULL && r != NULL) {
+	if (!os->env_ok && ws == NULL && r != NULL) {
 		eha_canvas_text(cv, x, y + 2, "this architecture has no motor: nothing to show in the torque-speed plane",
 		                EHA_ROLE_TEXT);
 		return;
@@ -144,13 +122,13 @@ static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
 	int opn = 0;
 	for (int i = 0; i < 3; i++) {
 		opT[i] = opW[i] = NAN;
-		if (s->req.op[i].given && lim_ok &&
-		    eha_limits_op_motor(&lim, s->req.op[i].force, s->req.op[i].velocity, &opT[i], &opW[i]) == 0)
+		if (s->req.op[i].given && os->env_ok &&
+		    eha_envelope_op_motor(&os->env, s->req.op[i].force, s->req.op[i].velocity, &opT[i], &opW[i]) == 0)
 			opn++;
 	}
 	eha_chart_fit(&p, opW, opT, 3);
-	if (lim_ok) {
-		double wm = eha_limits_speed_max(&lim), tp = eha_limits_peak_torque(&lim);
+	if (os->env_ok) {
+		double wm = eha_envelope_speed_max(&os->env), tp = eha_envelope_peak_torque(&os->env);
 		double fx[4] = { 0.0, isfinite(wm) ? 1.05 * wm : 0.0, wmin < 0 && isfinite(wm) ? -1.05 * wm : 0.0, 0.0 };
 		double fy[4] = { 0.0, isfinite(tp) ? 1.1 * tp : 0.0, tmin < 0 && isfinite(tp) ? -1.1 * tp : 0.0, 0.0 };
 		eha_chart_fit(&p, fx, fy, 4);
@@ -161,25 +139,30 @@ static void motor_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
 		return;
 	}
 
-	if (lim_ok) {
-		/* the curves across the drawn speed range (display rpm back to rad/s) */
-		static double cw[NCURVE], clo[NCURVE], chi[NCURVE];
+	if (os->env_ok) {
+		/* the curves across the drawn speed range (display rpm back to rad/s);
+		   10 kB on the stack, and the chart draws them at once (it keeps no pointer) */
+		double cw[NCURVE], clo[NCURVE], chi[NCURVE];
 		double w0 = p.x.lo / RPM, w1 = p.x.hi / RPM;
 		for (int k = 0; k < NCURVE; k++) {
 			cw[k] = w0 + (w1 - w0) * k / (NCURVE - 1);
-			int rc = eha_limits_torque_range(&lim, cw[k], &clo[k], &chi[k]);
+			int rc = eha_envelope_torque_range(&os->env, cw[k], &clo[k], &chi[k]);
 			if (rc != 0 || !isfinite(clo[k]) || !isfinite(chi[k]))
 				clo[k] = chi[k] = NAN;
 		}
-		if (lim.kind == EHA_LIM_INDUCTION) {
-			eha_chart_line(&p, cw, chi, NCURVE, lim.im.curve.n > 0 ? "stationary M(n)" : "Kloss M(n)", 1);
-			double mk = eha_induction_breakdown_torque(&lim.im);
+		if (os->env.shape == EHA_ENV_CURVE) {
+			/* one torque per speed (lo = hi); which curve (Kloss's or the
+			   script's) the caption says, and its peak is the break-down torque */
+			eha_chart_line(&p, cw, chi, NCURVE, "stationary M(n)", 1);
+			double mk = eha_envelope_peak_torque(&os->env);
 			eha_chart_hline(&p, mk, EHA_ROLE_GRID);
 			eha_chart_text(&p, p.x.lo / RPM, mk, "M_k", EHA_ROLE_LABEL);
-		} else if (lim.kind == EHA_LIM_LAG2) {
-			eha_chart_vline(&p, lim.lag2.speed_max, EHA_ROLE_WARNING);
-			eha_chart_vline(&p, -lim.lag2.speed_max, EHA_ROLE_WARNING);
-			eha_chart_text(&p, lim.lag2.speed_max, p.y.hi, "speed limit", EHA_ROLE_WARNING);
+		} else if (os->env.shape == EHA_ENV_SPEED) {
+			/* a speed source takes any torque: only its speed limit bounds it */
+			double wl = eha_envelope_speed_max(&os->env);
+			eha_chart_vline(&p, wl, EHA_ROLE_WARNING);
+			eha_chart_vline(&p, -wl, EHA_ROLE_WARNING);
+			eha_chart_text(&p, wl, p.y.hi, "speed limit", EHA_ROLE_WARNING);
 		} else {
 			eha_chart_line(&p, cw, chi, NCURVE, "peak limit", 1);
 			eha_chart_line(&p, cw, clo, NCURVE, NULL, 1);
@@ -274,8 +257,8 @@ static void force_plane(tui *t, eha_canvas *cv, int x, int y, int w, int h)
 
 static void draw(tui *t, int rows, int cols)
 {
-	if (!t->s->running)
-		read_limits(t->s);
+	tui_oppoints_screen *os = &t->screens.oppoints;
+	read_envelope(os, t->s);
 	eha_err err;
 	eha_canvas *cv = eha_canvas_new(cols, rows, (eha_pixmode)tui_pixmode(t), &err);
 	if (cv == NULL) {
@@ -288,11 +271,11 @@ static void draw(tui *t, int rows, int cols)
 	int body = tui_result(t, 0) == NULL ? rows - 1 : rows;
 	if (cols >= 110) {
 		int w1 = cols / 2;
-		motor_plane(t, cv, 0, 0, w1 - 1, body);
+		motor_plane(t, os, cv, 0, 0, w1 - 1, body);
 		force_plane(t, cv, w1 + 1, 0, cols - w1 - 1, body);
 	} else {
 		int h1 = body / 2;
-		motor_plane(t, cv, 0, 0, cols, h1);
+		motor_plane(t, os, cv, 0, 0, cols, h1);
 		force_plane(t, cv, 0, h1, cols, body - h1);
 	}
 	tui_blit(t, cv, 0, 0);
@@ -307,6 +290,8 @@ static void draw(tui *t, int rows, int cols)
 static int export_plot(tui *t, const char *path, eha_err *err)
 {
 	const tui_session *s = t->s;
+	tui_oppoints_screen *os = &t->screens.oppoints;
+	read_envelope(os, s);
 	const eha_result *r = tui_result(t, 0);
 	int n = 0, nt = 0, nf = 0;
 	const double *ws = r ? tui_series(r, "w", &n) : NULL;
@@ -334,20 +319,21 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	int nm = 0, nfs = 0;
 	if (ws && ts)
 		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n };
-	if (lim_ok) {
-		double wm = eha_limits_speed_max(&lim);
+	if (os->env_ok) {
+		double wm = eha_envelope_speed_max(&os->env);
 		if (!isfinite(wm))
 			wm = 1.2 * (n ? fabs(ws[n - 1]) : 1.0);
 		for (int k = 0; k < NCURVE; k++) {
 			double w = -wm + 2.0 * wm * k / (NCURVE - 1), lo, hi;
 			cw[k] = w * RPM;
-			if (eha_limits_torque_range(&lim, w, &lo, &hi) != 0 || !isfinite(lo) || !isfinite(hi))
+			if (eha_envelope_torque_range(&os->env, w, &lo, &hi) != 0 || !isfinite(lo) || !isfinite(hi))
 				lo = hi = NAN;
 			chi[k] = hi;
 			clo[k] = lo;
 		}
-		ms[nm++] = (eha_plot_series){ lim.kind == EHA_LIM_INDUCTION ? "stationary curve" : "peak limit", cw, chi, NCURVE };
-		if (lim.kind != EHA_LIM_INDUCTION)
+		int curve = os->env.shape == EHA_ENV_CURVE;   /* one torque per speed: no lower line */
+		ms[nm++] = (eha_plot_series){ curve ? "stationary curve" : "peak limit", cw, chi, NCURVE };
+		if (!curve)
 			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE };
 	}
 	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf };
@@ -357,7 +343,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		if (s->req.op[i].given) {
 			ex[ne] = s->req.op[i].velocity * 1e3;
 			ey[ne++] = s->req.op[i].force / 1e3;
-			if (lim_ok && eha_limits_op_motor(&lim, s->req.op[i].force, s->req.op[i].velocity, &oy[no], &ox[no]) == 0)
+			if (os->env_ok && eha_envelope_op_motor(&os->env, s->req.op[i].force, s->req.op[i].velocity, &oy[no], &ox[no]) == 0)
 				ox[no] *= RPM, no++;
 		}
 	for (int i = 1; i < ne; i++)
@@ -401,5 +387,5 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 const tui_screen tui_screen_oppoints = {
 	"Operating points", '3',
 	NULL,   /* no keys of its own: r runs, and the trajectories grow while it runs */
-	draw, NULL, export_plot
+	draw, NULL, export_plot, NULL
 };

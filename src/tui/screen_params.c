@@ -21,58 +21,48 @@
 
 #include "tui/tui.h"
 
-#define MAX_ROWS 512
-#define MAX_EDITED 64
-
-static tui_param g_rows[MAX_ROWS];
-static int g_n;
-static struct {
-	const lua_State *L;
-	int loads, cur, ref;
-} g_key = { NULL, -1, -1, -1 };
-/* parameters edited since the script was loaded, "slot.name", marked '*' */
-static char g_edited[MAX_EDITED][80];
-static int g_nedited;
-
-static void refresh_rows(tui *t)
+static void refresh_rows(tui_params_screen *ps, tui_session *s)
 {
-	tui_session *s = t->s;
 	int ref = s->nact > 0 ? s->act[s->cur].ref : -1;
-	if (s->running || (g_key.L == s->L && g_key.loads == s->loads && g_key.cur == s->cur && g_key.ref == ref))
+	if (s->running || (ps->key.L == s->L && ps->key.loads == s->loads && ps->key.cur == s->cur && ps->key.ref == ref))
 		return;
-	if (g_key.L != s->L || g_key.loads != s->loads)
-		g_nedited = 0;
-	g_n = tui_session_params(s, g_rows, MAX_ROWS);
-	g_key.L = s->L;
-	g_key.loads = s->loads;
-	g_key.cur = s->cur;
-	g_key.ref = ref;
-	if (t->param_sel >= g_n)
-		t->param_sel = g_n > 0 ? g_n - 1 : 0;
+	if (ps->key.L != s->L || ps->key.loads != s->loads)
+		ps->nedited = 0;
+	ps->n = tui_session_params(s, ps->rows, TUI_PARAM_ROWS);
+	ps->key.L = s->L;
+	ps->key.loads = s->loads;
+	ps->key.cur = s->cur;
+	ps->key.ref = ref;
+	if (ps->sel >= ps->n)
+		ps->sel = ps->n > 0 ? ps->n - 1 : 0;
 	/* land on an editable row */
-	if (g_n > 0 && !g_rows[t->param_sel].editable)
-		for (int i = t->param_sel; i < g_n; i++)
-			if (g_rows[i].editable) {
-				t->param_sel = i;
+	if (ps->n > 0 && !ps->rows[ps->sel].editable)
+		for (int i = ps->sel; i < ps->n; i++)
+			if (ps->rows[i].editable) {
+				ps->sel = i;
 				break;
 			}
 }
 
-static int was_edited(const tui_param *p)
+static int was_edited(const tui_params_screen *ps, const tui_param *p)
 {
 	char key[80];
 	snprintf(key, sizeof key, "%s.%s", p->slot, p->name);
-	for (int i = 0; i < g_nedited; i++)
-		if (strcmp(g_edited[i], key) == 0)
+	for (int i = 0; i < ps->nedited; i++)
+		if (strcmp(ps->edited[i], key) == 0)
 			return 1;
 	return 0;
 }
 
-static void note_edited(const tui_param *p)
+static void note_edited(tui_params_screen *ps, const tui_param *p)
 {
-	if (was_edited(p) || g_nedited == MAX_EDITED)
+	if (was_edited(ps, p) || ps->nedited == TUI_PARAM_EDITED)
 		return;
-	snprintf(g_edited[g_nedited++], sizeof g_edited[0], "%s.%s", p->slot, p->name);
+	/* through a copy: p points into ps->rows, and the compiler cannot tell
+	   that the row and ps->edited do not overlap (-Wrestrict) */
+	char key[sizeof ps->edited[0]];
+	snprintf(key, sizeof key, "%s.%s", p->slot, p->name);
+	memcpy(ps->edited[ps->nedited++], key, sizeof key);
 }
 
 static void value_text(const tui_param *p, char *buf, size_t n)
@@ -91,7 +81,7 @@ static int list_rows(int rows)
 }
 
 /* the input line at y: "slot.name = text" with a reverse-video cursor */
-static void draw_input(tui *t, int y, const char *label)
+static void draw_input(tui *t, const tui_params_screen *ps, int y, const char *label)
 {
 	char buf[TUI_LOG_WIDTH + 96];
 	int x = 0;
@@ -99,8 +89,8 @@ static void draw_input(tui *t, int y, const char *label)
 	snprintf(buf, sizeof buf, "%.*s = ", (int)(sizeof buf - 4), label);
 	tui_text(t, y, 0, TUI_ROLE_KEY, buf);
 	x = (int)strlen(buf);
-	const char *e = t->edit;
-	int pos = t->edit_pos;
+	const char *e = ps->edit;
+	int pos = ps->edit_pos;
 	/* the line scrolls so that the cursor stays visible */
 	int width = t->cols - x - 1, first = 0;
 	if (width < 4)
@@ -126,8 +116,9 @@ static void draw_input(tui *t, int y, const char *label)
 static void draw(tui *t, int rows, int cols)
 {
 	tui_session *s = t->s;
+	tui_params_screen *ps = &t->screens.params;
 	char buf[512], val[64];
-	refresh_rows(t);
+	refresh_rows(ps, s);
 	if (s->nact == 0) {
 		tui_text(t, 0, 0, TUI_ROLE_TITLE, "Parameters");
 		tui_text(t, 2, 2, TUI_ROLE_DIM, "No actuator is loaded: the script did not load (see the Console, key 5).");
@@ -136,8 +127,8 @@ static void draw(tui *t, int rows, int cols)
 	snprintf(buf, sizeof buf, "Parameters of %s  (%d of %d actuators; a: next)", s->act[s->cur].name, s->cur + 1, s->nact);
 	tui_text(t, 0, 0, TUI_ROLE_TITLE, buf);
 	int wslot = 0, wname = 0;
-	for (int i = 0; i < g_n; i++) {
-		int a = (int)strlen(g_rows[i].slot), b = (int)strlen(g_rows[i].name);
+	for (int i = 0; i < ps->n; i++) {
+		int a = (int)strlen(ps->rows[i].slot), b = (int)strlen(ps->rows[i].name);
 		wslot = a > wslot ? a : wslot;
 		wname = b > wname ? b : wname;
 	}
@@ -155,45 +146,45 @@ static void draw(tui *t, int rows, int cols)
 	tui_text(t, 1, xname, TUI_ROLE_DIM, "parameter");
 	tui_text(t, 1, xval, TUI_ROLE_DIM, "value");
 	int n = list_rows(rows);
-	if (t->param_sel < t->param_top)
-		t->param_top = t->param_sel;
-	if (t->param_sel >= t->param_top + n)
-		t->param_top = t->param_sel - n + 1;
-	if (t->param_top > g_n - n)
-		t->param_top = g_n - n > 0 ? g_n - n : 0;
-	for (int r = 0; r < n && t->param_top + r < g_n; r++) {
-		int i = t->param_top + r;
-		const tui_param *p = &g_rows[i];
-		int y = 2 + r, sel = i == t->param_sel;
+	if (ps->sel < ps->top)
+		ps->top = ps->sel;
+	if (ps->sel >= ps->top + n)
+		ps->top = ps->sel - n + 1;
+	if (ps->top > ps->n - n)
+		ps->top = ps->n - n > 0 ? ps->n - n : 0;
+	for (int r = 0; r < n && ps->top + r < ps->n; r++) {
+		int i = ps->top + r;
+		const tui_param *p = &ps->rows[i];
+		int y = 2 + r, sel = i == ps->sel;
 		if (sel) {
 			snprintf(buf, sizeof buf, "%*s", cols, "");
 			tui_text(t, y, 0, TUI_ROLE_SELECT, buf);
 		}
 		/* the component once per group; then its parameters */
-		if (i == 0 || strcmp(g_rows[i - 1].slot, p->slot) != 0 || r == 0) {
+		if (i == 0 || strcmp(ps->rows[i - 1].slot, p->slot) != 0 || r == 0) {
 			snprintf(buf, sizeof buf, "%.*s", xname - 1, p->slot);
 			tui_text(t, y, 0, sel ? TUI_ROLE_SELECT : TUI_ROLE_TITLE, buf);
 		}
 		snprintf(buf, sizeof buf, "%.*s", xval - xname - 1, p->name);
 		tui_text(t, y, xname, sel ? TUI_ROLE_SELECT : TUI_ROLE_NONE, buf);
 		value_text(p, val, sizeof val);
-		snprintf(buf, sizeof buf, "%s%s", val, was_edited(p) ? "  *" : "");
+		snprintf(buf, sizeof buf, "%s%s", val, was_edited(ps, p) ? "  *" : "");
 		int role = sel ? TUI_ROLE_SELECT : !p->editable || isnan(p->value) ? TUI_ROLE_DIM : TUI_ROLE_NONE;
 		tui_text(t, y, xval, role, buf);
 	}
-	if (g_n > n) {
-		snprintf(buf, sizeof buf, "[%d-%d of %d]", t->param_top + 1,
-		         t->param_top + n < g_n ? t->param_top + n : g_n, g_n);
+	if (ps->n > n) {
+		snprintf(buf, sizeof buf, "[%d-%d of %d]", ps->top + 1,
+		         ps->top + n < ps->n ? ps->top + n : ps->n, ps->n);
 		tui_text(t, 1, cols - (int)strlen(buf) - 1, TUI_ROLE_DIM, buf);
 	}
 	/* the selected row: kind, range, doc; or the input line */
 	int y = rows - 3;
-	if (g_n == 0)
+	if (ps->n == 0)
 		return;
-	const tui_param *p = &g_rows[t->param_sel];
-	if (t->editing) {
+	const tui_param *p = &ps->rows[ps->sel];
+	if (ps->editing) {
 		snprintf(buf, sizeof buf, "%s.%s", p->slot, p->name);
-		draw_input(t, y, buf);
+		draw_input(t, ps, y, buf);
 		value_text(p, val, sizeof val);
 		snprintf(buf, sizeof buf, "now %s; range %s (%s).  Enter applies, Esc cancels, Up: the current value",
 		         val, p->range[0] ? p->range : "any", p->unit[0] ? p->unit : "no unit");
@@ -285,99 +276,108 @@ int tui_line_key(char *e, size_t cap, int *pos, int ch)
 	}
 }
 
-static void apply(tui *t)
+static void apply(tui *t, tui_params_screen *ps)
 {
 	tui_session *s = t->s;
-	const tui_param *p = &g_rows[t->param_sel];
+	const tui_param *p = &ps->rows[ps->sel];
 	eha_err err = { "" };
 	char slot[sizeof p->slot], name[sizeof p->name], val[64];
 	memcpy(slot, p->slot, sizeof slot);
 	memcpy(name, p->name, sizeof name);
-	if (tui_session_edit(s, slot, name, t->edit, &err) < 0) {
+	if (tui_session_edit(s, slot, name, ps->edit, &err) < 0) {
 		/* nothing changed; the line stays for a fix */
 		tui_status(t, 1, "refused: %s", err.msg);
 		return;
 	}
-	note_edited(p);
-	t->editing = 0;
-	refresh_rows(t);
+	note_edited(ps, p);
+	ps->editing = 0;
+	refresh_rows(ps, s);
 	/* the row of the edited parameter, wherever the list put it */
-	for (int i = 0; i < g_n; i++)
-		if (strcmp(g_rows[i].slot, slot) == 0 && strcmp(g_rows[i].name, name) == 0) {
-			t->param_sel = i;
-			value_text(&g_rows[i], val, sizeof val);
+	for (int i = 0; i < ps->n; i++)
+		if (strcmp(ps->rows[i].slot, slot) == 0 && strcmp(ps->rows[i].name, name) == 0) {
+			ps->sel = i;
+			value_text(&ps->rows[i], val, sizeof val);
 			tui_status(t, 0, "%s.%s = %s; r re-runs (the Step screen overlays the previous run)", slot, name, val);
 			break;
 		}
 }
 
-static int move_sel(tui *t, int by)
+static int move_sel(tui_params_screen *ps, int by)
 {
-	int i = t->param_sel + by;
+	int i = ps->sel + by;
 	if (i < 0)
 		i = 0;
-	if (i >= g_n)
-		i = g_n - 1;
-	t->param_sel = i < 0 ? 0 : i;
+	if (i >= ps->n)
+		i = ps->n - 1;
+	ps->sel = i < 0 ? 0 : i;
 	return 1;
 }
 
 static int on_key(tui *t, int ch)
 {
-	refresh_rows(t);
-	if (t->editing) {
+	tui_params_screen *ps = &t->screens.params;
+	refresh_rows(ps, t->s);
+	if (ps->editing) {
 		if (ch == KEY_RESIZE)
 			return 0;
 		if (ch == 27) {
-			t->editing = 0;
+			ps->editing = 0;
 			tui_status(t, 0, "edit cancelled");
 			return 1;
 		}
 		if (ch == '\r' || ch == '\n' || ch == KEY_ENTER) {
-			apply(t);
+			apply(t, ps);
 			return 1;
 		}
-		if (ch == KEY_UP && g_n > 0) {
+		if (ch == KEY_UP && ps->n > 0) {
 			/* the current value, to change rather than retype */
-			const tui_param *p = &g_rows[t->param_sel];
+			const tui_param *p = &ps->rows[ps->sel];
 			if (!isnan(p->value))
-				tui_session_format(p->value, p->unit, t->edit, sizeof t->edit);
-			t->edit_pos = (int)strlen(t->edit);
+				tui_session_format(p->value, p->unit, ps->edit, sizeof ps->edit);
+			ps->edit_pos = (int)strlen(ps->edit);
 			return 1;
 		}
-		tui_line_key(t->edit, sizeof t->edit, &t->edit_pos, ch);
+		tui_line_key(ps->edit, sizeof ps->edit, &ps->edit_pos, ch);
 		return 1;                         /* every key belongs to the line */
 	}
 	int page = list_rows(t->rows - 2);
 	switch (ch) {
 	case KEY_UP: case 'k':
-		return move_sel(t, -1);
+		return move_sel(ps, -1);
 	case KEY_DOWN: case 'j':
-		return move_sel(t, 1);
+		return move_sel(ps, 1);
 	case KEY_PPAGE:
-		return move_sel(t, -page);
+		return move_sel(ps, -page);
 	case KEY_NPAGE: case ' ':
-		return move_sel(t, page);
+		return move_sel(ps, page);
 	case KEY_HOME:
-		return move_sel(t, -MAX_ROWS);
+		return move_sel(ps, -TUI_PARAM_ROWS);
 	case KEY_END:
-		return move_sel(t, MAX_ROWS);
+		return move_sel(ps, TUI_PARAM_ROWS);
 	case '\r': case '\n': case KEY_ENTER: case 'e':
-		if (g_n == 0)
+		if (ps->n == 0)
 			return 1;
-		if (!g_rows[t->param_sel].editable) {
+		if (!ps->rows[ps->sel].editable) {
 			tui_status(t, 1, "%s.%s is shown only: change it in the script (l loads it again)",
-			           g_rows[t->param_sel].slot, g_rows[t->param_sel].name);
+			           ps->rows[ps->sel].slot, ps->rows[ps->sel].name);
 			return 1;
 		}
 		if (t->s->running)
 			return 1;
-		t->editing = 1;
-		t->edit[0] = '\0';
-		t->edit_pos = 0;
+		ps->editing = 1;
+		ps->edit[0] = '\0';
+		ps->edit_pos = 0;
 		return 1;
 	}
 	return 0;
+}
+
+/* no rows read yet: the first frame reads them */
+static void init(tui *t)
+{
+	tui_params_screen *ps = &t->screens.params;
+	ps->key.L = NULL;
+	ps->key.loads = ps->key.cur = ps->key.ref = -1;
 }
 
 const tui_screen tui_screen_params = {
@@ -386,5 +386,5 @@ const tui_screen tui_screen_params = {
 	"Enter      edit its value: units accepted (\"45 cm2\", \"25 MPa\"), a bare number is SI\n"
 	"           in the input line: Enter applies, Esc cancels, Up fills in the value\n"
 	"r          re-run: the Step screen overlays the new and the previous response\n",
-	draw, on_key, NULL
+	draw, on_key, NULL, init
 };

@@ -28,11 +28,6 @@
 #include "study/powerflow.h"
 #include "tui/tui.h"
 
-/* the screen's state between frames */
-static int emphasis = EHA_PF_INST;  /* which value the bars show */
-static double cursor = NAN;         /* s; NAN: the end of the run (follows a live run) */
-static int top_line;                  /* first line shown when they do not fit */
-
 enum { L_INPUT, L_STAGE, L_TERM, L_OUTPUT };
 
 typedef struct line {
@@ -145,6 +140,7 @@ static int bar_role(const eha_pf_term *e)
 
 static void draw(tui *t, int rows, int cols)
 {
+	tui_power_screen *ps = &t->screens.power;
 	const eha_result *r = tui_result(t, 0);
 	if (r == NULL || r->n <= 0) {
 		tui_text(t, 0, 0, TUI_ROLE_TITLE, "Power flow");
@@ -153,8 +149,8 @@ static void draw(tui *t, int rows, int cols)
 	}
 	eha_powerflow pf;
 	int live = t->s->running;
-	eha_powerflow_compute(&pf, r, live ? NAN : cursor);
-	int em = emphasis, ot = 1 - emphasis;
+	eha_powerflow_compute(&pf, r, live ? NAN : ps->cursor);
+	int em = ps->emphasis, ot = 1 - ps->emphasis;
 	unit ue = pick_unit(&pf, em), uo = pick_unit(&pf, ot), u1 = pick_unit(&pf, EHA_PF_INST);
 
 	eha_err err;
@@ -179,10 +175,10 @@ static void draw(tui *t, int rows, int cols)
 	int n = build_lines(&pf, ln, 0);
 	if (n > body)
 		n = build_lines(&pf, ln, 1);
-	if (top_line > n - body)
-		top_line = n - body;
-	if (top_line < 0)
-		top_line = 0;
+	if (ps->top_line > n - body)
+		ps->top_line = n - body;
+	if (ps->top_line < 0)
+		ps->top_line = 0;
 
 	/* columns: the bar chart of the emphasised mode, then the other as text */
 	int side = cols >= 72 ? 24 : 0;
@@ -229,7 +225,7 @@ static void draw(tui *t, int rows, int cols)
 	if (drawn < 0) {
 		eha_canvas_text(cv, 0, 2, err.msg, EHA_ROLE_WARNING);
 	} else {
-		for (int i = top_line, y = 2; i < n && y < rows - 1; i++, y++) {
+		for (int i = ps->top_line, y = 2; i < n && y < rows - 1; i++, y++) {
 			const line *l = &ln[i];
 			if (l->type == L_STAGE) {
 				const eha_pf_stage *sg = &pf.stage[l->stage];
@@ -257,9 +253,9 @@ static void draw(tui *t, int rows, int cols)
 				eha_canvas_text(cv, cols - eha_text_cells(buf), y, buf, EHA_ROLE_GRID);
 			}
 		}
-		if (top_line > 0)
+		if (ps->top_line > 0)
 			eha_canvas_text(cv, cols - 8, 2, "^ more", EHA_ROLE_GRID);
-		if (top_line + body < n)
+		if (ps->top_line + body < n)
 			eha_canvas_text(cv, cols - 8, rows - 2, "v more", EHA_ROLE_GRID);
 	}
 
@@ -277,36 +273,37 @@ static void draw(tui *t, int rows, int cols)
 
 static int on_key(tui *t, int ch)
 {
+	tui_power_screen *ps = &t->screens.power;
 	const eha_result *r = tui_result(t, 0);
 	double tend = r && r->n > 0 ? eha_result_series(r, 0)[r->n - 1] : 0.0;
 	double step = tend / 100.0;
 	switch (ch) {
 	case 'i': case 'I':
-		emphasis = 1 - emphasis;
-		tui_status(t, 0, "Power: bars show the %s", emphasis == EHA_PF_INST ? "instantaneous power" : "average over 0..t");
+		ps->emphasis = 1 - ps->emphasis;
+		tui_status(t, 0, "Power: bars show the %s", ps->emphasis == EHA_PF_INST ? "instantaneous power" : "average over 0..t");
 		return 1;
 	case KEY_LEFT: case KEY_RIGHT: case KEY_SLEFT: case KEY_SRIGHT: case KEY_PPAGE: case KEY_NPAGE: {
 		if (r == NULL || r->n <= 0)
 			return 1;
 		double big = ch == KEY_SLEFT || ch == KEY_SRIGHT || ch == KEY_PPAGE || ch == KEY_NPAGE ? 10.0 : 1.0;
 		double dir = ch == KEY_LEFT || ch == KEY_SLEFT || ch == KEY_PPAGE ? -1.0 : 1.0;
-		double now = isnan(cursor) ? tend : cursor;
+		double now = isnan(ps->cursor) ? tend : ps->cursor;
 		now += dir * big * step;
-		cursor = now >= tend ? NAN : now < 0.0 ? 0.0 : now;
+		ps->cursor = now >= tend ? NAN : now < 0.0 ? 0.0 : now;
 		return 1;
 	}
 	case KEY_HOME:
-		cursor = 0.0;
+		ps->cursor = 0.0;
 		return 1;
 	case KEY_END:
-		cursor = NAN;
+		ps->cursor = NAN;
 		return 1;
 	case KEY_UP:
-		if (top_line > 0)
-			top_line--;
+		if (ps->top_line > 0)
+			ps->top_line--;
 		return 1;
 	case KEY_DOWN:
-		top_line++;
+		ps->top_line++;
 		return 1;
 	default:
 		return 0;
@@ -343,11 +340,20 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	return eha_plot_run(&gp, NULL, err);
 }
 
+/* the bars show the instantaneous power, at the end of the run */
+static void init(tui *t)
+{
+	tui_power_screen *ps = &t->screens.power;
+	ps->emphasis = EHA_PF_INST;
+	ps->cursor = NAN;
+	ps->top_line = 0;
+}
+
 const tui_screen tui_screen_power = {
 	"Power", '2',
 	"i           bars: instantaneous / average over 0..t\n"
 	"Left Right  move the time cursor by 1 % of the run (Shift, PgUp PgDn: 10 %)\n"
 	"Home End    the start / the end of the run (the end follows a live run)\n"
 	"Up Down     scroll the stages when they do not fit\n",
-	draw, on_key, export_plot
+	draw, on_key, export_plot, init
 };

@@ -330,4 +330,4 @@ static const char help[] =
 	"           settling into 2 % of the step, steady-state error = command - final\n"
 	"...        not known yet (the run is still playing)\n";
 
-const tui_screen tui_screen_step = { "Step", '1', help, draw, NULL, export_plot };
+const tui_screen tui_screen_step = { "Step", '1', help, draw, NULL, export_plot, NULL };

@@ -34,10 +34,6 @@
 #define ERRN 8192
 #define PROGRESS_EVERY 0.04      /* s between live redraws: 25 frames/s */
 
-/* sandbox.c's count hook, taken from the first state (to revive a killed one) */
-static lua_Hook g_hook;
-static int g_hook_count;
-
 /* ------------------------------------------------------------------ log */
 
 static void log_put(tui_session *s, int role, const char *p, size_t len)
@@ -188,8 +184,8 @@ static int session_pcall(tui_session *s, lua_State *L, int nargs, int nres, char
 		c->kill_reason = "";
 		c->mem_refused = 0;
 		s->interrupt = 0;
-		if (g_hook)
-			lua_sethook(L, g_hook, LUA_MASKCOUNT, g_hook_count);
+		if (s->limit_hook)
+			lua_sethook(L, s->limit_hook, LUA_MASKCOUNT, s->limit_hook_count);
 		lua_gc(L, LUA_GCCOLLECT);
 	}
 	return st;
@@ -494,9 +490,9 @@ int tui_session_load(tui_session *s, const char *path, eha_err *err)
 		memcpy(s->script_dir, olddir, sizeof olddir);
 		return log_error(s, path, msg, err), -1;
 	}
-	if (g_hook == NULL) {
-		g_hook = lua_gethook(L);
-		g_hook_count = lua_gethookcount(L);
+	if (s->limit_hook == NULL) {
+		s->limit_hook = lua_gethook(L);
+		s->limit_hook_count = lua_gethookcount(L);
 	}
 	staging *st = calloc(1, sizeof *st);
 	if (st == NULL) {
@@ -615,6 +611,18 @@ void tui_session_push_actuator(tui_session *s)
 		lua_pushnil(s->L);
 	else
 		lua_rawgeti(s->L, LUA_REGISTRYINDEX, s->act[s->cur].ref);
+}
+
+const eha_system *tui_session_system(const tui_session *s)
+{
+	/* the registry lookup and luaL_testudata push at most 3 values and call no Lua */
+	if (s->L == NULL || s->nact == 0 || !lua_checkstack(s->L, 3))
+		return NULL;
+	lua_rawgeti(s->L, LUA_REGISTRYINDEX, s->act[s->cur].ref);
+	lx_actuator *a = luaL_testudata(s->L, -1, LX_ACTUATOR);
+	lua_pop(s->L, 1);
+	/* a finalised actuator (its arrays freed) cannot be one the session holds; refuse it anyway */
+	return a != NULL && a->arena != NULL ? lx_actuator_system(a) : NULL;
 }
 
 int tui_session_select(tui_session *s, int i)

@@ -93,6 +93,12 @@ struct tui_session {
 	/* copies of the paths the state's options point at */
 	char script_dir[1024], lib_dir[1024], out_dir[1024];
 	int loads;              /* successful loads so far */
+	/* sandbox.c's count hook (the time limit and the abort flag) and its
+	   count, taken from the session's first state: a limit or an interrupt
+	   leaves a stopped state with an every-instruction hook (so that the
+	   script cannot swallow the stop), and reviving it puts this one back */
+	lua_Hook limit_hook;
+	int limit_hook_count;
 };
 
 /* a new session with the CLI's options (trust, limits, out dir); 0 or -1 with err.
@@ -113,6 +119,16 @@ int tui_session_load(tui_session *s, const char *path, eha_err *err);
 
 /* the selected actuator pushed on the Lua stack, or nil */
 void tui_session_push_actuator(tui_session *s);
+
+/*
+** The selected actuator's system (its architecture, the components in it),
+** NULL when none is loaded.  It lives in the actuator's userdata, which the
+** session holds until a load (a new state), an edit (a rebuilt actuator)
+** or the end of the session -- none of which happens during a run -- so it
+** is valid until the session's next load or edit: a caller takes it again
+** each time (no Lua runs, so this is safe while a run is going too).
+*/
+const eha_system *tui_session_system(const tui_session *s);
 
 /*
 ** Run the step test of the requirements on the selected actuator (act:step

@@ -91,12 +91,23 @@ static const char common_help[] =
 
 /* ---- curses and signals ------------------------------------------------ */
 
+/*
+** The workbench's state is the tui struct (tui.h), passed to everything
+** below.  What stays at file level is what the signal handlers use: a
+** handler gets only the signal number, so it can reach nothing but
+** file-level data.  on_quit reads g_signal and g_s (to interrupt a runaway
+** script); on_fatal, the crash handler, reads g_curses and restores stderr
+** through g_saved_stderr and g_err_fd (stderr_restore).  The flags the loop
+** polls are volatile sig_atomic_t; the descriptors are plain ints, which
+** on_fatal uses only on its way to the default action.
+*/
 static volatile sig_atomic_t g_signal;      /* SIGINT or SIGTERM received */
 static volatile sig_atomic_t g_curses;      /* curses is active: restore on a crash */
 static tui_session *volatile g_s;           /* the session, for interrupting its script */
 static int g_saved_stderr = -1;             /* the real stderr while curses runs */
 static int g_err_fd = -1;                   /* the temporary file stderr goes to */
-static chtype g_attr[TUI_ROLE_COUNT];
+
+_Static_assert(sizeof(chtype) <= sizeof(unsigned long), "tui.h keeps chtype attributes as unsigned long");
 
 static double now_s(void)
 {
@@ -242,15 +253,15 @@ static void colours_init(tui *t)
 				bg = bg < 0 ? COLOR_BLACK : bg;
 			}
 			if (r + 1 < COLOR_PAIRS && init_pair((short)(r + 1), fg, bg) == OK)
-				g_attr[r] = COLOR_PAIR(r + 1) | scheme[r].extra;
+				t->attr[r] = COLOR_PAIR(r + 1) | scheme[r].extra;
 			else
-				g_attr[r] = scheme[r].mono;
+				t->attr[r] = scheme[r].mono;
 		}
 		/* the default role keeps the terminal's own colours */
-		g_attr[EHA_ROLE_NONE] = A_NORMAL;
+		t->attr[EHA_ROLE_NONE] = A_NORMAL;
 	} else {
 		for (int r = 0; r < TUI_ROLE_COUNT; r++)
-			g_attr[r] = scheme[r].mono;
+			t->attr[r] = scheme[r].mono;
 	}
 }
 
@@ -279,9 +290,9 @@ static int crt_init(tui *t)
 
 /* ---- drawing helpers for the screens ----------------------------------- */
 
-static chtype role_attr(int role)
+static chtype role_attr(const tui *t, int role)
 {
-	return role >= 0 && role < TUI_ROLE_COUNT ? g_attr[role] : A_NORMAL;
+	return role >= 0 && role < TUI_ROLE_COUNT ? (chtype)t->attr[role] : A_NORMAL;
 }
 
 /* bytes of the first `cells` characters of s (one cell each, as the canvas assumes) */
@@ -315,7 +326,7 @@ void tui_text(tui *t, int y, int x, int role, const char *text)
 	for (size_t i = 0; i < n; i++)
 		if ((unsigned char)line[i] < 0x20 || line[i] == 0x7f)
 			line[i] = '?';
-	attrset(role_attr(role));
+	attrset(role_attr(t, role));
 	mvaddstr(y, x, line);
 	attrset(A_NORMAL);
 }
@@ -359,7 +370,7 @@ void tui_blit(tui *t, const struct eha_canvas *c, int y, int x)
 			size_t keep = utf8_prefix(p, t->cols - xx);
 			char save = p[keep];
 			((char *)p)[keep] = '\0';
-			attrset(role_attr(role));
+			attrset(role_attr(t, role));
 			mvaddstr(yy, xx, p);
 			((char *)p)[keep] = save;
 		}
@@ -429,7 +440,7 @@ static int nscreens(void)
 
 static void fill_row(tui *t, int y, int role)
 {
-	attrset(role_attr(role));
+	attrset(role_attr(t, role));
 	mvhline(y, 0, ' ', t->cols);
 	attrset(A_NORMAL);
 }
@@ -515,7 +526,7 @@ static void draw_help(tui *t)
 		for (int x = 0; x < w; x++)
 			addch(' ');
 	}
-	attrset(role_attr(EHA_ROLE_AXIS));
+	attrset(role_attr(t, EHA_ROLE_AXIS));
 	mvhline(y0, x0, ACS_HLINE, w);
 	mvhline(y0 + h - 1, x0, ACS_HLINE, w);
 	mvvline(y0, x0, ACS_VLINE, h);
@@ -555,7 +566,7 @@ static void draw_help(tui *t)
 			} else
 				tui_text(t, y, x0 + 2, TUI_ROLE_NONE, tmp);
 			/* keep the frame when a line is cut */
-			attrset(role_attr(EHA_ROLE_AXIS));
+			attrset(role_attr(t, EHA_ROLE_AXIS));
 			mvaddch(y, x0 + w - 1, ACS_VLINE);
 			attrset(A_NORMAL);
 			y++;
@@ -614,10 +625,6 @@ static void arm_limit(tui *t)
 	g_s = t->s;
 }
 
-/* the play clock of a run: simulated time g_anchor_sim is shown at wall
-   time g_anchor_wall, and later samples at the speed from there */
-static double g_anchor_wall, g_anchor_sim, g_last_frame, g_last_poll;
-
 static void set_speed(tui *t, int dir)
 {
 	int k = 0;
@@ -630,8 +637,8 @@ static void set_speed(tui *t, int dir)
 		k = NSPEEDS - 1;
 	t->speed = speeds[k];
 	if (t->s->running && t->live && t->live->n > 0) {
-		g_anchor_wall = now_s();
-		g_anchor_sim = eha_result_series(t->live, 0)[t->live->n - 1];
+		t->anchor_wall = now_s();
+		t->anchor_sim = eha_result_series(t->live, 0)[t->live->n - 1];
 	}
 	char spd[16];
 	format_speed(t, spd, sizeof spd);
@@ -732,8 +739,8 @@ static int on_progress(void *user, tui_session *s)
 	int waiting = 0;
 	for (;;) {
 		double w = now_s();
-		if (w - g_last_poll >= POLL_S) {
-			g_last_poll = w;
+		if (w - t->last_poll >= POLL_S) {
+			t->last_poll = w;
 			int ch;
 			while ((ch = getch()) != ERR)
 				run_key(t, ch);
@@ -742,14 +749,14 @@ static int on_progress(void *user, tui_session *s)
 			s->stop_request = 1, t->quit = 1;
 		if (s->stop_request)
 			break;
-		if (w - g_last_frame >= FRAME_S) {
-			g_last_frame = w;
+		if (w - t->last_frame >= FRAME_S) {
+			t->last_frame = w;
 			run_frame(t);
 		}
 		if (t->speed <= 0.0)
 			break;
 		/* the sample is due when the play clock reaches it */
-		double due = g_anchor_wall + (tsim - g_anchor_sim) / t->speed;
+		double due = t->anchor_wall + (tsim - t->anchor_sim) / t->speed;
 		double left = due - now_s();
 		/* the solver may run ahead by up to a frame: waking it for every
 		   sample would cost more than the solving (cold caches) */
@@ -757,7 +764,7 @@ static int on_progress(void *user, tui_session *s)
 			break;
 		waiting = 1;
 		double nap = left < POLL_S ? left : POLL_S;
-		double to_frame = g_last_frame + FRAME_S - now_s();
+		double to_frame = t->last_frame + FRAME_S - now_s();
 		if (to_frame > 0.0 && to_frame < nap)
 			nap = to_frame;
 		struct timespec ts = { 0, (long)(nap * 1e9) };
@@ -789,9 +796,9 @@ static void do_run(tui *t)
 	t->draw_time = 0.0;
 	t->frames_drawn = 0;
 	t->run_start = now_s();
-	g_anchor_wall = t->run_start;
-	g_anchor_sim = 0.0;
-	g_last_frame = g_last_poll = 0.0;
+	t->anchor_wall = t->run_start;
+	t->anchor_sim = 0.0;
+	t->last_frame = t->last_poll = 0.0;
 	tui_status(t, 0, "running the step test (x or Esc stops it)");
 	nodelay(stdscr, TRUE);
 	int rc = tui_session_run(s, &err);
@@ -1003,17 +1010,22 @@ int tui_main(const tui_opts *o)
 	}
 	setlocale(LC_ALL, "");
 	const char *cs = nl_langinfo(CODESET);
-	tui t;
-	memset(&t, 0, sizeof t);
-	t.utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
-	t.speed = 1.0;
-	t.min_rows = TUI_MIN_ROWS;
-	t.min_cols = TUI_MIN_COLS;
+	/* on the heap: the screens' state (the Parameters rows) is some 200 kB */
+	tui *t = calloc(1, sizeof *t);
 	tui_session *s = calloc(1, sizeof *s);
-	if (s == NULL) {
+	if (t == NULL || s == NULL) {
 		fprintf(stderr, "ehalab: out of memory\n");
+		free(t);
+		free(s);
 		return 2;
 	}
+	t->utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+	t->speed = 1.0;
+	t->min_rows = TUI_MIN_ROWS;
+	t->min_cols = TUI_MIN_COLS;
+	for (int k = 0; tui_screens[k]; k++)
+		if (tui_screens[k]->init)
+			tui_screens[k]->init(t);
 	eha_err err = { "" };
 	/* every sample reaches on_progress, which paces and throttles itself */
 	eha_lua_opts lo = o->lua;
@@ -1021,44 +1033,48 @@ int tui_main(const tui_opts *o)
 	if (tui_session_init(s, &lo, &err) < 0) {
 		fprintf(stderr, "ehalab: %s\n", err.msg);
 		free(s);
+		free(t);
 		return 2;
 	}
-	t.s = s;
+	t->s = s;
 	g_s = s;
 	s->on_progress = on_progress;
-	s->ui = &t;
+	s->ui = t;
 
 	signals_install();
-	if (crt_init(&t) < 0) {
+	if (crt_init(t) < 0) {
 		fprintf(stderr, "ehalab: cannot initialise the terminal (TERM=%s)\n", getenv("TERM") ? getenv("TERM") : "");
+		g_s = NULL;           /* before the session goes: a late SIGINT must not reach it */
 		tui_session_free(s);
 		free(s);
+		free(t);
 		return 2;
 	}
 	if (o->script)
-		do_load(&t, o->script);
+		do_load(t, o->script);
 	else
-		tui_status(&t, 1, "no script given");
+		tui_status(t, 1, "no script given");
 	const char *bench_file = getenv("EHALAB_TUI_BENCH");
 	if (bench_file && *bench_file) {
-		bench(&t, bench_file);
-		t.quit = 1;
+		bench(t, bench_file);
+		t->quit = 1;
 	}
-	t.redraw = 1;
-	while (!t.quit && !g_signal) {
-		if (t.redraw || LINES != t.rows || COLS != t.cols) {
-			arm_limit(&t);
-			draw_frame(&t);
+	t->redraw = 1;
+	while (!t->quit && !g_signal) {
+		if (t->redraw || LINES != t->rows || COLS != t->cols) {
+			arm_limit(t);
+			draw_frame(t);
 		}
 		int ch = getch();
 		if (ch == ERR)
 			continue;
-		on_key(&t, ch);
+		on_key(t, ch);
 	}
 	int sig = g_signal;
 	crt_done();
 	g_s = NULL;
 	tui_session_free(s);
 	free(s);
+	free(t);
 	return sig == SIGINT ? 130 : sig == SIGTERM ? 143 : 0;
 }

@@ -8,11 +8,16 @@
 ** line, rows x cols, usually by rendering a canvas (canvas.h: no curses)
 ** and blitting it with tui_blit, which maps the canvas's colour roles to
 ** curses colour pairs (or to attributes only, monochrome and NO_COLOR).
+**
+** What a screen keeps between frames is its own struct below (htop's
+** Panel), one of each in the workbench's t->screens; a screen reads and
+** writes only its own, and no screen has file-level state.
 */
 #ifndef EHA_TUI_H
 #define EHA_TUI_H
 
 #include "lua/lx.h"
+#include "study/envelope.h"
 #include "tui/session.h"
 
 struct eha_canvas;
@@ -30,6 +35,9 @@ typedef struct tui_screen {
 	   the gnuplot writer (plot/gnuplot.h) into `path` (a .png or .svg, or an
 	   interactive window when path is NULL); 0 or -1 with err.  May be NULL. */
 	int (*export_plot)(tui *t, const char *path, eha_err *err);
+	/* set the screen's state (in t->screens) to what it is before the
+	   first frame: it starts zeroed, so only what is not zero.  May be NULL. */
+	void (*init)(tui *t);
 } tui_screen;
 
 /* the table of screens, in key order, NULL-terminated (tui.c) */
@@ -37,38 +45,6 @@ extern const tui_screen *const tui_screens[];
 /* the screens (one file each) */
 extern const tui_screen tui_screen_step, tui_screen_power, tui_screen_oppoints, tui_screen_params,
 	tui_screen_console;
-
-struct tui {
-	tui_session *s;
-	int screen;                /* index into tui_screens */
-	int rows, cols;            /* the terminal */
-	int color;                 /* colours in use (not NO_COLOR, has_colors) */
-	int utf8;                  /* the locale is UTF-8: braille and block glyphs */
-	int help;                  /* the help overlay is shown */
-	int quit;
-	/* per-screen state the screens keep between frames */
-	int param_sel, param_top;          /* Parameters: selected row, first row shown */
-	char edit[TUI_LOG_WIDTH];          /* a line being edited (Parameters value, Console input) */
-	int editing, edit_pos;
-	int hist_pos;                      /* Console: position while browsing the history */
-	int console_scroll;
-	char status[256];                  /* the status line's message (errors in red) */
-	int status_error;
-	/* live drawing and its rate */
-	double frame_time;                 /* s per frame of the last run (the bench's fps) */
-	long frames;
-	/* added by tui.c: the partial result while a run is in progress (the
-	   progress callback's argument; valid only while s->running), else NULL.
-	   Screens read results through tui_result(). */
-	const struct eha_result *live;
-	double speed;                      /* playback: simulated s per wall s (0: as fast as it computes) */
-	double run_start;                  /* monotonic s when the run began */
-	double run_waited;                 /* s of the run spent pacing and drawing (not solving) */
-	double draw_time;                  /* s spent drawing frames during the last run */
-	long frames_drawn;                 /* frames of the last run */
-	int redraw;                        /* something changed: draw the next frame */
-	int min_rows, min_cols;            /* the smallest usable terminal */
-};
 
 /* extra colour roles of the workbench, after the canvas roles (canvas.h
    EHA_ROLE_COUNT = 16); tui_text takes either kind */
@@ -86,6 +62,97 @@ enum {
 #define TUI_ROLE_NONE 0                /* the terminal's own colours (EHA_ROLE_NONE) */
 #define TUI_MIN_ROWS 16
 #define TUI_MIN_COLS 60
+
+/* ---- the screens' state (each used by its screen_<name>.c only) ---- */
+
+/* Power (screen_power.c) */
+typedef struct tui_power_screen {
+	int emphasis;              /* which value the bars show: EHA_PF_INST or EHA_PF_AVG (powerflow.h) */
+	double cursor;             /* s; NAN: the end of the run (follows a live run) */
+	int top_line;              /* first line shown when they do not fit */
+} tui_power_screen;
+
+/* Operating points (screen_oppoints.c): the motor's envelope of the
+   selected actuator.  It points into the actuator (study/envelope.h), which
+   the session may replace between frames (an edit, a load), so it is built
+   again at the start of every frame and every export, never used across */
+typedef struct tui_oppoints_screen {
+	eha_envelope env;
+	int env_ok;                /* the motor's curves are known */
+	char env_msg[EHA_ERR_MSG]; /* why not */
+} tui_oppoints_screen;
+
+#define TUI_PARAM_ROWS 512     /* parameters listed at most */
+#define TUI_PARAM_EDITED 64    /* edited parameters marked at most */
+
+/* Parameters (screen_params.c): the rows are a cache of
+   tui_session_params, read again when `key` no longer matches */
+typedef struct tui_params_screen {
+	tui_param rows[TUI_PARAM_ROWS];
+	int n;
+	struct {
+		const lua_State *L;
+		int loads, cur, ref;
+	} key;                             /* the state, load, actuator the rows were read for */
+	char edited[TUI_PARAM_EDITED][80]; /* edited since the script was loaded, "slot.name", marked '*' */
+	int nedited;
+	int sel, top;                      /* selected row, first row shown */
+	char edit[TUI_LOG_WIDTH];          /* the value being edited */
+	int editing, edit_pos;
+} tui_params_screen;
+
+/* Console (screen_console.c) */
+typedef struct tui_console_screen {
+	char line[TUI_LOG_WIDTH];  /* the prompt's line */
+	char saved[TUI_LOG_WIDTH]; /* the line typed, kept while the history is browsed */
+	int pos;                   /* the cursor: a byte offset into line */
+	int focus;                 /* the prompt takes the keys (Esc leaves it) */
+	int browsing;              /* the history entry shown (0 the newest), -1 the line typed */
+	int scroll;                /* log lines scrolled back */
+} tui_console_screen;
+
+/* one of each; the Step screen keeps nothing between frames */
+typedef struct tui_screen_states {
+	tui_power_screen power;
+	tui_oppoints_screen oppoints;
+	tui_params_screen params;
+	tui_console_screen console;
+} tui_screen_states;
+
+struct tui {
+	tui_session *s;
+	int screen;                /* index into tui_screens */
+	int rows, cols;            /* the terminal */
+	int color;                 /* colours in use (not NO_COLOR, has_colors) */
+	int utf8;                  /* the locale is UTF-8: braille and block glyphs */
+	int help;                  /* the help overlay is shown */
+	int quit;
+	tui_screen_states screens;         /* what each screen keeps between frames (some 200 kB:
+	                                      tui_main allocates the tui) */
+	char status[256];                  /* the status line's message (errors in red) */
+	int status_error;
+	/* live drawing and its rate */
+	double frame_time;                 /* s per frame of the last run (the bench's fps) */
+	long frames;
+	/* added by tui.c: the partial result while a run is in progress (the
+	   progress callback's argument; valid only while s->running), else NULL.
+	   Screens read results through tui_result(). */
+	const struct eha_result *live;
+	double speed;                      /* playback: simulated s per wall s (0: as fast as it computes) */
+	double run_start;                  /* monotonic s when the run began */
+	double run_waited;                 /* s of the run spent pacing and drawing (not solving) */
+	double draw_time;                  /* s spent drawing frames during the last run */
+	long frames_drawn;                 /* frames of the last run */
+	int redraw;                        /* something changed: draw the next frame */
+	int min_rows, min_cols;            /* the smallest usable terminal */
+	/* the play clock of a run (tui.c): simulated time anchor_sim is shown
+	   at wall time anchor_wall, later samples at the speed from there;
+	   monotonic s of the last frame drawn and of the last key poll */
+	double anchor_wall, anchor_sim, last_frame, last_poll;
+	/* the curses attributes of each colour role (colours_init): chtype
+	   values, kept as unsigned long so that only tui.c includes curses */
+	unsigned long attr[TUI_ROLE_COUNT];
+};
 
 /* options of `ehalab tui FILE`, or of `ehalab` with no command */
 typedef struct tui_opts {

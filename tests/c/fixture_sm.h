@@ -23,18 +23,18 @@ static inline void make_sm(eha_hydrostatic *a)
 	eha_params_defaults(&eha_fluid_desc, &a->fluid);
 	a->fluid.bulk_modulus = 1.4e9;
 	a->fluid.density = 850;
-	a->motor_type = EHA_MOTOR_DC;
+	a->motor_kind = &eha_motor_dc_desc;
 	a->dc = (eha_motor_dc){ .k_m = 0.2, .resistance = 0.1, .inductance = 1e-3, .inertia = 5e-4,
 	                        .viscous = 1e-4, .friction = 0.05, .breakaway = 0.08, .t_pwm = 2e-4,
 	                        .u_max = 270, .i_max = NAN, .eta_pwm = 0.97 };
-	a->pump_type = EHA_PUMP_LINEAR;
+	a->pump_kind = &eha_pump_linear_desc;
 	a->plin = (eha_pump_linear){ .displacement = D, .leak_speed = 0.03, .leak_pressure = 2e-13,
 	                             .drain = 0.0, .inertia = 1e-4, .viscous = 5e-5, .friction = 0.1,
 	                             .dp_smooth = 1e5 };
 	a->rod.cyl = (eha_cylinder){ .area = AREA, .area_b = AREA, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
 	                             .dead_volume = 5e-5, .line_volume = 1e-4, .leakage = 0.0,
 	                             .stop_stiffness = 1e9, .stop_damping = 1e6 };
-	a->rod.friction_type = EHA_FRICTION_DRY;
+	a->rod.friction_kind = &eha_coulomb_desc;
 	a->rod.dry = (eha_dry_friction){ .coulomb = 1000, .breakaway = 1500, .viscous = 2e4 };
 	a->rod.load = (eha_load){ .mass = 500 };
 	a->check = (eha_check){ 7.5e-7, 1e5, 1e4 };

@@ -61,45 +61,60 @@ static void make_line(eha_line *l, double d, double da)
 	l->filter_flow = 24 * LPM;
 }
 
-static void make_cva(eha_cva *a, eha_cva_supply sup, eha_cva_valve valve)
+/* the kinds' records (model/registry.h) */
+#define SUP_CONST (&eha_supply_constant_desc)
+#define SUP_COMP (&eha_supply_compensated_desc)
+#define SUP_RELIEF (&eha_supply_relief_desc)
+#define VALVE_LIN (&eha_servovalve_linear_desc)
+#define VALVE_ORF (&eha_servovalve_orifice_desc)
+
+static void make_cva(eha_cva *a, const eha_component_desc *sup, const eha_component_desc *valve)
 {
 	memset(a, 0, sizeof *a);
 	eha_params_defaults(&eha_fluid_desc, &a->fluid);
 	a->fluid.bulk_modulus = BETA;
 	a->fluid.density = RHO;
 	eha_viscosity_init(&a->viscosity);          /* 40 degC, Yang Table 22 */
+	/* the supply and the valve share their slots' unions: fill the chosen kind only */
 	a->supply_kind = sup;
-	a->sup_const.pressure = PSUP;
-	eha_params_defaults(&eha_supply_compensated_desc, &a->sup_comp);
-	a->sup_comp.p_set = PSUP;
-	a->sup_comp.dp_droop = 0.05 * PSUP;
-	a->sup_comp.q_max = 30 * LPM;               /* chosen: above the valve's 24 L/min */
-	eha_params_defaults(&eha_supply_relief_desc, &a->sup_relief);
-	a->sup_relief.pump_flow = 20 * LPM;         /* chosen */
-	a->sup_relief.volume = 1e-3;                /* chosen: 1 L manifold */
-	a->sup_relief.relief.p_open = PSUP;
-	a->sup_relief.relief.q_nom = 20 * LPM;
-	a->sup_relief.relief.p_override = 0.1 * PSUP;
+	if (sup == SUP_CONST) {
+		a->sup_const.pressure = PSUP;
+	} else if (sup == SUP_COMP) {
+		eha_params_defaults(&eha_supply_compensated_desc, &a->sup_comp);
+		a->sup_comp.p_set = PSUP;
+		a->sup_comp.dp_droop = 0.05 * PSUP;
+		a->sup_comp.q_max = 30 * LPM;               /* chosen: above the valve's 24 L/min */
+	} else if (sup == SUP_RELIEF) {
+		eha_params_defaults(&eha_supply_relief_desc, &a->sup_relief);
+		a->sup_relief.pump_flow = 20 * LPM;         /* chosen */
+		a->sup_relief.volume = 1e-3;                /* chosen: 1 L manifold */
+		a->sup_relief.relief.p_open = PSUP;
+		a->sup_relief.relief.q_nom = 20 * LPM;
+		a->sup_relief.relief.p_override = 0.1 * PSUP;
+	}
 	a->res.pressure = PRES;
 	make_line(&a->pressure_line, 10e-3, 6e-3);
 	make_line(&a->return_line, 16e-3, 9.6e-3);
 	a->valve_kind = valve;
-	eha_params_defaults(&eha_servovalve_linear_desc, &a->sv_lin);
-	a->sv_lin.spool.command_gain = KV;
-	a->sv_lin.spool.stroke = XMAX;
-	a->sv_lin.flow_gain = KQ;
-	a->sv_lin.leak_flow = QLEAK;
-	eha_params_defaults(&eha_servovalve_orifice_desc, &a->sv_orf);
-	a->sv_orf.spool.command_gain = KV;
-	a->sv_orf.spool.stroke = XMAX;
-	a->sv_orf.rated_flow = QR;
-	a->sv_orf.leak_flow = QLEAK;
+	if (valve == VALVE_LIN) {
+		eha_params_defaults(&eha_servovalve_linear_desc, &a->sv_lin);
+		a->sv_lin.spool.command_gain = KV;
+		a->sv_lin.spool.stroke = XMAX;
+		a->sv_lin.flow_gain = KQ;
+		a->sv_lin.leak_flow = QLEAK;
+	} else if (valve == VALVE_ORF) {
+		eha_params_defaults(&eha_servovalve_orifice_desc, &a->sv_orf);
+		a->sv_orf.spool.command_gain = KV;
+		a->sv_orf.spool.stroke = XMAX;
+		a->sv_orf.rated_flow = QR;
+		a->sv_orf.leak_flow = QLEAK;
+	}
 	a->port_volume = 1e-6;
 	double dead = 0.5 * (5.28e-4 - AREA * 0.12);  /* V_t less the swept volume, per chamber */
 	a->rod.cyl = (eha_cylinder){ .area = AREA, .area_b = AREA, .stroke = 0.12, .x_min = -0.06, .x_max = 0.06,
 	                             .dead_volume = dead, .line_volume = 0.0, .leakage = 4e-14,
 	                             .stop_stiffness = 1e9, .stop_damping = 1e5 };
-	a->rod.friction_type = EHA_FRICTION_DRY;
+	a->rod.friction_kind = &eha_coulomb_desc;
 	a->rod.dry = (eha_dry_friction){ .coulomb = 0, .breakaway = 0, .viscous = B_VISC };
 	a->rod.load = (eha_load){ .mass = MASS };
 	/* P control, loop gain K_vg K_v K_q / A = 20 1/s */
@@ -177,8 +192,19 @@ int main(void)
 	const double k = gains()[0], kl = gains()[1];
 	tap_rel(k * sqrt(0.5 * PSUP), KQ, 1e-12, "valve data: rated 24 L/min at 70 bar with 6 mm stroke gives K_q = 8 L/min/mm at 28 MPa");
 
+	/* the parts a study can ask for by slot (system.h component) */
+	make_cva(&a, SUP_COMP, VALVE_ORF);
+	eha_err cerr;
+	tap_ok(eha_cva_init(&a, &cerr) == 0, "compensated supply, orifice valve: built");
+	const eha_component_desc *ck = NULL;
+	tap_ok(a.cls.component(&a.base, "supply", &ck) == (const void *)&a.sup_comp && ck == SUP_COMP,
+	       "component: the supply of its kind");
+	tap_ok(a.cls.component(&a.base, "valve", &ck) == (const void *)&a.sv_orf && ck == VALVE_ORF,
+	       "component: the valve of its kind");
+	tap_ok(a.cls.component(&a.base, "motor", &ck) == NULL && ck == NULL, "component: a cva has no motor");
+
 	/* (1) orifice valve held at 1 mm (2 V), rod moving at constant speed, no load */
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_ORIFICE);
+	make_cva(&a, SUP_CONST, VALVE_ORF);
 	simulate(&a, (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.01, .y0 = 0, .y1 = 2.0 }, 1, 0.3, &R);
 	tap_ok(R.rc == 0, "orifice, open loop 2 V: simulated (%ld steps)", R.r.stats.steps);
 	double t1 = 0.25, v = at(&R.r, "v", t1), xv = at(&R.r, "x_spool", t1);
@@ -221,7 +247,7 @@ int main(void)
 	       R.r.balance.input);
 	free(R.r.data);
 
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.sv_lin.spool.time_constant = 3e-3;    /* Table 1: step time <= 10 ms, ~3 time constants */
 	simulate(&a, (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.01, .y0 = 0, .y1 = 2.0 }, 1, 0.2, &R);
 	tap_ok(R.rc == 0, "linear, open loop 2 V, first-order spool: simulated (%ld steps)", R.r.stats.steps);
@@ -231,13 +257,13 @@ int main(void)
 	free(R.r.data);
 
 	/* (4) closed-loop P step of 5 mm; and PI through flow_gain with the orifice valve */
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	simulate(&a, (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.0, .y0 = 0, .y1 = 0.005 }, 0, 0.5, &R);
 	tap_ok(R.rc == 0, "P control, 5 mm step: simulated (%ld steps)", R.r.stats.steps);
 	tap_near(at(&R.r, "x", 0.3), 0.005, 1e-4, "P control: within 2 % of the command at 0.3 s (6 time constants of 1/20 s)");
 	tap_near(at(&R.r, "x", 0.05), 0.005 * (1 - exp(-1.0)), 2e-4, "P control: first-order response, 63 % at 1/K = 50 ms");
 	free(R.r.data);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_ORIFICE);
+	make_cva(&a, SUP_CONST, VALVE_ORF);
 	a.ctrl.voltage_gain = NAN;
 	a.ctrl.flow_gain = 20 * AREA;
 	a.ctrl.ki = 20;
@@ -251,22 +277,22 @@ int main(void)
 	/* (5) the energy balance, every supply and valve, out and back */
 	static const double pt_[] = { 0, 0.02, 0.3, 0.32 }, py_[] = { 0, 0.004, 0.004, -0.004 };
 	eha_signal prof = { .kind = EHA_SIG_PWL, .n = 4, .pt = pt_, .py = py_ };
-	const eha_cva_supply sups[3] = { EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_SUPPLY_COMPENSATED, EHA_CVA_SUPPLY_RELIEF };
-	const eha_cva_valve vals[2] = { EHA_CVA_VALVE_LINEAR, EHA_CVA_VALVE_ORIFICE };
+	const eha_component_desc *const sups[3] = { SUP_CONST, SUP_COMP, SUP_RELIEF };
+	const eha_component_desc *const vals[2] = { VALVE_LIN, VALVE_ORF };
 	for (int i = 0; i < 3; i++)
 		for (int j = 0; j < 2; j++) {
 			make_cva(&a, sups[i], vals[j]);
 			simulate(&a, prof, 0, 0.6, &R);
-			const char *sn = eha_cva_supply_name(sups[i]), *vn = eha_cva_valve_name(vals[j]);
+			const char *sn = sups[i]->name, *vn = vals[j]->name;
 			tap_ok(R.rc == 0 && fabs(R.r.balance.relative) < 0.005,
 			       "%s + %s: energy balance %.2e of %.1f J in (residual %.2e J, %ld steps)", sn, vn,
 			       R.r.balance.relative, R.r.balance.input, R.r.balance.residual, R.r.stats.steps);
 			tap_near(at(&R.r, "x", 0.6), -0.004, 1e-4, "  back at -4 mm");
-			if (sups[i] == EHA_CVA_SUPPLY_RELIEF)
+			if (sups[i] == SUP_RELIEF)
 				tap_ok(energy(&R.r, "supply_relief") > 0.5 * energy(&R.r, "supply"),
 				       "  relief supply: the relief valve burns most of the input (%.0f of %.0f J)",
 				       energy(&R.r, "supply_relief"), energy(&R.r, "supply"));
-			if (sups[i] == EHA_CVA_SUPPLY_COMPENSATED) {
+			if (sups[i] == SUP_COMP) {
 				/* supply.h: P_in = p (q + q_l(p)) / eta_hm, q_l = q_max (1/eta_v - 1) p / p_ff, eta_hm = eta / eta_v */
 				double p = at(&R.r, "p_S", 0.01) - PRES, q = at(&R.r, "q_pump", 0.01);
 				double q_l = 30 * LPM * (1 / 0.95 - 1) * p / (0.95 * PSUP), pin = p * (q + q_l) / (0.85 / 0.95);
@@ -277,11 +303,11 @@ int main(void)
 			free(R.r.data);
 		}
 	/* a compensated pump with an outlet volume (a pressure state), 2nd-order spool, LuGre friction */
-	make_cva(&a, EHA_CVA_SUPPLY_COMPENSATED, EHA_CVA_VALVE_ORIFICE);
+	make_cva(&a, SUP_COMP, VALVE_ORF);
 	a.sup_comp.volume = 5e-4;
 	a.sv_orf.spool.natural_freq = 2 * PI * 150;   /* chosen: a 150 Hz, 0.7 damped spool, 10 ms step time */
 	a.sv_orf.spool.damping = 0.7;
-	a.rod.friction_type = EHA_FRICTION_LUGRE;
+	a.rod.friction_kind = &eha_lugre_set_desc;
 	for (int d = 0; d < 2; d++)
 		a.rod.lugre.set[d] = (eha_lugre_set){ .Fc = 300, .Fs = 400, .vs = 0.01, .sigma0 = 1e7, .sigma1 = 2e3,
 		                                       .sigma2 = B_VISC, .alpha = 2 };
@@ -296,12 +322,12 @@ int main(void)
 	/* single-rod cylinder: 80 mm piston, 40 mm rod (Yang Table 10), orifice valve (the linear
 	   valve's load flow, Yang eq 16, needs equal areas: refused below) */
 	for (int i = 0; i < 3; i += 2) {
-		make_cva(&a, sups[i], EHA_CVA_VALVE_ORIFICE);
+		make_cva(&a, sups[i], VALVE_ORF);
 		a.rod.cyl.area = PI / 4 * 0.08 * 0.08;
 		a.rod.cyl.area_b = AREA;
 		simulate(&a, prof, 0, 0.6, &R);
 		tap_ok(R.rc == 0 && fabs(R.r.balance.relative) < 0.005, "single-rod + %s: energy balance %.2e of %.1f J",
-		       eha_cva_supply_name(sups[i]), R.r.balance.relative, R.r.balance.input);
+		       sups[i]->name, R.r.balance.relative, R.r.balance.input);
 		/* a P loop holds an offset: the centred valve leaves both chambers near (p_P + p_T)/2, whose net force
 		   (A_A - A_B) p = 17 kN the valve must be off-centre to cancel */
 		tap_near(at(&R.r, "x", 0.6), -0.004, 2.5e-4, "  single-rod: back at -4 mm, less the P-control offset");
@@ -310,15 +336,15 @@ int main(void)
 
 	/* (6) load holding: valve centred, 20 kN against extension; the rod drifts through the leakage */
 	for (int j = 0; j < 2; j++) {
-		make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, vals[j]);
+		make_cva(&a, SUP_CONST, vals[j]);
 		a.base.load = (eha_signal){ .kind = EHA_SIG_CONST, .y0 = 20e3 };
 		a.base.has_load = 1;
 		simulate(&a, (eha_signal){ .kind = EHA_SIG_CONST, .y0 = 0 }, 1, 1.0, &R);
-		tap_ok(R.rc == 0, "load holding, %s: simulated", eha_cva_valve_name(vals[j]));
+		tap_ok(R.rc == 0, "load holding, %s: simulated", vals[j]->name);
 		double vd = (at(&R.r, "x", 1.0) - at(&R.r, "x", 0.5)) / 0.5;
 		double Pp = at(&R.r, "p_P", 0.75), Pt = at(&R.r, "p_T", 0.75);
 		double pl = (20e3 + B_VISC * vd) / AREA, want;
-		if (vals[j] == EHA_CVA_VALVE_LINEAR) {
+		if (vals[j] == VALVE_LIN) {
 			/* Yang eq 20 at s -> 0: x' = -K_ct F / A^2, K_ct = K_c + C_ip, K_c0 = q_leak(dp_s) / (2 dp_s) */
 			double kc = QLEAK / (2 * sqrt((Pp - Pt) * DPLEAK));
 			want = -(kc + 4e-14) * pl / AREA;
@@ -333,7 +359,7 @@ int main(void)
 			double m = 0.5 * (lo + hi), A_ = m + pl / 2;
 			want = (kl * (sqrt(Pp - A_) - sqrt(A_ - Pt)) - 4e-14 * pl) / AREA;
 		}
-		tap_rel(vd, want, 1e-2, vals[j] == EHA_CVA_VALVE_LINEAR ? "load holding, linear: drift -(K_c + C_ip) F / A^2 (m/s)"
+		tap_rel(vd, want, 1e-2, vals[j] == VALVE_LIN ? "load holding, linear: drift -(K_c + C_ip) F / A^2 (m/s)"
 		                                                         : "load holding, orifice: drift from the edge leakage law (m/s)");
 		tap_ok(fabs(R.r.balance.relative) < 0.005, "  load holding: energy balance %.2e", R.r.balance.relative);
 		free(R.r.data);
@@ -341,38 +367,38 @@ int main(void)
 
 	/* (7) combinations eha_cva_init refuses, each naming the parameter */
 	eha_err err;
-	make_cva(&a, EHA_CVA_SUPPLY_NONE, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, NULL, VALVE_LIN);
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'supply'"), "no supply: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_NONE);
+	make_cva(&a, SUP_CONST, NULL);
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'valve'"), "no valve: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_ORIFICE);
+	make_cva(&a, SUP_CONST, VALVE_ORF);
 	a.sv_orf.spool.stroke = 0;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'stroke'"), "spool stroke 0: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.sup_const.pressure = -1e5;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'pressure'") && strstr(err.msg, "reservoir"),
 	       "supply below the reservoir: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_RELIEF, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_RELIEF, VALVE_LIN);
 	a.sup_relief.volume = NAN;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'volume'"), "relief supply without a volume: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.ctrl.voltage_gain = NAN;
 	a.ctrl.speed_gain = 1;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "speed_gain"), "a speed gain on a valve: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.rod.cyl.area = PI / 4 * 0.08 * 0.08;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "area_b"), "linear valve on a single-rod cylinder: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.pressure_line.diameter = 0;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "pressure_line") && strstr(err.msg, "'diameter'"),
 	       "a line without a diameter: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.viscosity.temperature = 150 + 273.15;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'temperature'"), "oil outside the viscosity table: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.sv_lin.spool.command_gain = 0;
 	tap_ok(eha_cva_init(&a, &err) < 0 && strstr(err.msg, "'command_gain'"), "no spool command gain: %s", err.msg);
-	make_cva(&a, EHA_CVA_SUPPLY_CONSTANT, EHA_CVA_VALVE_LINEAR);
+	make_cva(&a, SUP_CONST, VALVE_LIN);
 	a.ctrl.voltage_gain = NAN;
 	simulate(&a, (eha_signal){ .kind = EHA_SIG_STEP, .t0 = 0.0, .y0 = 0, .y1 = 0.005 }, 0, 0.1, &R);
 	tap_ok(R.rc < 0 && strstr(R.err.msg, "voltage_gain"), "closed loop without an output gain: %s", R.err.msg);

@@ -25,10 +25,10 @@ static void make_sp(eha_hydrostatic *a, eha_hyd_arch arch)
 {
 	make_sm(a);
 	a->arch = arch;
-	a->motor_type = EHA_MOTOR_LAG2;
+	a->motor_kind = &eha_motor_lag2_desc;
 	a->lag2 = (eha_motor_lag2){ .wn = 60, .zeta = 1, .speed_max = 1100 };
 	a->motor_speed = arch == EHA_ARCH_VPFS ? 1050 : 150;
-	a->pump_type = EHA_PUMP_SERVO;
+	a->pump_kind = &eha_pump_servo_desc;
 	a->plin.wn = 150;
 	a->plin.zeta = 0.7;
 	a->plin.stroke_time = 0.05;
@@ -196,7 +196,7 @@ int main(void)
 	/* impossible combinations */
 	eha_err err;
 	make_sm(&a);
-	a.pump_type = EHA_PUMP_SERVO;
+	a.pump_kind = &eha_pump_servo_desc;
 	tap_ok(eha_hydrostatic_init(&a, &err) < 0 && strstr(err.msg, "vpfs"), "fpvs with a servopump is refused: %s", err.msg);
 	make_sp(&a, EHA_ARCH_VPFS);
 	a.motor_speed = 0;

@@ -42,14 +42,14 @@ static void make_eha(eha_hydrostatic *a)
 	a->arch = EHA_ARCH_FPVS;
 	eha_params_defaults(&eha_fluid_desc, &a->fluid);
 	a->fluid.bulk_modulus = 1.3e9;
-	a->motor_type = EHA_MOTOR_LAG2;
+	a->motor_kind = &eha_motor_lag2_desc;
 	a->lag2 = (eha_motor_lag2){ 20, 1, 188 };
-	a->pump_type = EHA_PUMP_MAP;
+	a->pump_kind = &eha_pump_map_desc;
 	make_pump(&a->pmap);
 	a->rod.cyl = (eha_cylinder){ .area = 2.372e-3, .area_b = 2.372e-3, .stroke = 0.1, .x_min = -0.05, .x_max = 0.05,
 	                         .dead_volume = 3e-5, .line_volume = 1e-3, .leakage = 1e-14,
 	                         .stop_stiffness = 1e8, .stop_damping = 1e5 };
-	a->rod.friction_type = EHA_FRICTION_LUGRE;
+	a->rod.friction_kind = &eha_lugre_set_desc;
 	a->rod.lugre.set[0] = (eha_lugre_set){ 271.65, 1364.15, 0.006968, 5e6, 0.1, 1712.65, 0.48 };
 	a->rod.lugre.set[1] = (eha_lugre_set){ 235.29, 1124.50, 0.008257, 2.5e6, 0.1, 1183.28, 0.67 };
 	a->rod.load = (eha_load){ 100, 4e5, 0, 0 };

@@ -1,6 +1,7 @@
 /*
-** test_powerflow.c -- the models behind the Power and Operating points
-** screens (src/tui/powerflow.[ch], src/tui/limits.[ch]), without a terminal.
+** test_powerflow.c -- the study-layer models behind the Power and Operating
+** points screens (src/study/powerflow.[ch], src/study/envelope.[ch]),
+** without a terminal.
 **
 ** Power flow: a real run of the DC-motor EHA-SM (the actuator of
 ** test_hydrostatic.c, sized for Frischemeier's 102 kN / 3.9 kW example)
@@ -9,21 +10,21 @@
 ** the percentages of the input add up to 100 % within the balance residual,
 ** averages are E/t, and a ledger term no table knows lands in "other".
 **
-** Limits: hand-computed points of the DC voltage line and peak torque, the
-** Kloss curve at s_k (= M_k) and s = 0 (= 0), the PMSM envelope against the
-** figures derived in src/model/motor_pmsm.h, the OP mapping T = D F/A,
-** w = A v/D, and the reader of a spec table.
+** Envelope, each from a built actuator (the EHA-SM with the motor swapped):
+** hand-computed points of the DC voltage line and peak torque, the Kloss
+** curve at s_k (= M_k), s = 0 (= 0), s_k/2 and -s_k, a normalised induction
+** curve, the PMSM envelope against the figures derived in
+** src/model/motor_pmsm.h, a speed source, the OP mapping T = D F/A,
+** w = A v/D through the actuator's own pump and cylinder, and the
+** architectures without a motor.
 */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <lauxlib.h>
-#include <lualib.h>
-
+#include "study/envelope.h"
 #include "study/run.h"
 #include "system/hydrostatic.h"
-#include "tui/limits.h"
 #include "study/powerflow.h"
 #include "fixture_sm.h"
 #include "tap.h"
@@ -38,6 +39,65 @@ static double raw(const eha_result *r, const char *prefix, const char *name, int
 	snprintf(buf, sizeof buf, "%s%s", prefix, name);
 	int c = eha_result_find(r->cls, buf);
 	return c < 0 ? NAN : eha_result_series(r, c)[k];
+}
+
+/*
+** The EHA-SM of fixture_sm.h with the motor the caller put in (its kind and
+** its parameters), and the pump and cylinder the Operating points figures
+** use (D = 4.37e-7 m^3/rad, A = 4.928e-3 m^2), built the way eha.actuator
+** builds one: the motor's parameters checked by its kind's table (which
+** also derives, e.g., an induction motor's w_syn), the architecture and
+** output gain its input needs, then eha_hydrostatic_init.
+*/
+static int build(eha_hydrostatic *a, eha_err *err)
+{
+	/* every member of the motor union is at its address */
+	if (eha_params_check(a->motor_kind, &a->lag2, err) < 0)
+		return -1;
+	a->plin.displacement = 4.37e-7;
+	a->rod.cyl.area = a->rod.cyl.area_b = 4.928e-3;
+	const eha_motor_ops *mo = a->motor_kind->ops;
+	if (mo->input == EHA_MOTOR_FIXED) {
+		/* a motor on its own curve turns a servopump at its speed (vpfs) */
+		a->arch = EHA_ARCH_VPFS;
+		a->pump_kind = &eha_pump_servo_desc;
+		a->plin.wn = 100;
+		a->plin.zeta = 0.7;
+		a->plin.stroke_time = 0.05;
+		a->ctrl.voltage_gain = NAN;
+		a->ctrl.displacement_gain = 100;
+	} else if (mo->input == EHA_MOTOR_SPEED) {
+		a->ctrl.voltage_gain = NAN;
+		a->ctrl.speed_gain = 1e4;
+	}
+	return eha_hydrostatic_init(a, err);
+}
+
+/* an architecture with a cylinder and neither motor nor pump (a cva that exposes its parts) */
+static const eha_cylinder lone_cylinder = { .area = 1e-3, .area_b = 1e-3 };
+static const void *cylinder_only(const eha_system *s, const char *slot, const eha_component_desc **kind)
+{
+	if (strcmp(slot, "cylinder") == 0) {
+		*kind = &eha_cylinder_desc;
+		return &lone_cylinder;
+	}
+	*kind = NULL;
+	return NULL;
+}
+
+/* a motor kind whose operations have no envelope (none of torque_range .. describe) */
+static const eha_motor_ops odd_ops = { .input = EHA_MOTOR_VOLTAGE };
+static const eha_component_desc odd_kind = { .name = "motor.odd", .family = "motor", .doc = "no envelope",
+	                                     .ops = &odd_ops };
+static const eha_motor_dc odd_params;
+static const void *odd_motor(const eha_system *s, const char *slot, const eha_component_desc **kind)
+{
+	if (strcmp(slot, "motor") == 0) {
+		*kind = &odd_kind;
+		return &odd_params;
+	}
+	*kind = NULL;
+	return NULL;
 }
 
 static int find_term(const eha_powerflow *pf, const char *name)
@@ -225,32 +285,62 @@ int main(void)
 	eha_powerflow_compute(&pf, &fr, NAN);
 	tap_ok(isnan(pf.term[iflux].pct[EHA_PF_INST]), "no input: percentages NAN");
 
-	/* ------------------------------------------------------------ limits */
-	eha_motor_limits lim;
+	/* ---------------------------------------------------------- envelope */
+	eha_hydrostatic act;
+	eha_envelope env;
 	eha_motor_dc dc = { .k_m = 0.22, .resistance = 0.08, .inductance = 4e-4, .inertia = 3e-4, .viscous = 1e-5,
 	                    .friction = 0.02, .breakaway = 0.04, .t_pwm = 1e-4, .u_max = 270, .i_max = 60, .eta_pwm = 0.97 };
-	tap_ok(eha_limits_dc(&lim, &dc, &err) == 0 && lim.kind == EHA_LIM_DC && !lim.continuous,
-	       "limits: the EHA-SM's DC motor (no continuous rating)");
+	make_sm(&act);
+	act.dc = dc;
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0 && env.shape == EHA_ENV_LIMITS &&
+	       strcmp(env.kind, "motor.dc") == 0 && !env.continuous,
+	       "envelope: the EHA-SM's DC motor from the built actuator (no continuous rating)");
 	double lo, hi;
-	tap_near(eha_limits_peak_torque(&lim), 13.2, 1e-12, "dc: peak torque k_m i_max = 0.22 x 60 (N m)");
-	eha_limits_torque_range(&lim, 0.0, &lo, &hi);
+	tap_near(eha_envelope_peak_torque(&env), 13.2, 1e-12, "dc: peak torque k_m i_max = 0.22 x 60 (N m)");
+	eha_envelope_torque_range(&env, 0.0, &lo, &hi);
 	tap_ok(hi == 13.2 * 1.0 && lo == -hi, "dc: at standstill +-13.2 N m (the current, not the 742.5 N m voltage line): %g %g", lo, hi);
-	tap_near(eha_limits_dc_voltage_torque(&dc, 270, 1200.0), 0.22 * (270 - 264) / 0.08, 1e-9,
-	         "dc: voltage line at 1200 rad/s: 0.22 (270 - 264) / 0.08 = 16.5 N m");
-	eha_limits_torque_range(&lim, 1220.0, &lo, &hi);
+	eha_envelope_torque_range(&env, 1220.0, &lo, &hi);
 	tap_near(hi, 4.4, 1e-9, "dc: at 1220 rad/s the voltage line limits: 0.22 (270 - 268.4) / 0.08 = 4.4 N m");
 	tap_near(lo, -13.2, 1e-12, "dc: braking at 1220 rad/s: the current limit (N m)");
-	tap_near(eha_limits_speed_max(&lim), 270 / 0.22, 1e-9, "dc: no-load speed u_max / k_m (rad/s)");
-	tap_ok(eha_limits_torque_range(&lim, 1300.0, &lo, &hi) == 1, "dc: 1300 rad/s is beyond the no-load speed");
-	dc.i_max = NAN;
-	eha_limits_dc(&lim, &dc, &err);
-	eha_limits_torque_range(&lim, 1000.0, &lo, &hi);
-	tap_near(hi, 0.22 * (270 - 220) / 0.08, 1e-9, "dc without i_max: the voltage line alone at 1000 rad/s (137.5 N m)");
+	tap_near(eha_envelope_speed_max(&env), 270 / 0.22, 1e-9, "dc: no-load speed u_max / k_m (rad/s)");
+	tap_ok(eha_envelope_torque_range(&env, 1300.0, &lo, &hi) == 1, "dc: 1300 rad/s is beyond the no-load speed");
+	char desc[200];
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "voltage limit 270 V", "describe: the DC limits");
+	/* the pump and the cylinder of the same actuator, for the OP mapping */
+	tap_ok(env.displacement == 4.37e-7 && env.area == 4.928e-3, "from the actuator: displacement and area");
+	double T, w;
+	eha_envelope_op_motor(&env, 102e3, 0.0, &T, &w);
+	tap_near(T, 4.37e-7 * 102e3 / 4.928e-3, 1e-12, "OP0 102 kN at the shaft: D F / A = 9.045 N m");
+	tap_near(w, 0.0, 0.0, "OP0 at standstill");
+	eha_envelope_op_motor(&env, 48.75e3, 0.080, &T, &w);
+	tap_near(w, 4.928e-3 * 0.080 / 4.37e-7, 1e-9, "OP1 80 mm/s at the shaft: A v / D = 902 rad/s");
+	eha_envelope_torque_range(&env, w, &lo, &hi);
+	tap_ok(T < hi, "OP1 (%.2f N m at %.0f rpm) inside the peak envelope (%.2f N m)", T, w * 60 / (2 * PI), hi);
+	/* the envelope reads the actuator's own parameters, not a copy (envelope.h: its lifetime is the actuator's) */
+	act.dc.i_max = 50;
+	tap_near(eha_envelope_peak_torque(&env), 11.0, 1e-12, "the actuator's parameters, not a copy: i_max 50 A gives 11 N m");
 
-	tap_near(eha_limits_kloss(50.0, 0.2, 0.2), 50.0, 1e-12, "Kloss: M(s_k) = M_k (N m)");
-	tap_near(eha_limits_kloss(50.0, 0.2, 0.0), 0.0, 0.0, "Kloss: M(0) = 0");
-	tap_near(eha_limits_kloss(50.0, 0.2, 0.1), 40.0, 1e-12, "Kloss: M(s_k/2) = 2 M_k 0.02/0.05 = 40 N m");
-	tap_near(eha_limits_kloss(50.0, 0.2, -0.2), -50.0, 1e-12, "Kloss: generating, M(-s_k) = -M_k");
+	make_sm(&act);
+	act.dc = dc;
+	act.dc.i_max = NAN;
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0, "dc without i_max built (%s)",
+	       rc == 0 ? "ok" : err.msg);
+	eha_envelope_torque_range(&env, 1200.0, &lo, &hi);
+	tap_near(hi, 0.22 * (270 - 264) / 0.08, 1e-9, "dc: voltage line at 1200 rad/s: 0.22 (270 - 264) / 0.08 = 16.5 N m");
+	eha_envelope_torque_range(&env, 1000.0, &lo, &hi);
+	tap_near(hi, 0.22 * (270 - 220) / 0.08, 1e-9, "dc without i_max: the voltage line alone at 1000 rad/s (137.5 N m)");
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "no current limit", "describe: no current limit");
+
+	/* a motor failing its check is never built, so it has no envelope */
+	make_sm(&act);
+	act.dc = dc;
+	act.dc.k_m = -1;
+	rc = build(&act, &err);
+	tap_ok(rc == -1 && strstr(err.msg, "k_m") != NULL, "a motor failing its check: not built, no envelope (%s)", err.msg);
+
+	/* induction, Kloss: the curve at slip s is at w = w_syn (1 - s) */
 	eha_motor_induction im;
 	eha_params_defaults(&eha_motor_induction_desc, &im);
 	im.sync_speed = 2 * PI * 50;
@@ -258,13 +348,49 @@ int main(void)
 	im.breakdown_slip = 0.2;
 	im.inertia = 0.01;
 	im.curve = (eha_table1){ 0, NULL, NULL };
-	rc = eha_limits_induction(&lim, &im, &err);
-	tap_ok(rc == 0 && lim.kind == EHA_LIM_INDUCTION, "limits: an induction motor on Kloss (%s)", rc == 0 ? "ok" : err.msg);
-	eha_limits_torque_range(&lim, 2 * PI * 50 * 0.8, &lo, &hi);
+	make_sm(&act);
+	act.motor_kind = &eha_motor_induction_desc;
+	act.im = im;
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0 && env.shape == EHA_ENV_CURVE,
+	       "envelope: an induction motor on Kloss, vpfs (%s)", rc == 0 ? "ok" : err.msg);
+	tap_ok(env.displacement == 4.37e-7, "a servopump: its largest displacement D_max");
+	double wsyn = 2 * PI * 50;
+	eha_envelope_torque_range(&env, wsyn * (1 - 0.2), &lo, &hi);
+	tap_near(hi, 50.0, 1e-12, "Kloss: M(s_k) = M_k (N m)");
+	tap_ok(lo == hi, "induction: one torque per speed, the stationary curve (lo = hi)");
+	eha_envelope_torque_range(&env, wsyn, &lo, &hi);
+	tap_near(hi, 0.0, 0.0, "Kloss: M(0) = 0");
+	eha_envelope_torque_range(&env, wsyn * (1 - 0.1), &lo, &hi);
+	tap_near(hi, 40.0, 1e-12, "Kloss: M(s_k/2) = 2 M_k 0.02/0.05 = 40 N m");
+	eha_envelope_torque_range(&env, wsyn * (1 + 0.2), &lo, &hi);
+	tap_near(hi, -50.0, 1e-12, "Kloss: generating, M(-s_k) = -M_k");
+	/* the same two points as the induction motor's, at its own speeds */
+	eha_envelope_torque_range(&env, 2 * PI * 50 * 0.8, &lo, &hi);
 	tap_near(hi, 50.0, 1e-9, "induction: the curve at s = s_k is M_k (N m)");
-	eha_limits_torque_range(&lim, 2 * PI * 50, &lo, &hi);
+	eha_envelope_torque_range(&env, 2 * PI * 50, &lo, &hi);
 	tap_near(hi, 0.0, 1e-12, "induction: the curve at synchronous speed is 0");
-	tap_near(eha_limits_peak_torque(&lim), 50.0, 1e-12, "induction: peak = M_k (N m)");
+	tap_near(eha_envelope_peak_torque(&env), 50.0, 1e-12, "induction: peak = M_k (N m)");
+	tap_near(eha_envelope_speed_max(&env), wsyn, 1e-12, "induction: the largest speed is w_syn (rad/s)");
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "Kloss curve", "describe: the Kloss curve");
+
+	/* induction with the script's normalised curve, in the actuator's memory */
+	static const double curve_n[4] = { 0, 0.5, 0.9, 1 }, curve_m[4] = { 0.5, 0.8, 1, 0 };
+	eha_params_defaults(&eha_motor_induction_desc, &im);
+	im.sync_speed = 314.159;
+	im.breakdown_torque = 40;
+	im.breakdown_slip = 0.3;
+	im.inertia = 0.01;
+	im.curve = (eha_table1){ 4, curve_n, curve_m };
+	make_sm(&act);
+	act.motor_kind = &eha_motor_induction_desc;
+	act.im = im;
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0 && env.shape == EHA_ENV_CURVE,
+	       "envelope: induction with its curve (%s)", rc == 0 ? "ok" : err.msg);
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "stationary curve", "describe: the script's curve");
+	eha_envelope_torque_range(&env, 0.5 * 314.159, &lo, &hi);
+	tap_near(hi, 0.8 * 40, 1e-9, "induction curve: M(n_syn/2) = 0.8 M_k (N m)");
 
 	eha_motor_pmsm pm;
 	eha_params_defaults(&eha_motor_pmsm_desc, &pm);
@@ -277,63 +403,55 @@ int main(void)
 	pm.iron_mass = 2.24;
 	pm.i_max = NAN;
 	pm.voltage_limit = 0;
-	rc = eha_limits_pmsm(&lim, &pm, &err);
-	tap_ok(rc == 0 && lim.kind == EHA_LIM_PMSM, "limits: Yang's PMSM (%s)", rc == 0 ? "ok" : err.msg);
-	tap_near(eha_limits_peak_torque(&lim), 10.0, 1e-9, "pmsm: without i_max the 10 N m nominal current (N m)");
-	eha_limits_torque_range(&lim, 1000 * 2 * PI / 60, &lo, &hi);
+	make_sm(&act);
+	act.motor_kind = &eha_motor_pmsm_desc;
+	act.pmsm = pm;
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0 && env.shape == EHA_ENV_LIMITS,
+	       "envelope: Yang's PMSM (%s)", rc == 0 ? "ok" : err.msg);
+	tap_near(eha_envelope_peak_torque(&env), 10.0, 1e-9, "pmsm: without i_max the 10 N m nominal current (N m)");
+	eha_envelope_torque_range(&env, 1000 * 2 * PI / 60, &lo, &hi);
 	tap_near(hi, 10.0, 1e-9, "pmsm: 10 N m at 1000 rpm (current-limited)");
-	eha_limits_torque_range(&lim, 6000 * 2 * PI / 60, &lo, &hi);
+	eha_envelope_torque_range(&env, 6000 * 2 * PI / 60, &lo, &hi);
 	tap_rel(hi, 4.85, 0.01, "pmsm: 4.85 N m at 6000 rpm, the voltage limit (motor_pmsm.h), even with voltage_limit = 0");
-	tap_rel(eha_limits_speed_max(&lim) * 60 / (2 * PI), 7350, 0.002, "pmsm: no-load speed 7350 rpm");
+	tap_rel(eha_envelope_speed_max(&env) * 60 / (2 * PI), 7350, 0.002, "pmsm: no-load speed 7350 rpm");
 
-	eha_motor_lag2 lag = { .wn = 20, .zeta = 1, .speed_max = 300 };
-	eha_limits_lag2(&lim, &lag, &err);
-	tap_ok(eha_limits_torque_range(&lim, 200, &lo, &hi) == 0 && isinf(hi) && eha_limits_torque_range(&lim, 301, &lo, &hi) == 1 &&
-	       isnan(eha_limits_peak_torque(&lim)) && eha_limits_speed_max(&lim) == 300,
+	make_sm(&act);
+	act.motor_kind = &eha_motor_lag2_desc;
+	act.lag2 = (eha_motor_lag2){ .wn = 20, .zeta = 1, .speed_max = 300 };
+	rc = build(&act, &err);
+	tap_ok(rc == 0 && eha_envelope_from_system(&env, &act.base, &err) == 0 && env.shape == EHA_ENV_SPEED,
+	       "envelope: a speed source (lag2) (%s)", rc == 0 ? "ok" : err.msg);
+	tap_ok(eha_envelope_torque_range(&env, 200, &lo, &hi) == 0 && isinf(hi) && eha_envelope_torque_range(&env, 301, &lo, &hi) == 1 &&
+	       isnan(eha_envelope_peak_torque(&env)) && eha_envelope_speed_max(&env) == 300,
 	       "lag2: torque unlimited inside +-speed_max, nothing beyond, no peak");
 
-	/* OP mapping and the spec reader */
-	lua_State *L = luaL_newstate();
-	const char *spec =
-		"return { architecture = 'fpvs', motor = { kind = 'motor.dc', k_m = 0.22, resistance = 0.08, inductance = 4e-4,"
-		" inertia = 3e-4, viscous = 1e-5, friction = 0.02, breakaway = 0.04, t_pwm = 1e-4, u_max = 270, i_max = 60,"
-		" eta_pwm = 0.97 }, pump = { kind = 'pump.linear', displacement = 4.37e-7 },"
-		" cylinder = { kind = 'cylinder', area = 4.928e-3, area_b = 4.928e-3 } }";
-	tap_ok(luaL_dostring(L, spec) == LUA_OK, "spec table made");
-	int top = lua_gettop(L);
-	rc = eha_limits_from_spec(L, -1, &lim, &err);
-	tap_ok(rc == 0 && lim.kind == EHA_LIM_DC && strcmp(lim.motor_kind, "motor.dc") == 0 && lua_gettop(L) == top,
-	       "from_spec: motor.dc read, stack unchanged (%s)", rc == 0 ? "ok" : err.msg);
-	tap_near(eha_limits_peak_torque(&lim), 13.2, 1e-12, "from_spec: peak torque (N m)");
-	tap_ok(lim.displacement == 4.37e-7 && lim.area == 4.928e-3, "from_spec: displacement and area");
-	double T, w;
-	eha_limits_op_motor(&lim, 102e3, 0.0, &T, &w);
-	tap_near(T, 4.37e-7 * 102e3 / 4.928e-3, 1e-12, "OP0 102 kN at the shaft: D F / A = 9.045 N m");
-	tap_near(w, 0.0, 0.0, "OP0 at standstill");
-	eha_limits_op_motor(&lim, 48.75e3, 0.080, &T, &w);
-	tap_near(w, 4.928e-3 * 0.080 / 4.37e-7, 1e-9, "OP1 80 mm/s at the shaft: A v / D = 902 rad/s");
-	eha_limits_torque_range(&lim, w, &lo, &hi);
-	tap_ok(T < hi, "OP1 (%.2f N m at %.0f rpm) inside the peak envelope (%.2f N m)", T, w * 60 / (2 * PI), hi);
-	lua_pop(L, 1);
-	(void)luaL_dostring(L, "return { architecture = 'cva', cylinder = { area = 1e-3 } }");
-	rc = eha_limits_from_spec(L, -1, &lim, &err);
-	tap_ok(rc == -1 && lim.kind == EHA_LIM_NONE && lim.area == 1e-3 && isnan(lim.displacement) &&
-	       eha_limits_op_motor(&lim, 1e3, 0.1, &T, &w) == -1, "from_spec: a cva has no motor: -1, no OP mapping (%s)", err.msg);
-	lua_pop(L, 1);
-	(void)luaL_dostring(L, "return { motor = { kind = 'motor.dc', k_m = -1 } }");
-	rc = eha_limits_from_spec(L, -1, &lim, &err);
-	tap_ok(rc == -1 && lim.kind == EHA_LIM_NONE, "from_spec: a motor failing its check: -1 (%s)", err.msg);
-	lua_pop(L, 1);
-	(void)luaL_dostring(L, "return { motor = { kind = 'motor.induction', sync_speed = 314.159, breakdown_torque = 40,"
-	                 " breakdown_slip = 0.3, inertia = 0.01, curve = { speed = { 0, 0.5, 0.9, 1 }, torque = { 0.5, 0.8, 1, 0 } } } }");
-	rc = eha_limits_from_spec(L, -1, &lim, &err);
-	tap_ok(rc == 0 && lim.kind == EHA_LIM_INDUCTION && lim.im.curve.n == 4, "from_spec: induction with its curve (%s)",
-	       rc == 0 ? "ok" : err.msg);
-	eha_limits_torque_range(&lim, 0.5 * 314.159, &lo, &hi);
-	tap_near(hi, 0.8 * 40, 1e-9, "induction curve: M(n_syn/2) = 0.8 M_k (N m)");
-	lua_close(L);
-	char desc[200];
-	eha_limits_dc(&lim, &dc, &err);
-	tap_contains(eha_limits_describe(&lim, desc, sizeof desc), "voltage limit 270 V", "describe: the DC limits");
+	/* no motor: an architecture that exposes no components (the cva today), and one
+	   with a cylinder but no motor or pump (the cva once it exposes its parts) */
+	eha_system_class no_parts = { .architecture = "cva" };
+	eha_system sys_none = { .cls = &no_parts };
+	rc = eha_envelope_from_system(&env, &sys_none, &err);
+	tap_ok(rc == -1 && env.shape == EHA_ENV_NONE && isnan(env.area) && isnan(env.displacement) &&
+	       eha_envelope_op_motor(&env, 1e3, 0.1, &T, &w) == -1 && isnan(T),
+	       "no component operation: -1, no motor, no OP mapping (%s)", err.msg);
+	eha_system_class cyl_only = { .architecture = "cva", .component = cylinder_only };
+	eha_system sys_cyl = { .cls = &cyl_only };
+	rc = eha_envelope_from_system(&env, &sys_cyl, &err);
+	tap_ok(rc == -1 && env.shape == EHA_ENV_NONE && env.area == 1e-3 && isnan(env.displacement) &&
+	       eha_envelope_op_motor(&env, 1e3, 0.1, &T, &w) == -1, "a cva has no motor: -1, no OP mapping (%s)", err.msg);
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "no motor", "describe: no motor");
+	tap_ok(isnan(eha_envelope_peak_torque(&env)) && isnan(eha_envelope_speed_max(&env)) &&
+	       eha_envelope_torque_range(&env, 0.0, &lo, &hi) == -1 && isnan(lo) && isnan(hi),
+	       "no motor: no peak, no speed, no torque range");
+	rc = eha_envelope_from_system(&env, NULL, &err);
+	tap_ok(rc == -1 && env.shape == EHA_ENV_NONE, "no actuator: -1 (%s)", err.msg);
+
+	/* a motor kind without the envelope operations: its name, and why not */
+	eha_system_class odd = { .architecture = "test", .component = odd_motor };
+	eha_system sys_odd = { .cls = &odd };
+	rc = eha_envelope_from_system(&env, &sys_odd, &err);
+	tap_ok(rc == -1 && env.shape == EHA_ENV_NONE && strcmp(env.kind, "motor.odd") == 0 && strstr(err.msg, "motor.odd"),
+	       "a motor kind without envelope operations: -1 (%s)", err.msg);
+	tap_contains(eha_envelope_describe(&env, desc, sizeof desc), "no motor: motor.odd", "describe: names the kind");
 	return tap_done();
 }
