@@ -47,12 +47,12 @@ enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_
        O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, O_GASA, O_GASB, O_GASP, O_GAST, O_GASS, NOUT };
 
 static const eha_channel outputs[NOUT] = {
-	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
-	[O_X] = { "x", "m", "rod position (0 at mid-stroke)" },
-	[O_V] = { "v", "m/s", "rod velocity" },
+	[O_XREF] = EHA_ROD_CH_XREF,
+	[O_X] = EHA_ROD_CH_X,
+	[O_V] = EHA_ROD_CH_V,
 	[O_PA] = { "p_A", "Pa", "pressure of chamber A (extends the rod)" },
 	[O_PB] = { "p_B", "Pa", "pressure of chamber B" },
-	[O_DP] = { "dp", "Pa", "load pressure p_A - p_B" },
+	[O_DP] = EHA_ROD_CH_DP,
 	[O_PS] = { "p_S", "Pa", "supply outlet pressure (reservoir + pump pressure rise)" },
 	[O_PP] = { "p_P", "Pa", "servo valve port P pressure (Yang's P_s)" },
 	[O_PT] = { "p_T", "Pa", "servo valve port T pressure (Yang's P_t)" },
@@ -70,14 +70,10 @@ static const eha_channel outputs[NOUT] = {
 	[O_QVLEAK] = { "q_valve_leak", "m^3/s", "clearance leakage part of the flow from port P" },
 	[O_QCLEAK] = { "q_cyl_leak", "m^3/s", "cylinder internal leakage A to B" },
 	[O_QEXT] = { "q_external", "m^3/s", "external leakage of the cylinder, both chambers" },
-	[O_FFRIC] = { "F_friction", "N", "cylinder friction force" },
-	[O_FLOAD] = { "F_load", "N", "load force (spring, damper, constant, external)" },
-	[O_FEXT] = { "F_external", "N", "external load force (signal or function)" },
-	[O_FDAMP] = { "F_damper", "N", "force of the parallel damping cylinder" },
-	[O_FSTOP] = { "F_stop", "N", "end stop force" },
+	[O_FFRIC] = EHA_ROD_CH_FORCES,     /* O_FFRIC .. O_FSTOP */
 	[O_PYANG] = { "P_valve_yang", "W", "valve throttling loss as Yang eq 11 prints it, (P_s - P_t - |p_L|) |q_A|" },
-	[O_Z] = { "z", "m", "LuGre bristle deflection" },
-	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+	[O_Z] = EHA_ROD_CH_Z,
+	[O_XI] = EHA_ROD_CH_XI,
 	[O_GASA] = { "gas_A", "1", "free gas and vapour per liquid volume of chamber A (cavitation, fluid.h)" },
 	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of chamber B" },
 	[O_GASP] = { "gas_P", "1", "free gas and vapour per liquid volume at valve port P" },
@@ -91,7 +87,7 @@ enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEA
 static const eha_power_term terms[NPOWER] = {
 	[P_SUP] = { "supply", EHA_PW_INPUT, EHA_STAGE_LINES, "supply input: p q of a constant-pressure source, the pump shaft power otherwise" },
 	[P_RES] = { "reservoir", EHA_PW_INPUT, EHA_STAGE_LINES, "reservoir pressure times the net flow drawn from it" },
-	[P_LOAD] = { "load", EHA_PW_OUTPUT, EHA_STAGE_OUTPUT, "rod output power F_load v" },
+	[P_LOAD] = EHA_ROD_TERM_LOAD("rod output power F_load v"),
 	[P_PUMP] = { "supply_pump", EHA_PW_LOSS, EHA_STAGE_LINES, "supply pump loss: shaft power minus dp q_pump (efficiency, leakage)" },
 	[P_RELIEF] = { "supply_relief", EHA_PW_LOSS, EHA_STAGE_LINES, "throttling in the supply relief valve" },
 	[P_PLINE] = { "pressure_line", EHA_PW_LOSS, EHA_STAGE_LINES, "pressure line loss (Yang eq 8)" },
@@ -100,14 +96,20 @@ static const eha_power_term terms[NPOWER] = {
 	[P_VLEAK] = { "valve_leakage", EHA_PW_LOSS, EHA_STAGE_LINES, "servo valve clearance leakage P to T" },
 	[P_CLEAK] = { "cylinder_leakage", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "cylinder internal leakage (Yang eq 13)" },
 	[P_CEXT] = { "cylinder_external_leakage", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "cylinder external leakage to ambient" },
-	[P_FRIC] = { "friction", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "cylinder friction dissipation" },
-	[P_DAMP] = { "damper", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "parallel damping cylinder k_by |v|^3" },
-	[P_STOPD] = { "end_stop", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "end stop damping" },
-	[P_KIN] = { "kinetic", EHA_PW_STORED, EHA_STAGE_CYLINDER, "kinetic energy of the moved mass" },
+	[P_FRIC] = EHA_ROD_TERM_FRICTION,
+	[P_DAMP] = EHA_ROD_TERM_DAMPER,
+	[P_STOPD] = EHA_ROD_TERM_END_STOP,
+	[P_KIN] = EHA_ROD_TERM_KINETIC,
 	[P_HYD] = { "hydraulic", EHA_PW_STORED, EHA_STAGE_CYLINDER, "compression energy of the fluid, every pressure node" },
 	[P_GAS] = { "gas", EHA_PW_STORED, EHA_STAGE_CYLINDER, "p q of the flow that fills or empties free gas and vapour (cavitation)" },
-	[P_BRISTLE] = { "bristle", EHA_PW_STORED, EHA_STAGE_CYLINDER, "LuGre bristle spring energy" },
-	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, EHA_STAGE_CYLINDER, "end stop contact spring energy" },
+	[P_BRISTLE] = EHA_ROD_TERM_BRISTLE,
+	[P_STOPK] = EHA_ROD_TERM_END_STOP_SPRING,
+};
+
+/* where the rod's ledger rows sit in this system's ledger */
+static const eha_rod_rows rod_rows = {
+	.load = P_LOAD, .friction = P_FRIC, .damper = P_DAMP, .end_stop = P_STOPD,
+	.kinetic = P_KIN, .bristle = P_BRISTLE, .end_stop_spring = P_STOPK,
 };
 
 /* the structs their operations take: every member of a union sits at its address */
@@ -385,9 +387,9 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		double full[NPOWER] = { 0 };
 		eha_rod_power rp;
 		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
+		eha_rod_power_rows(&rp, &rod_rows, full);
 		full[P_SUP] = ss.p_in;
 		full[P_RES] = pr * (ss.q_pump - ss.q_relief - q_ret);
-		full[P_LOAD] = rp.load;
 		full[P_PUMP] = ss.loss_pump;
 		full[P_RELIEF] = ss.loss_relief;
 		full[P_PLINE] = (ss.ps - pp) * ss.q_line;
@@ -396,17 +398,11 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_VLEAK] = vf.loss_leak;
 		full[P_CLEAK] = q_cl * dp;
 		full[P_CEXT] = qe_a * pa + qe_b * pb;
-		full[P_FRIC] = rp.friction;
-		full[P_DAMP] = rp.damper;
-		full[P_STOPD] = rp.end_stop;
-		full[P_KIN] = rp.kinetic;
 		double vs = has_supply_state(a) ? a->vol_s : 0.0;
 		full[P_HYD] = (pa * va * D_[PA] + pb * vb * D_[PB] + pp * a->vol_p * D_[PP] + pt * a->vol_t * D_[PT] +
 		               ss.ps * vs * D_[PS]) / beta;
 		full[P_GAS] = pa * va * comp[0] * D_[PA] + pb * vb * comp[1] * D_[PB] + pp * a->vol_p * comp[2] * D_[PP] +
 		              pt * a->vol_t * comp[3] * D_[PT] + ss.ps * vs * comp[4] * D_[PS];
-		full[P_BRISTLE] = rp.bristle;
-		full[P_STOPK] = rp.end_stop_spring;
 		for (int k = 0; k < a->layout.npower; k++)
 			pw[k] = full[a->layout.pw[k]];
 	}
@@ -435,11 +431,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_QVLEAK] = vf.q_leak;
 		full[O_QCLEAK] = q_cl;
 		full[O_QEXT] = qe_a + qe_b;
-		full[O_FFRIC] = rf.f_fric;
-		full[O_FLOAD] = rf.f_load;
-		full[O_FEXT] = f_ext;
-		full[O_FDAMP] = rf.f_damp;
-		full[O_FSTOP] = rf.f_stop;
+		eha_rod_force_outputs(&rf, f_ext, &full[O_FFRIC]);
 		full[O_PYANG] = eha_servovalve_yang_loss(pp, pt, pa, pb, vf.q_a);
 		full[O_Z] = Y[Z];
 		full[O_XI] = Y[XI];

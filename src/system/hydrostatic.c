@@ -38,12 +38,12 @@ enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT,
        O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, NOUT };
 
 static const eha_channel outputs[NOUT] = {
-	[O_XREF] = { "x_ref", "m", "position command (closed loop)" },
-	[O_X] = { "x", "m", "rod position (0 at mid-stroke)" },
-	[O_V] = { "v", "m/s", "rod velocity" },
+	[O_XREF] = EHA_ROD_CH_XREF,
+	[O_X] = EHA_ROD_CH_X,
+	[O_V] = EHA_ROD_CH_V,
 	[O_PA] = { "p_A", "Pa", "pressure of side A (extends the rod)" },
 	[O_PB] = { "p_B", "Pa", "pressure of side B" },
-	[O_DP] = { "dp", "Pa", "load pressure p_A - p_B" },
+	[O_DP] = EHA_ROD_CH_DP,
 	[O_W] = { "w", "rad/s", "motor and pump speed" },
 	[O_WCMD] = { "w_cmd", "rad/s", "motor speed command after the limit" },
 	[O_UCTRL] = { "u_ctrl", "m", "controller output before the output gain" },
@@ -60,15 +60,11 @@ static const eha_channel outputs[NOUT] = {
 	[O_QRELIEF] = { "q_relief", "m^3/s", "flow through the relief valves (A to B positive)" },
 	[O_QSHUTTLE] = { "q_shuttle", "m^3/s", "flow from the reservoir through the shuttle valve" },
 	[O_QEXT] = { "q_external", "m^3/s", "external leakage of the cylinder, both chambers" },
-	[O_FFRIC] = { "F_friction", "N", "cylinder friction force" },
-	[O_FLOAD] = { "F_load", "N", "load force (spring, damper, constant, external)" },
-	[O_FEXT] = { "F_external", "N", "external load force (signal or function)" },
-	[O_FDAMP] = { "F_damper", "N", "force of the parallel damping cylinder" },
-	[O_FSTOP] = { "F_stop", "N", "end stop force" },
+	[O_FFRIC] = EHA_ROD_CH_FORCES,     /* O_FFRIC .. O_FSTOP */
 	[O_TSHAFT] = { "T_shaft", "N m", "pump shaft torque (ideal and friction)" },
 	[O_PHYD] = { "P_pump_hydraulic", "W", "pump hydraulic power dp * q_pump (EHA study eq. 9)" },
-	[O_Z] = { "z", "m", "LuGre bristle deflection" },
-	[O_XI] = { "error_integral", "m s", "integral of the position error" },
+	[O_Z] = EHA_ROD_CH_Z,
+	[O_XI] = EHA_ROD_CH_XI,
 	[O_GASA] = { "gas_A", "1", "free gas and vapour per liquid volume of side A (cavitation, fluid.h)" },
 	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of side B" },
 	[O_PACC] = { "p_accumulator", "Pa", "pressure of the boost accumulator (gauge)" },
@@ -83,7 +79,7 @@ static const eha_power_term terms[NPOWER] = {
 	[P_ELEC] = { "electrical", EHA_PW_INPUT, EHA_STAGE_DRIVE, "electrical power drawn by the motor drive" },
 	[P_SHAFT] = { "shaft", EHA_PW_INPUT, EHA_STAGE_PUMP, "pump shaft power T w of a speed-source motor (EHA study eq. 8)" },
 	[P_RES] = { "reservoir", EHA_PW_INPUT, EHA_STAGE_LINES, "reservoir pressure times net flow into the circuit" },
-	[P_LOAD] = { "load", EHA_PW_OUTPUT, EHA_STAGE_OUTPUT, "rod output power F_load v (EHA study eq. 10)" },
+	[P_LOAD] = EHA_ROD_TERM_LOAD("rod output power F_load v (EHA study eq. 10)"),
 	[P_STAGE] = { "power_stage", EHA_PW_LOSS, EHA_STAGE_DRIVE, "PWM power stage loss (1 - eta_pwm)" },
 	[P_SWITCH] = { "driver_switching", EHA_PW_LOSS, EHA_STAGE_DRIVE, "PMSM driver switching loss (Yang eqs 32-33)" },
 	[P_COND] = { "driver_conduction", EHA_PW_LOSS, EHA_STAGE_DRIVE, "PMSM driver conduction loss (Yang eq. 34)" },
@@ -100,17 +96,23 @@ static const eha_power_term terms[NPOWER] = {
 	[P_CHECK] = { "check_valves", EHA_PW_LOSS, EHA_STAGE_LINES, "throttling in the make-up check valves" },
 	[P_RELIEF] = { "relief_valves", EHA_PW_LOSS, EHA_STAGE_LINES, "throttling in the relief valves" },
 	[P_SHUTTLE] = { "shuttle_valve", EHA_PW_LOSS, EHA_STAGE_LINES, "throttling in the shuttle valve" },
-	[P_FRIC] = { "friction", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "cylinder friction dissipation" },
-	[P_DAMP] = { "damper", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "parallel damping cylinder k_by |v|^3" },
-	[P_STOPD] = { "end_stop", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "end stop damping" },
+	[P_FRIC] = EHA_ROD_TERM_FRICTION,
+	[P_DAMP] = EHA_ROD_TERM_DAMPER,
+	[P_STOPD] = EHA_ROD_TERM_END_STOP,
 	[P_INDUCT] = { "inductance", EHA_PW_STORED, EHA_STAGE_MOTOR, "magnetic energy of the winding L i^2 / 2" },
 	[P_ROTOR] = { "rotor_kinetic", EHA_PW_STORED, EHA_STAGE_MOTOR, "kinetic energy of motor and pump rotors" },
-	[P_KIN] = { "kinetic", EHA_PW_STORED, EHA_STAGE_CYLINDER, "kinetic energy of the moved mass" },
+	[P_KIN] = EHA_ROD_TERM_KINETIC,
 	[P_HYD] = { "hydraulic", EHA_PW_STORED, EHA_STAGE_CYLINDER, "compression energy of the fluid" },
 	[P_GAS] = { "gas", EHA_PW_STORED, EHA_STAGE_CYLINDER, "p q of the flow that fills or empties free gas and vapour (cavitation)" },
-	[P_BRISTLE] = { "bristle", EHA_PW_STORED, EHA_STAGE_CYLINDER, "LuGre bristle spring energy" },
-	[P_STOPK] = { "end_stop_spring", EHA_PW_STORED, EHA_STAGE_CYLINDER, "end stop contact spring energy" },
+	[P_BRISTLE] = EHA_ROD_TERM_BRISTLE,
+	[P_STOPK] = EHA_ROD_TERM_END_STOP_SPRING,
 	[P_ACC] = { "accumulator_gas", EHA_PW_STORED, EHA_STAGE_LINES, "energy stored in the boost accumulator's gas (gauge basis)" },
+};
+
+/* where the rod's ledger rows sit in this system's ledger */
+static const eha_rod_rows rod_rows = {
+	.load = P_LOAD, .friction = P_FRIC, .damper = P_DAMP, .end_stop = P_STOPD,
+	.kinetic = P_KIN, .bristle = P_BRISTLE, .end_stop_spring = P_STOPK,
 };
 
 const char *eha_hyd_arch_name(eha_hyd_arch arch)
@@ -646,11 +648,11 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		double full[NPOWER] = { 0 };
 		eha_rod_power rp;
 		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
+		eha_rod_power_rows(&rp, &rod_rows, full);
 		full[P_ELEC] = mo.pw[EHA_MT_ELECTRICAL];
 		full[P_SHAFT] = mo.pw[EHA_MT_SHAFT];   /* a speed source also accelerates the pump's rotor */
 		full[P_RES] = pr * q_boost;
 		full[P_ACC] = pr * D_[DVACC];      /* dE/dt = p q into the gas (accumulator.h (5)) */
-		full[P_LOAD] = rp.load;
 		full[P_STAGE] = mo.pw[EHA_MT_STAGE];
 		full[P_SWITCH] = mo.pw[EHA_MT_SWITCH];
 		full[P_COND] = mo.pw[EHA_MT_COND];
@@ -667,16 +669,10 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_CHECK] = qc_a * (pr - pa) + qc_b * (pr - pb);
 		full[P_RELIEF] = (qr_ab - qr_ba) * dp;
 		full[P_SHUTTLE] = qs_a * (pr - pa) + qs_b * (pr - pb);
-		full[P_FRIC] = rp.friction;
-		full[P_DAMP] = rp.damper;
-		full[P_STOPD] = rp.end_stop;
 		full[P_INDUCT] = mo.pw[EHA_MT_INDUCTANCE];
 		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
-		full[P_KIN] = rp.kinetic;
 		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
 		full[P_GAS] = pa * va * ca * D_[PA] + pb * vb * cb * D_[PB];
-		full[P_BRISTLE] = rp.bristle;
-		full[P_STOPK] = rp.end_stop_spring;
 		for (int k = 0; k < a->layout.npower; k++)
 			pw[k] = full[a->layout.pw[k]];
 	}
@@ -704,11 +700,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_QRELIEF] = qr_ab - qr_ba;
 		full[O_QSHUTTLE] = qs_a + qs_b;
 		full[O_QEXT] = qe_a + qe_b;
-		full[O_FFRIC] = rf.f_fric;
-		full[O_FLOAD] = rf.f_load;
-		full[O_FEXT] = f_ext;
-		full[O_FDAMP] = rf.f_damp;
-		full[O_FSTOP] = rf.f_stop;
+		eha_rod_force_outputs(&rf, f_ext, &full[O_FFRIC]);
 		full[O_TSHAFT] = t_pump;
 		full[O_PHYD] = dp * ps.q;
 		full[O_Z] = Y[Z];

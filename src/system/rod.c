@@ -149,3 +149,23 @@ void eha_rod_rest_pressures(const eha_rod *r, double x0, double f_ext, double p_
 	*pa = p_mean + 0.5 * rest / AA;
 	*pb = p_mean - 0.5 * rest / AB;
 }
+
+void eha_rod_force_outputs(const eha_rod_forces *f, double f_ext, double *out)
+{
+	out[0] = f->f_fric;
+	out[1] = f->f_load;
+	out[2] = f_ext;
+	out[3] = f->f_damp;
+	out[4] = f->f_stop;
+}
+
+void eha_rod_power_rows(const eha_rod_power *p, const eha_rod_rows *rows, double *full)
+{
+	full[rows->load] = p->load;
+	full[rows->friction] = p->friction;
+	full[rows->damper] = p->damper;
+	full[rows->end_stop] = p->end_stop;
+	full[rows->kinetic] = p->kinetic;
+	full[rows->bristle] = p->bristle;
+	full[rows->end_stop_spring] = p->end_stop_spring;
+}

@@ -55,6 +55,44 @@ typedef struct eha_rod_power {
 	double kinetic, bristle, end_stop_spring;         /* stored */
 } eha_rod_power;
 
+/*
+** What every architecture reports of its rod, described once: the output
+** channels and ledger rows below, which each system puts in its tables, and
+** the two functions that fill them (the block of force channels in this
+** order, the rod's ledger rows at the system's indexes).
+*/
+#define EHA_ROD_CH_XREF { "x_ref", "m", "position command (closed loop)" }
+#define EHA_ROD_CH_X { "x", "m", "rod position (0 at mid-stroke)" }
+#define EHA_ROD_CH_V { "v", "m/s", "rod velocity" }
+#define EHA_ROD_CH_DP { "dp", "Pa", "load pressure p_A - p_B" }
+#define EHA_ROD_CH_Z { "z", "m", "LuGre bristle deflection" }
+#define EHA_ROD_CH_XI { "error_integral", "m s", "integral of the position error" }
+/* the force channels, consecutive in every system's outputs */
+#define EHA_ROD_CH_FORCES \
+	{ "F_friction", "N", "cylinder friction force" }, \
+	{ "F_load", "N", "load force (spring, damper, constant, external)" }, \
+	{ "F_external", "N", "external load force (signal or function)" }, \
+	{ "F_damper", "N", "force of the parallel damping cylinder" }, \
+	{ "F_stop", "N", "end stop force" }
+enum { EHA_ROD_NFORCES = 5 };
+
+#define EHA_ROD_TERM_LOAD(doc) { "load", EHA_PW_OUTPUT, EHA_STAGE_OUTPUT, doc }
+#define EHA_ROD_TERM_FRICTION { "friction", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "cylinder friction dissipation" }
+#define EHA_ROD_TERM_DAMPER { "damper", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "parallel damping cylinder k_by |v|^3" }
+#define EHA_ROD_TERM_END_STOP { "end_stop", EHA_PW_LOSS, EHA_STAGE_CYLINDER, "end stop damping" }
+#define EHA_ROD_TERM_KINETIC { "kinetic", EHA_PW_STORED, EHA_STAGE_CYLINDER, "kinetic energy of the moved mass" }
+#define EHA_ROD_TERM_BRISTLE { "bristle", EHA_PW_STORED, EHA_STAGE_CYLINDER, "LuGre bristle spring energy" }
+#define EHA_ROD_TERM_END_STOP_SPRING \
+	{ "end_stop_spring", EHA_PW_STORED, EHA_STAGE_CYLINDER, "end stop contact spring energy" }
+
+/* the system's indexes of the rod's ledger rows */
+typedef struct eha_rod_rows { int load, friction, damper, end_stop, kinetic, bristle, end_stop_spring; } eha_rod_rows;
+
+/* the force channels (EHA_ROD_CH_FORCES order) into out[0..EHA_ROD_NFORCES-1] */
+void eha_rod_force_outputs(const eha_rod_forces *f, double f_ext, double *out);
+/* the rod's ledger rows of p into the system's full power vector */
+void eha_rod_power_rows(const eha_rod_power *p, const eha_rod_rows *rows, double *full);
+
 /* after the parameters are set: the friction law's operations, and which modes exist */
 void eha_rod_setup(eha_rod *r);
 /* the friction law's struct, which its operations take (every member of the union sits at its address) */
