@@ -125,7 +125,8 @@ keys r
 wait_for "run done" 30; ok $? "r re-runs after the edit" || show
 keys 1
 wait_for "previous"; ok $? "the Step screen has a legend entry for the previous run" || show
-like "$SCREEN" "Previous run" "... and the previous run's metrics"
+# the metrics panel may come a frame after the legend (a capture can fall between): wait for it too
+wait_for "Previous run"; ok $? "... and the previous run's metrics" || show
 
 # ---- Console
 keys 5
