@@ -49,7 +49,7 @@ BUILD  ?= build
 # flags brought to every file when they were used for all
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DEHALAB_VERSION='"$(VERSION)"' \
             -DEHALAB_LUADIR='"$(DATADIR)/lua"' -Isrc
-CFLAGS   += -std=c11 $(WARN) $(OPT)
+CFLAGS   += -std=c11 -pthread $(WARN) $(OPT)
 ALL_CFLAGS = $(CPPFLAGS) $(CFLAGS) $(LUA_CFLAGS) $(JSON_CFLAGS) $(UNIT_CFLAGS)
 # the curses headers' flags only where curses is used: the workbench
 $(BUILD)/obj/src/tui/%.o: UNIT_CFLAGS = $(CURSES_CFLAGS)

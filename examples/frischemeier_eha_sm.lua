@@ -87,9 +87,15 @@ local function build(opts)
     -- P control only, as the EHS it is compared with (5.5): U = K_DC (w - x)
     -- through the PWM lag (5.3).  The loop gain K_v = K_DC D/(K_M A) is set
     -- "supposing the bypass cylinder has lost its damping function" (5.5):
-    -- the undamped loop limit-cycles in this model from about 30 1/s (the
-    -- hydraulic mode, 68 Hz, has zeta_H ~ 0.02), so K_v = 15 1/s keeps a gain
-    -- margin of 2.  It gives a first-order step response, t_s ~ 4/K_v.
+    -- the undamped loop limit-cycles in this model from about 30 1/s, so
+    -- K_v = 15 1/s keeps a gain margin of 2 in the nonlinear model.  It gives
+    -- a first-order step response, t_s ~ 4/K_v.  That margin is the
+    -- friction's: the linearised loop (act:linearize, Coulomb friction a
+    -- constant while sliding) has its hydraulic mode, 66.8 Hz, at zeta =
+    -- -0.005 for K_v = 15 and at the stability limit near K_v = 12 1/s; the
+    -- rod's and shaft's Coulomb friction damp the small oscillation that would
+    -- grow (with it removed the loop settles into a 0.2 mm limit cycle).
+    -- examples/frischemeier_bode.lua shows both.
     control = eha.control.p { kp = 1, voltage_gain = (opts.kv or 15) * K_M * A / D },
   }
 end

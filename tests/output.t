@@ -92,6 +92,28 @@ else
 	for i in 1 2 3 4; do ok 0 "# SKIP gnuplot is not installed"; done
 fi
 
+# eha.plot: any curves, a logarithmic x axis, the same quoting
+cat > bodeplot.lua <<'LUA'
+local eha = require "ehalab"
+local marker = arg[1]
+local ok, msg = eha.plot { title = "Bode `touch " .. marker .. "`", xlabel = "f [Hz]", logx = true, output = "fig/bode.png",
+  panels = { { ylabel = "gain [dB]", series = { { label = "sine dwell", x = { 1, 2, 4 }, y = { 0, -1, -5 }, points = true },
+                                                { label = "bound", x = { 1, 4, 16 }, y = { 0, 0, -7.2 } } } } } }
+local bad, why = eha.plot { logx = true, output = "fig/zero.png", panels = { { series = { { x = { 0, 1 }, y = { 1, 2 } } } } } }
+local raised, err = pcall(eha.plot, { panels = { { series = { { x = { 1, 2 }, y = { 1 } } } } } })
+assert(eha.write_text("plot.txt", table.concat({ tostring(ok), tostring(bad), tostring(why), tostring(raised), err }, "\n") .. "\n"))
+LUA
+rm -rf "$T/out" "$T/pwned"
+run timeout 60 "$EHALAB" --plot-dump --out "$T/out" run bodeplot.lua "$T/pwned"
+is "$RC" 0 "eha.plot under --plot-dump"
+like "$OUT" "set logscale x" "logx: a logarithmic x axis"
+like "$OUT" "with linespoints pointtype 7 pointsize 0.6 title 'sine dwell' noenhanced" "points = true marks the points"
+like "$OUT" "set title 'Bode \`touch $T/pwned\`' noenhanced" "the title is quoted as r:plot's"
+res=$(cat "$T/out/plot.txt")
+like "$res" "plot panel 1, series 1: x[1] = 0 on a logarithmic axis (must be > 0)" "x <= 0 on a log axis: nil and the point"
+like "$res" "plot: panel 1, series 1: x has 2 points, y 1" "x and y of different lengths raise"
+[ ! -e "$T/pwned" ]; ok $? "eha.plot: nothing was run"
+
 # the same through ehalab's own gnuplot pipe
 rm -rf "$T/out" "$T/pwned"
 run timeout 60 "$EHALAB" --out "$T/out" run nasty.lua "$T/pwned"

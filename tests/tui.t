@@ -154,7 +154,9 @@ for k in "2 Power" "3 Operating points" "4 Parameters" "1 Step" "5 Console"; do
 done
 # the Console's prompt takes the printable keys; Tab and the F keys still switch
 tm send-keys -t w Tab
-check w " Step | " "Tab from the Console goes round to the Step screen"
+check w " Frequency | " "Tab from the Console goes to the Frequency screen"
+tm send-keys -t w Tab
+check w " Step | " "Tab from the Frequency screen, the last, goes round to the Step screen"
 tm send-keys -t w Tab
 check w " Power | " "Tab goes to the next screen"
 tm send-keys -t w BTab

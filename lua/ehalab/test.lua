@@ -89,6 +89,127 @@ function Proc:truth(id, what, cond, detail)
   return record(self, id, what, cond and true or false, cond and "yes" or "no", "yes", detail)
 end
 
+-- ---------------------------------------------------------- Bode bounds
+--
+-- A Bode (act:bode{...} or lin:bode{...}: frequency[], gain_db[], phase[])
+-- against a bound in the Bode plane.  Each check looks at every frequency
+-- the Bode has inside the bound's range and reports the worst one: its
+-- frequency, the value there and the limit there.
+
+-- a frequency of a bound: a number in Hz or a string in Hz ("4 Hz", "0.5 kHz");
+-- an angular rate ("25 rad/s", "rpm") is refused rather than guessed
+local function hz_of(x, what)
+  if type(x) == "number" then return x end
+  local v, unit = limit_of(x, what)
+  if not (unit and unit:match("Hz$")) then
+    error(string.format("%s: give the bound's frequency in Hz (\"4 Hz\" or a number), got %q", what, tostring(x)), 4)
+  end
+  return v
+end
+
+local function check_bode(bode, id)
+  if type(bode) ~= "table" or type(bode.frequency) ~= "table" or type(bode.gain_db) ~= "table" then
+    error(id .. ": the third argument must be a Bode (act:bode{...} or lin:bode{...})", 3)
+  end
+end
+
+-- a bound through points { {f, value}, ... } (f in Hz or a string, value in
+-- dB or degrees), linear in log10 f between them; nil outside their range
+local function bound_at(points, f)
+  for k = 1, #points - 1 do
+    local f1, f2 = points[k][1], points[k + 1][1]
+    if f >= f1 and f <= f2 then
+      local a = (math.log(f, 10) - math.log(f1, 10)) / (math.log(f2, 10) - math.log(f1, 10))
+      return points[k][2] + a * (points[k + 1][2] - points[k][2])
+    end
+  end
+  return nil
+end
+
+local function read_points(points, id, what)
+  if type(points) ~= "table" or #points < 2 then
+    error(string.format("%s: %s needs 'points' = { {f, value}, ... } with at least 2 points", id, what), 3)
+  end
+  local out = {}
+  for k, p in ipairs(points) do
+    if type(p) ~= "table" or type(p[2]) ~= "number" then
+      error(string.format("%s: point %d must be { frequency, value }", id, k), 3)
+    end
+    local f = hz_of(p[1], id)
+    if not (f > 0) or (k > 1 and not (f > out[k - 1][1])) then
+      error(string.format("%s: the bound's frequencies must be > 0 and increasing (point %d: %s)", id, k, tostring(p[1])), 3)
+    end
+    out[k] = { f, p[2] }
+  end
+  return out
+end
+
+-- the worst margin of series (gain_db or phase) against bound(f); upper: value <= bound
+local function worst_against(self, id, what, bode, series, bound, upper, unit, label)
+  local worst, wf, wv, wl
+  for k, f in ipairs(bode.frequency) do
+    local b = bound(f)
+    local v = series[k]
+    if b ~= nil then
+      local margin = upper and (b - v) or (v - b)
+      if v ~= v then margin = -math.huge end
+      if worst == nil or margin < worst then worst, wf, wv, wl = margin, f, v, b end
+    end
+  end
+  if worst == nil then
+    error(string.format("%s: no frequency of the Bode lies inside the bound's range", id), 3)
+  end
+  local measured = string.format("worst at %.4g Hz: %.4g %s", wf, wv, unit)
+  local limit = string.format("%s %.4g %s at %.4g Hz (%s)", upper and "<=" or ">=", wl, unit, wf, label)
+  return record(self, id, what, worst >= 0, measured, limit)
+end
+
+-- t:bode_upper(id, what, bode, { corner = "4 Hz", slope = -12, level = 0 }):
+-- gain <= level dB up to the corner, then falling by slope dB per decade
+-- (Frischemeier Fig. 4b's upper bound h_u, valid for every amplitude)
+function Proc:bode_upper(id, what, bode, bound)
+  check_bode(bode, id)
+  if type(bound) ~= "table" or bound.corner == nil or type(bound.slope) ~= "number" then
+    error(id .. ": bode_upper needs { corner = \"4 Hz\", slope = -12 (dB per decade), level = 0 (dB) }", 2)
+  end
+  local fc, slope, level = hz_of(bound.corner, id), bound.slope, bound.level or 0
+  local function at(f) return f <= fc and level or level + slope * math.log(f / fc, 10) end
+  return worst_against(self, id, what, bode, bode.gain_db, at, true, "dB",
+                       string.format("%g dB, %g dB/decade from %.4g Hz", level, slope, fc))
+end
+
+-- t:bode_lower(id, what, bode, { points = { {f, dB}, ... } }): gain >= the
+-- bound inside its frequency range (one of h_s, h_m, h_l: see amplitude_class)
+function Proc:bode_lower(id, what, bode, bound)
+  check_bode(bode, id)
+  local pts = read_points(type(bound) == "table" and bound.points, id, "bode_lower")
+  return worst_against(self, id, what, bode, bode.gain_db, function(f) return bound_at(pts, f) end, false, "dB",
+                       "lower gain bound" .. (bound.class and (", " .. bound.class .. " amplitudes") or ""))
+end
+
+-- t:bode_phase(id, what, bode, { points = { {f, deg}, ... } }): phase >= the
+-- bound (a largest phase lag) inside its frequency range
+function Proc:bode_phase(id, what, bode, bound)
+  check_bode(bode, id)
+  if type(bode.phase) ~= "table" then error(id .. ": the Bode has no phase", 2) end
+  local pts = read_points(type(bound) == "table" and bound.points, id, "bode_phase")
+  return worst_against(self, id, what, bode, bode.phase, function(f) return bound_at(pts, f) end, false, "deg",
+                       "phase bound")
+end
+
+-- test.amplitude_class(fraction of the stroke) -> "small" (below 2 %),
+-- "medium" (2 % to 5 %) or "large": the amplitude classes of Frischemeier
+-- section 2, whose lower bounds h_s, h_m, h_l differ (1 % to 2 %, where he
+-- names none, counts as small: the wider bound)
+function M.amplitude_class(fraction)
+  if type(fraction) ~= "number" or not (fraction > 0) then
+    error("amplitude_class: the amplitude as a fraction of the stroke (a number > 0)", 2)
+  end
+  if fraction < 0.02 then return "small" end
+  if fraction <= 0.05 then return "medium" end
+  return "large"
+end
+
 -- t:note(...): a line in the report (a TAP comment under `ehalab test`)
 function Proc:note(...)
   print(...)

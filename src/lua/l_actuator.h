@@ -27,8 +27,12 @@ lx_actuator *lx_check_actuator(lua_State *L, int idx);
 static inline eha_system *lx_actuator_system(lx_actuator *a) { return a->is_cva ? &a->cva.base : &a->hyd.base; }
 static inline eha_rod *lx_actuator_rod(lx_actuator *a) { return a->is_cva ? &a->cva.rod : &a->hyd.rod; }
 static inline eha_pid *lx_actuator_control(lx_actuator *a) { return a->is_cva ? &a->cva.ctrl : &a->hyd.ctrl; }
-/* the actuator methods that run studies (l_study.c) */
+/* the actuator methods that run studies (l_study.c), linearise (l_linear.c)
+   and take a frequency response (l_freq.c) */
 extern const luaL_Reg lx_actuator_study_methods[];
+extern const luaL_Reg lx_linear_methods[];
+extern const luaL_Reg lx_freq_methods[];
+extern const luaL_Reg lx_analytic_methods[];      /* l_analytic.c: Yang's power-element formulas */
 
 /* l_model.c, for act:with and eha.fit: the parameter descriptors of a
    component kind (part 0 its own, part 1 the fluid's viscosity; NULL when

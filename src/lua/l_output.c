@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "lua/lx.h"
+#include "plot/gnuplot.h"
 #include "plot/json.h"
 #include "plot/outfile.h"
 
@@ -421,10 +422,141 @@ static int l_json_array(lua_State *L)
 	return 1;
 }
 
+/* ------------------------------------------------------------ eha.plot */
+
+#define PLOT_PANELS 6
+#define PLOT_SERIES 12
+#define PLOT_POINTS 1000000
+
+/* series.x or series.y as doubles at *at (a number list of n entries); the count */
+static int plot_list(lua_State *L, int series, const char *field, int p, int k, double *at, int max)
+{
+	lua_getfield(L, series, field);
+	if (!lua_istable(L, -1))
+		return lx_error(L, "plot: panel %d, series %d: '%s' must be a list of numbers", p, k, field);
+	int n = (int)luaL_len(L, -1);
+	if (n > max)
+		return lx_error(L, "plot: panel %d, series %d: %d points, at most %d", p, k, n, max);
+	for (int i = 1; i <= n; i++) {
+		lua_rawgeti(L, -1, i);
+		if (lua_type(L, -1) != LUA_TNUMBER)
+			return lx_error(L, "plot: panel %d, series %d: %s[%d] is not a number", p, k, field, i);
+		at[i - 1] = lua_tonumber(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
+	return n;
+}
+
+/*
+** eha.plot{ title =, xlabel =, logx = true, output = "bode.png", width =, height =,
+**           panels = { { ylabel = "gain [dB]", series = { { label =, x = {...}, y = {...}, points = true }, ... } }, ... } }
+** -> the output path (true for a window), or nil, message.  Curves that are
+** not a result's channels: a Bode, a bound, a sweep.
+*/
+static int l_plot(lua_State *L)
+{
+	eha_lua_ctx *c = lx_ctx(L);
+	luaL_checktype(L, 1, LUA_TTABLE);
+	static const char *const known[] = { "panels", "title", "xlabel", "logx", "output", "width", "height", NULL };
+	lx_check_keys(L, 1, "plot", known, 0);
+	lua_getfield(L, 1, "panels");
+	if (!lua_istable(L, -1))
+		return lx_error(L, "plot: 'panels' = { { ylabel = ..., series = { { label =, x = {...}, y = {...} } } }, ... }");
+	int panels_t = lua_gettop(L), np = (int)luaL_len(L, panels_t);
+	if (np < 1 || np > PLOT_PANELS)
+		return lx_error(L, "plot: 'panels' lists 1 to %d panels, got %d", PLOT_PANELS, np);
+	/* count the points first: one userdata holds them all, collected even if gnuplot fails */
+	size_t total = 0;
+	int ns[PLOT_PANELS];
+	for (int p = 1; p <= np; p++) {
+		lua_rawgeti(L, panels_t, p);
+		if (!lua_istable(L, -1) || lua_getfield(L, -1, "series") != LUA_TTABLE)
+			return lx_error(L, "plot: panel %d needs 'series' = { { label =, x = {...}, y = {...} }, ... }", p);
+		ns[p - 1] = (int)luaL_len(L, -1);
+		if (ns[p - 1] < 1 || ns[p - 1] > PLOT_SERIES)
+			return lx_error(L, "plot: panel %d lists 1 to %d series, got %d", p, PLOT_SERIES, ns[p - 1]);
+		for (int k = 1; k <= ns[p - 1]; k++) {
+			lua_rawgeti(L, -1, k);
+			if (!lua_istable(L, -1))
+				return lx_error(L, "plot: panel %d, series %d must be a table { label =, x =, y = }", p, k);
+			lua_getfield(L, -1, "x");
+			total += lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+			lua_pop(L, 2);
+		}
+		lua_pop(L, 2);
+	}
+	if (total > PLOT_POINTS)
+		return lx_error(L, "plot: %zu points in all, at most %d", total, PLOT_POINTS);
+	double *data = lua_newuserdatauv(L, sizeof(double) * 2 * (total + 1), 0);
+	int data_slot = lua_gettop(L);
+	eha_plot_series series[PLOT_PANELS][PLOT_SERIES];
+	eha_plot_panel panels[PLOT_PANELS];
+	size_t used = 0;
+	for (int p = 1; p <= np; p++) {
+		lua_rawgeti(L, panels_t, p);
+		int pt = lua_gettop(L);
+		lua_getfield(L, pt, "series");
+		int st = lua_gettop(L);
+		for (int k = 1; k <= ns[p - 1]; k++) {
+			lua_rawgeti(L, st, k);
+			int se = lua_gettop(L);
+			double *x = data + used;
+			int nx = plot_list(L, se, "x", p, k, x, (int)(2 * (total + 1) - used));
+			double *y = x + nx;
+			int ny = plot_list(L, se, "y", p, k, y, (int)(2 * (total + 1) - used - (size_t)nx));
+			if (nx != ny)
+				return lx_error(L, "plot: panel %d, series %d: x has %d points, y %d", p, k, nx, ny);
+			used += 2 * (size_t)nx;
+			lua_getfield(L, se, "label");
+			const char *label = lua_tostring(L, -1);        /* kept alive by the option table */
+			lua_getfield(L, se, "points");
+			int points = lua_toboolean(L, -1);
+			lua_pop(L, 3);
+			series[p - 1][k - 1] = (eha_plot_series){ label, x, y, nx, points };
+		}
+		lua_getfield(L, pt, "ylabel");
+		panels[p - 1] = (eha_plot_panel){ lua_tostring(L, -1), ns[p - 1], series[p - 1], NULL };
+		lua_pop(L, 3);
+	}
+	lua_getfield(L, 1, "title");
+	const char *title = lua_tostring(L, -1);
+	lua_getfield(L, 1, "xlabel");
+	const char *xlabel = lua_tostring(L, -1);
+	lua_getfield(L, 1, "logx");
+	int logx = lua_toboolean(L, -1);
+	lua_getfield(L, 1, "output");
+	const char *output = lua_tostring(L, -1);
+	lua_getfield(L, 1, "width");
+	int width = (int)luaL_optinteger(L, -1, 0);
+	lua_getfield(L, 1, "height");
+	int height = (int)luaL_optinteger(L, -1, 0);
+	if (width < 0 || width > 10000 || height < 0 || height > 10000)
+		return lx_error(L, "plot: width and height must be 0 .. 10000 pixels");
+	char path[4096];
+	if (output)
+		output = lx_output_path(L, output, path, sizeof path);
+	eha_plot plot = { title, xlabel, np, panels, output, width, height, logx };
+	eha_err err;
+	if (eha_plot_run(&plot, c->opts.plot_dump ? stdout : NULL, &err) < 0) {
+		lua_pushnil(L);
+		lua_pushstring(L, err.msg);
+		return 2;
+	}
+	(void)data_slot;
+	if (output)
+		lua_pushstring(L, output);
+	else
+		lua_pushboolean(L, 1);
+	return 1;
+}
+
 void lx_open_output(lua_State *L)
 {
 	lua_pushcfunction(L, l_write_text);
 	lua_setfield(L, -2, "write_text");
+	lua_pushcfunction(L, l_plot);
+	lua_setfield(L, -2, "plot");
 	luaL_newmetatable(L, JSON_BOX);
 	lua_pushcfunction(L, json_box_gc);
 	lua_setfield(L, -2, "__gc");

@@ -340,11 +340,11 @@ static int r_plot(lua_State *L)
 			double *ys = scaled + (size_t)used++ * (size_t)r->n;
 			for (int k = 0; k < r->n; k++)
 				ys[k] = y[k] * scale[p];
-			series[p][s] = (eha_plot_series){ labels[p][s], eha_result_series(r, 0), ys, r->n };
+			series[p][s] = (eha_plot_series){ labels[p][s], eha_result_series(r, 0), ys, r->n, 0 };
 		}
 		panels[p] = (eha_plot_panel){ ylabel[p], nser[p], series[p], NULL };
 	}
-	eha_plot plot = { title, xlabel, npanels, panels, output, width, height };
+	eha_plot plot = { title, xlabel, npanels, panels, output, width, height, 0 };
 	eha_err err;
 	if (eha_plot_run(&plot, c->opts.plot_dump ? stdout : NULL, &err) < 0) {
 		lua_pushnil(L);

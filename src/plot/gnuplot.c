@@ -155,6 +155,10 @@ static int gp_check(const eha_plot *p, eha_err *err)
 			if (s->n < 0 || (s->n > 0 && (s->x == NULL || s->y == NULL)))
 				return eha_err_set(err, "plot panel %d, series %d: %d points, x or y missing",
 					i + 1, k + 1, s->n);
+			for (int j = 0; p->logx && j < s->n; j++)
+				if (!(s->x[j] > 0.0))
+					return eha_err_set(err, "plot panel %d, series %d: x[%d] = %g on a logarithmic axis "
+					                   "(must be > 0)", i + 1, k + 1, j + 1, s->x[j]);
 		}
 	}
 	return 0;
@@ -188,6 +192,8 @@ static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 			fputs("EOD\n", f);
 		}
 	fputs("set grid\n", f);
+	if (p->logx)
+		fputs("set logscale x\nset grid mxtics\n", f);
 	if (p->npanels > 1) {
 		fprintf(f, "set multiplot layout %d,1", p->npanels);
 		if (p->title != NULL) {
@@ -211,7 +217,8 @@ static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 			return -1;
 		fputs("plot ", f);
 		for (k = 0; k < pa->nseries; k++) {
-			fprintf(f, "%s$EHA_%d using 1:2 with lines ", k ? ", " : "", ++block);
+			fprintf(f, "%s$EHA_%d using 1:2 with %s ", k ? ", " : "", ++block,
+			        pa->series[k].points ? "linespoints pointtype 7 pointsize 0.6" : "lines");
 			if (pa->series[k].label == NULL) {
 				fputs("notitle", f);
 				continue;

@@ -18,6 +18,7 @@ typedef struct eha_plot_series {
 	const char *label;		/* legend entry; NULL: none */
 	const double *x, *y;		/* n points; non-finite values leave a gap */
 	int n;
+	int points;			/* 1: a mark at each point (measured points), 0: a line only */
 } eha_plot_series;
 
 typedef struct eha_plot_panel {
@@ -37,6 +38,7 @@ typedef struct eha_plot {
 	** .txt -> dumb, 100 columns x 40 lines per panel. */
 	const char *output;
 	int width, height;		/* pixels; 0: 900 wide, 600 high per panel */
+	int logx;			/* 1: a logarithmic x axis (a Bode plot); every x must be > 0 */
 } eha_plot;
 
 /*

@@ -36,11 +36,27 @@
 #include "system/cva.h"
 
 #include "model/registry.h"
+#include "system/modes.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, NFULL };
+
+static const eha_channel states[NFULL] = {
+	[X] = { "x", "m", "rod position" },
+	[V] = { "v", "m/s", "rod velocity" },
+	[PA] = { "p_A", "Pa", "pressure of chamber A" },
+	[PB] = { "p_B", "Pa", "pressure of chamber B" },
+	[PP] = { "p_P", "Pa", "pressure at the servo valve's port P" },
+	[PT] = { "p_T", "Pa", "pressure at the servo valve's port T" },
+	[PS] = { "p_S", "Pa", "supply pressure (a supply with a volume)" },
+	[XV] = { "x_spool", "m", "spool position" },
+	[XVD] = { "x_spool_rate", "m/s", "spool velocity (second-order spool)" },
+	[Z] = { "z", "m", "LuGre bristle deflection" },
+	[XI] = { "error_integral", "m s", "integral of the position error" },
+};
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_UVALVE, O_XSPOOL,
        O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
@@ -485,6 +501,9 @@ static const void *cva_component(const eha_system *s, const char *slot, const eh
 		{ "supply", a->supply_kind, supply_struct(a) },
 		{ "valve", a->valve_kind, valve_struct(a) },
 		{ "cylinder", &eha_cylinder_desc, &a->rod.cyl },
+		{ "load", &eha_load_desc, &a->rod.load },
+		{ "fluid", &eha_fluid_desc, &a->fluid },
+		{ "viscosity", &eha_viscosity_desc, &a->viscosity },
 		{ "pressure_line", &eha_line_desc, &a->pressure_line },
 		{ "return_line", &eha_line_desc, &a->return_line },
 	};
@@ -507,6 +526,53 @@ static void cva_stored_energy(const eha_system *s, const double *y, double *E)
 	eha_rod_stored(&a->rod, Y[X], Y[V], Y[Z], &full[P_KIN], &full[P_BRISTLE], &full[P_STOPK]);
 	for (int k = 0; k < a->layout.npower; k++)
 		E[k] = full[a->layout.pw[k]];
+}
+
+/*
+** The modes at y in words (system.h): the rod's (modes.h), the supply's
+** relief valve, the spool at its stroke, cavitation at the five nodes and
+** the controller's limits.
+*/
+static int cva_modes(eha_system *s, const double *y, int hold, char *buf, size_t n)
+{
+	eha_cva *a = (eha_cva *)s;
+	double Y[NFULL];
+	expand(a, y, Y);
+	const eha_spool *sp = spool_of(a);
+	eha_modes_text t;
+	eha_modes_init(&t, buf, n);
+	eha_rod_modes(&a->rod, Y[V], hold, &t);
+	eha_supply_point ss;
+	supply_eval(a, Y[PS], Y[PP], &ss);
+	if (a->supply_ops->has_relief)
+		eha_modes_add(&t, "supply relief valve: %s", ss.q_relief > 0.0 ? "open" : "closed");
+	double q_dem, u = NAN, uv = eha_system_command(s, 0.0);
+	int limited = 0;
+	if (!s->open_loop) {
+		double e = uv - Y[X];
+		double u_lim = s->sample_fn ? s->u_hold : eha_system_control(s, &a->ctrl, 0.0, e, Y[XI], Y[V], &u, &limited);
+		uv = valve_command(a, u_lim, &q_dem, &limited);
+		if (!s->sample_fn)
+			eha_pid_modes(&a->ctrl, e, hold, &t);
+	}
+	double xv = eha_spool_position(sp, uv, &Y[XV]);
+	eha_modes_add(&t, "spool: %s", fabs(xv) >= sp->stroke ? "at its stroke (no gain through it)" : "within its stroke");
+	const double pnode[5] = { Y[PA], Y[PB], Y[PP], Y[PT], ss.ps };
+	const char *const node[5] = { "A", "B", "P", "T", "S" };
+	char gas[160] = "";
+	size_t k = 0;
+	for (int i = 0; i < 5; i++) {
+		double phi;
+		eha_fluid_gas_compliance(&a->fluid, pnode[i], &phi);
+		if (phi > 0.0 && k < sizeof gas)
+			k += (size_t)snprintf(gas + k, sizeof gas - k, "%s%.3g (%s)", k ? ", " : "", phi, node[i]);
+	}
+	if (k)
+		eha_modes_add(&t, "cavitation: free gas %s of the liquid", gas);
+	else
+		eha_modes_add(&t, "cavitation: none");
+	eha_modes_add(&t, "controller limits: %s", limited ? "reached (no gain through them)" : "not reached");
+	return t.len;
 }
 
 /* ------------------------------------------------------------ assembly */
@@ -623,7 +689,9 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	a->cls.event = cva_event;
 	a->cls.stored_energy = cva_stored_energy;
 	a->cls.component = cva_component;
-	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
+	a->cls.size = sizeof *a;
+	a->cls.modes = cva_modes;
+	eha_layout_build(&a->layout, &a->cls, NFULL, states, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_cva_output(a, "x");
 	a->cls.out_command = eha_cva_output(a, "x_ref");
 	a->base.cls = &a->cls;

@@ -26,12 +26,30 @@
 #include "system/hydrostatic.h"
 
 #include "model/registry.h"
+#include "system/modes.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, NFULL };
+
+static const eha_channel states[NFULL] = {
+	[X] = { "x", "m", "rod position" },
+	[V] = { "v", "m/s", "rod velocity" },
+	[PA] = { "p_A", "Pa", "pressure of side A" },
+	[PB] = { "p_B", "Pa", "pressure of side B" },
+	[Z] = { "z", "m", "LuGre bristle deflection" },
+	[W] = { "w", "rad/s", "motor and pump speed" },
+	[WD] = { "w_rate", "rad/s^2", "rate of the speed lag (motor.lag2)" },
+	[I] = { "i_motor", "A", "motor current (PMSM: q-axis current)" },
+	[U] = { "u_motor", "V", "PWM output voltage (motor.dc)" },
+	[WI] = { "speed_integral", "A s", "integral of the PMSM speed controller" },
+	[EPS] = { "displacement", "1", "servopump displacement, fraction of its maximum" },
+	[EPSR] = { "displacement_rate", "1/s", "rate state of the servopump's displacement lag" },
+	[XI] = { "error_integral", "m s", "integral of the position error" },
+	[DVACC] = { "dV_accumulator", "m^3", "liquid the boost accumulator took in since the start" },
+};
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
@@ -803,12 +821,95 @@ static const void *hyd_component(const eha_system *s, const char *slot, const eh
 		*kind = &eha_cylinder_desc;
 		return &a->rod.cyl;
 	}
+	if (strcmp(slot, "load") == 0) {
+		*kind = &eha_load_desc;
+		return &a->rod.load;
+	}
+	if (strcmp(slot, "fluid") == 0) {
+		*kind = &eha_fluid_desc;
+		return &a->fluid;
+	}
+	if (strcmp(slot, "viscosity") == 0) {      /* the fluid's second table (its `more`) */
+		*kind = &eha_viscosity_desc;
+		return &a->viscosity;
+	}
 	if (strcmp(slot, "accumulator") == 0 && a->has_accumulator) {
 		*kind = &eha_accumulator_desc;
 		return &a->acc;
 	}
 	*kind = NULL;
 	return NULL;
+}
+
+/*
+** The modes at y in words (system.h): the rod's (modes.h), the motor
+** shaft's, the valves', cavitation and the drive's limits.  With hold the
+** shaft keeps its direction, so that its Coulomb torque is a constant (a
+** stuck one stays stuck, or with SLIDING turns +; one without a stuck mode
+** at rest takes +).
+*/
+static int hyd_modes(eha_system *s, const double *y, int hold, char *buf, size_t n)
+{
+	eha_hydrostatic *a = (eha_hydrostatic *)s;
+	double Y[NFULL];
+	expand(a, y, Y);
+	const double w = Y[W], pa = Y[PA], pb = Y[PB], dp = pa - pb, pr = boost_pressure(a, Y[DVACC]);
+	eha_modes_text t;
+	eha_modes_init(&t, buf, n);
+	eha_rod_modes(&a->rod, Y[V], hold, &t);
+	const int slide = (hold & EHA_HOLD_SLIDING) != 0;
+	if (a->shaft_hybrid && a->shaft == 0) {
+		if (slide)
+			a->shaft = 1;
+		eha_modes_add(&t, "motor shaft: stuck (break-away %g N m)%s", shaft_breakaway(a), slide ?
+		              ", taken as turning +: its Coulomb torque a constant" : ": w does not move in this model");
+	} else {
+		int dir = a->shaft_hybrid ? a->shaft : (int)sgn(w);
+		if (dir != 0)
+			eha_modes_add(&t, "motor shaft: turning %c (w = %.4g rad/s)", dir > 0 ? '+' : '-', w);
+		else
+			eha_modes_add(&t, "motor shaft: at rest, no stuck mode%s", hold ? " (taken as turning +)" : "");
+		if (hold && !a->shaft_hybrid) {       /* the friction's sign held: the model's sgn(w) no longer switches */
+			a->shaft_hybrid = 1;
+			a->shaft = dir != 0 ? dir : 1;
+		}
+	}
+	/* a valve within 10 Pa (a linearisation's pressure step) of opening: its
+	   flow has a corner there, of which a central difference takes the mean */
+	static const char *const valve_state[] = { "closed", "open", "at its opening pressure (a linear model takes "
+	                                           "the mean of its closed and open slopes)" };
+	if (a->has_relief) {
+		double d = fabs(dp) - a->relief.p_open;
+		eha_modes_add(&t, "relief valves: %s%s", fabs(d) <= 10.0 ? valve_state[2] : valve_state[d > 0.0],
+		              d > -10.0 ? (dp > 0.0 ? " (A to B)" : " (B to A)") : "");
+	}
+	if (a->has_check) {
+		double da = pr - pa - a->check.p_crack, db = pr - pb - a->check.p_crack;
+		eha_modes_add(&t, "check valves: A %s, B %s", fabs(da) <= 10.0 ? valve_state[2] : valve_state[da > 0.0],
+		              fabs(db) <= 10.0 ? valve_state[2] : valve_state[db > 0.0]);
+	}
+	if (a->has_shuttle)
+		eha_modes_add(&t, "shuttle valve: side %c to the reservoir", dp > 0.0 ? 'B' : 'A');
+	double ga, gb;
+	eha_fluid_gas_compliance(&a->fluid, pa, &ga);
+	eha_fluid_gas_compliance(&a->fluid, pb, &gb);
+	if (ga > 0.0 || gb > 0.0)
+		eha_modes_add(&t, "cavitation: free gas %.3g (A), %.3g (B) of the liquid", ga, gb);
+	else
+		eha_modes_add(&t, "cavitation: none");
+	/* the drive's limits (the controller's output_max, the motor's command
+	   limit, the displacement's +-1), where the linear model has no gain */
+	drive_cmd dc = { .limited = 0 };
+	if (!s->open_loop && !s->sample_fn) {
+		double u, e = eha_system_command(s, 0.0) - Y[X];
+		double u_lim = eha_system_control(s, &a->ctrl, 0.0, e, Y[XI], Y[V], &u, &dc.limited);
+		output_stage(a, u_lim, w, dp, &dc);
+		eha_pid_modes(&a->ctrl, e, hold, &t);
+	}
+	if (is_servo(a) && fabs(Y[EPS]) >= 1.0)
+		dc.limited = 1;
+	eha_modes_add(&t, "drive limits: %s", dc.limited ? "reached (no gain through them)" : "not reached");
+	return t.len;
 }
 
 /* ------------------------------------------------------------ assembly */
@@ -937,7 +1038,9 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	a->cls.event = hyd_event;
 	a->cls.stored_energy = hyd_stored_energy;
 	a->cls.component = hyd_component;
-	eha_layout_build(&a->layout, &a->cls, NFULL, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
+	a->cls.size = sizeof *a;
+	a->cls.modes = hyd_modes;
+	eha_layout_build(&a->layout, &a->cls, NFULL, states, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_hydrostatic_output(a, "x");
 	a->cls.out_command = eha_hydrostatic_output(a, "x_ref");
 	a->base.cls = &a->cls;

@@ -50,14 +50,16 @@ double eha_system_load(eha_system *s, double t, double x, double v)
 }
 
 void eha_layout_build(eha_layout *l, eha_system_class *cls,
-                      int nfs, const int *keep_state,
+                      int nfs, const eha_channel *states, const int *keep_state,
                       int nfo, const eha_channel *outs, const int *keep_out,
                       int nfp, const eha_power_term *pws, const int *keep_pw)
 {
 	l->nstates = l->noutputs = l->npower = 0;
 	for (int i = 0; i < nfs && l->nstates < EHA_MAX_STATES; i++)
-		if (keep_state[i])
+		if (keep_state[i]) {
+			l->states[l->nstates] = states[i];
 			l->state[l->nstates++] = i;
+		}
 	for (int i = 0; i < nfo && l->noutputs < EHA_MAX_OUTPUTS; i++)
 		if (keep_out[i]) {
 			l->outputs[l->noutputs] = outs[i];
@@ -71,6 +73,7 @@ void eha_layout_build(eha_layout *l, eha_system_class *cls,
 	cls->nstates = l->nstates;
 	cls->noutputs = l->noutputs;
 	cls->npower = l->npower;
+	cls->states = l->states;
 	cls->outputs = l->outputs;
 	cls->power = l->power;
 }

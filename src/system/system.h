@@ -20,6 +20,8 @@
 #ifndef EHA_SYSTEM_H
 #define EHA_SYSTEM_H
 
+#include <stddef.h>
+
 #include "core/err.h"
 #include "core/signal.h"
 #include "model/controller.h"
@@ -56,9 +58,25 @@ typedef struct eha_channel {
 
 typedef struct eha_system eha_system;
 
+/*
+** What the modes operation does to the parts that switch modes, for a
+** linear model about a state (0: it only describes them); flags:
+**   EHA_HOLD           fix each part in the mode it is in (stick/slip of the
+**                      rod and of a motor shaft, end stops; a part with a
+**                      sign-function friction and no stuck mode keeps the
+**                      sign it has, so its Coulomb part is a constant)
+**   EHA_HOLD_SLIDING   and take a stuck rod or shaft as sliding instead (its
+**                      Coulomb part a constant, which drops out of a linear
+**                      model; its viscous part kept)
+**   EHA_HOLD_DEADBAND  and take a position error within the controller's
+**                      deadband as outside it (the error's full gain)
+*/
+enum { EHA_HOLD = 1, EHA_HOLD_SLIDING = 2, EHA_HOLD_DEADBAND = 4 };
+
 typedef struct eha_system_class {
 	const char *architecture;
 	int nstates, nroots, noutputs, npower;
+	const eha_channel *states;     /* each state's name, unit and meaning (a linearisation names its modes by them) */
 	const eha_channel *outputs;
 	const eha_power_term *power;
 	int out_position;      /* index of the controlled position among the outputs */
@@ -80,6 +98,13 @@ typedef struct eha_system_class {
 	   parameters, which its kind's operations take, and *kind; NULL when the
 	   architecture has no such slot (may itself be NULL: none is exposed) */
 	const void *(*component)(const eha_system *s, const char *slot, const eha_component_desc **kind);
+	/* bytes of the architecture's struct (a study that changes modes or
+	   parameters works on a copy; no pointer into the struct is kept) */
+	size_t size;
+	/* the modes at y in words into buf[n] ("rod: stuck (...); end stops:
+	   free; ..."), as snprintf returns; with hold (EHA_HOLD flags above),
+	   first fix them for a linear model: that changes s, so call it on a copy */
+	int (*modes)(eha_system *s, const double *y, int hold, char *buf, size_t n);
 } eha_system_class;
 
 /* a function of time supplied by the caller (a Lua function); sets *fail on error */
@@ -127,6 +152,7 @@ double eha_system_load(eha_system *s, double t, double x, double v);
 typedef struct eha_layout {
 	int nstates, noutputs, npower;                 /* kept */
 	int state[EHA_MAX_STATES];                     /* kept index -> full index */
+	eha_channel states[EHA_MAX_STATES];
 	int out[EHA_MAX_OUTPUTS], pw[EHA_MAX_POWER];
 	eha_channel outputs[EHA_MAX_OUTPUTS];
 	eha_power_term power[EHA_MAX_POWER];
@@ -166,7 +192,7 @@ int eha_layout_output(const eha_layout *l, const char *name);
 
 /* keep the full entries whose flag is set; fill cls's counts and arrays */
 void eha_layout_build(eha_layout *l, eha_system_class *cls,
-                      int nfs, const int *keep_state,
+                      int nfs, const eha_channel *states, const int *keep_state,
                       int nfo, const eha_channel *outs, const int *keep_out,
                       int nfp, const eha_power_term *pws, const int *keep_pw);
 

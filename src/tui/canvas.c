@@ -605,11 +605,12 @@ static void axis_set(eha_chart_axis *a, const char *title, double scale)
 }
 
 void eha_chart_xaxis(eha_chart *p, const char *title, double scale) { axis_set(&p->x, title, scale); }
+void eha_chart_xlog(eha_chart *p) { p->x.log = 1; }
 void eha_chart_yaxis(eha_chart *p, const char *title, double scale) { axis_set(&p->y, title, scale); }
 
 static int axis_range(eha_chart_axis *a, double lo, double hi)
 {
-	if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+	if (!isfinite(lo) || !isfinite(hi) || !(lo < hi) || (a->log && !(lo > 0.0)))
 		return -1;
 	a->fixed = 1;
 	a->flo = lo;
@@ -619,6 +620,22 @@ static int axis_range(eha_chart_axis *a, double lo, double hi)
 
 int eha_chart_xrange(eha_chart *p, double lo, double hi) { return axis_range(&p->x, lo, hi); }
 int eha_chart_yrange(eha_chart *p, double lo, double hi) { return axis_range(&p->y, lo, hi); }
+
+/* a data value as the axis shows it: times the scale, its log10 on a log
+   axis (NAN for a value <= 0 there) */
+static double disp(const eha_chart_axis *a, double v)
+{
+	double d = v * a->scale;
+	if (!a->log)
+		return d;
+	return d > 0.0 && isfinite(d) ? log10(d) : NAN;
+}
+
+/* a display value back to data units */
+static double undisp(const eha_chart_axis *a, double d)
+{
+	return (a->log ? pow(10.0, d) : d) / a->scale;
+}
 
 static void axis_fit(eha_chart_axis *a, double v)
 {
@@ -630,8 +647,9 @@ static void axis_fit(eha_chart_axis *a, double v)
 void eha_chart_fit(eha_chart *p, const double *x, const double *y, int n)
 {
 	for (int i = 0; i < n; i++) {
-		/* a point counts only when both of its coordinates are finite */
-		if ((x != NULL && !isfinite(x[i])) || (y != NULL && !isfinite(y[i])))
+		/* a point counts only when both of its coordinates are finite
+		   (and positive on a log axis) */
+		if ((x != NULL && !isfinite(disp(&p->x, x[i]))) || (y != NULL && !isfinite(disp(&p->y, y[i]))))
 			continue;
 		if (x != NULL)
 			axis_fit(&p->x, x[i]);
@@ -640,10 +658,54 @@ void eha_chart_fit(eha_chart *p, const double *x, const double *y, int n)
 	}
 }
 
+/*
+** A log axis: the range in log10 (an auto range out to whole decades), ticks
+** at 1, 2 and 5 of every decade when three a decade fit the target, else at
+** the decades (every k-th when even those are too many).  step is 1 (a
+** decade), which only the labels' width estimate reads.
+*/
+static void log_ticks(eha_chart_axis *a, int target)
+{
+	static const double mant[3] = { 1.0, 2.0, 5.0 };
+	double lo = 0.0, hi = 1.0;
+	if (a->fixed) {
+		lo = log10(a->flo * a->scale);
+		hi = log10(a->fhi * a->scale);
+	} else if (a->seen) {
+		lo = floor(log10(a->dlo * a->scale) + 1e-9);
+		hi = ceil(log10(a->dhi * a->scale) - 1e-9);
+		if (!(hi > lo))
+			hi = lo + 1.0;
+	}
+	a->lo = lo;
+	a->hi = hi;
+	a->step = 1.0;
+	a->nticks = 0;
+	if (!isfinite(lo) || !isfinite(hi))
+		return;
+	double decades = hi - lo;
+	int per = 3.0 * decades <= target + 1e-9 ? 3 : 1, every = 1;
+	while (per == 1 && decades / every > target && every < 1000)
+		every++;
+	for (int k = (int)floor(lo); k <= (int)ceil(hi) && a->nticks < EHA_CHART_TICKS_MAX; k++) {
+		if (((k % every) + every) % every != 0)
+			continue;
+		for (int m = 0; m < per && a->nticks < EHA_CHART_TICKS_MAX; m++) {
+			double v = k + log10(mant[m]);
+			if (v >= lo - 1e-9 && v <= hi + 1e-9)
+				a->tick[a->nticks++] = v;
+		}
+	}
+}
+
 /* range, step and ticks of an axis for about target intervals */
 static void axis_ticks(eha_chart_axis *a, int target)
 {
 	double lo, hi;
+	if (a->log) {
+		log_ticks(a, target);
+		return;
+	}
 	if (a->fixed) {
 		lo = a->flo * a->scale;
 		hi = a->fhi * a->scale;
@@ -667,13 +729,27 @@ static void axis_ticks(eha_chart_axis *a, int target)
 	}
 }
 
+/* the label of tick i: its value; on a log axis the value of the
+   logarithm, with 3 digits ("0.2", "10", "1e4") */
+static int axis_label(const eha_chart_axis *a, int i, char *buf, size_t n)
+{
+	if (!a->log)
+		return eha_fmt_tick(buf, n, a->tick[i], a->step);
+	double v = pow(10.0, a->tick[i]);
+	if (v >= 1e-3 && v < 1e5)
+		snprintf(buf, n, "%.3g", v);
+	else
+		snprintf(buf, n, "%.0fe%d", v / pow(10.0, floor(a->tick[i] + 1e-9)), (int)floor(a->tick[i] + 1e-9));
+	return (int)strlen(buf);
+}
+
 /* widest tick label of an axis */
 static int axis_label_w(const eha_chart_axis *a)
 {
 	char buf[64];
 	int w = 0;
 	for (int i = 0; i < a->nticks; i++)
-		w = imax(w, eha_fmt_tick(buf, sizeof buf, a->tick[i], a->step));
+		w = imax(w, axis_label(a, i, buf, sizeof buf));
 	return w;
 }
 
@@ -742,8 +818,7 @@ int eha_chart_layout(eha_chart *p, eha_err *err)
 			xw = imax(1, axis_label_w(&p->x));
 			if (pass == 0) {
 				char buf[64];
-				int last = p->x.nticks > 0
-					? eha_fmt_tick(buf, sizeof buf, p->x.tick[p->x.nticks - 1], p->x.step) : 0;
+				int last = p->x.nticks > 0 ? axis_label(&p->x, p->x.nticks - 1, buf, sizeof buf) : 0;
 				rmargin = last / 2;
 				aw = p->w - lw - 1 - rmargin;
 			}
@@ -773,7 +848,7 @@ int eha_chart_layout(eha_chart *p, eha_err *err)
 		eha_canvas_put(c, axc, r, utf ? G_YTICK : "+", EHA_ROLE_AXIS);
 		if (r == lastrow)
 			continue;
-		int n = eha_fmt_tick(buf, sizeof buf, p->y.tick[i], p->y.step);
+		int n = axis_label(&p->y, i, buf, sizeof buf);
 		eha_canvas_text(c, axc - n, r, buf, EHA_ROLE_LABEL);
 		lastrow = r;
 	}
@@ -785,7 +860,7 @@ int eha_chart_layout(eha_chart *p, eha_err *err)
 	for (int i = 0; i < p->x.nticks; i++) {
 		int k = col_of(p, p->x.tick[i]);
 		eha_canvas_put(c, k, axr, utf ? G_XTICK : "+", EHA_ROLE_AXIS);
-		int n = eha_fmt_tick(buf, sizeof buf, p->x.tick[i], p->x.step);
+		int n = axis_label(&p->x, i, buf, sizeof buf);
 		int s = k - (n - 1) / 2;
 		s = imin(s, p->x0 + p->w - n);
 		s = imax(s, p->x0);
@@ -815,8 +890,8 @@ int eha_chart_cell(const eha_chart *p, double x, double y, int *cx, int *cy)
 {
 	if (!p->ready || !isfinite(x) || !isfinite(y))
 		return -1;
-	double fx = map_x(p, x * p->x.scale), fy = map_y(p, y * p->y.scale);
-	if (fx < -0.5 || fx >= p->nx - 0.5 || fy < -0.5 || fy >= p->ny - 0.5)
+	double fx = map_x(p, disp(&p->x, x)), fy = map_y(p, disp(&p->y, y));
+	if (!isfinite(fx) || !isfinite(fy) || fx < -0.5 || fx >= p->nx - 0.5 || fy < -0.5 || fy >= p->ny - 0.5)
 		return -1;
 	int dx, dy;
 	eha_canvas_dotsize(p->cv, &dx, &dy);
@@ -856,11 +931,15 @@ static void data_dot(const eha_chart *p, double x, double y, double *fx, double 
 {
 	int dx, dy;
 	eha_canvas_dotsize(p->cv, &dx, &dy);
-	*fx = p->ax * dx + map_x(p, x * p->x.scale);
-	*fy = p->ay * dy + map_y(p, y * p->y.scale);
+	*fx = p->ax * dx + map_x(p, disp(&p->x, x));
+	*fy = p->ay * dy + map_y(p, disp(&p->y, y));
 }
 
-static int finite2(double x, double y) { return isfinite(x) && isfinite(y); }
+/* a point that has a place on the chart: finite, and > 0 on a log axis */
+static int drawable(const eha_chart *p, double x, double y)
+{
+	return isfinite(disp(&p->x, x)) && isfinite(disp(&p->y, y));
+}
 
 static void series(eha_chart *p, const double *x, const double *y, int n,
 	const char *name, int ser, int connect)
@@ -871,12 +950,12 @@ static void series(eha_chart *p, const double *x, const double *y, int n,
 		return;
 	clip_save s = area_clip(p);
 	for (int i = 0; i < n; i++) {
-		if (!finite2(x[i], y[i]))
+		if (!drawable(p, x[i], y[i]))
 			continue;
 		double fx, fy;
 		data_dot(p, x[i], y[i], &fx, &fy);
-		int next = connect && i + 1 < n && finite2(x[i + 1], y[i + 1]);
-		int prev = connect && i > 0 && finite2(x[i - 1], y[i - 1]);
+		int next = connect && i + 1 < n && drawable(p, x[i + 1], y[i + 1]);
+		int prev = connect && i > 0 && drawable(p, x[i - 1], y[i - 1]);
 		if (next) {
 			double gx, gy;
 			data_dot(p, x[i + 1], y[i + 1], &gx, &gy);
@@ -915,7 +994,7 @@ void eha_chart_band(eha_chart *p, const double *x, const double *lo, const doubl
 	for (int k = 0; k < p->aw; k++) {
 		/* data x at the centre of the column */
 		double dc = k * dx + (dx - 1) / 2.0;
-		double xv = (p->x.lo + dc / (p->nx - 1) * (p->x.hi - p->x.lo)) / p->x.scale;
+		double xv = undisp(&p->x, p->x.lo + dc / (p->nx - 1) * (p->x.hi - p->x.lo));
 		while (i + 1 < n && x[i + 1] < xv)
 			i++;
 		double l, h;
@@ -933,8 +1012,8 @@ void eha_chart_band(eha_chart *p, const double *x, const double *lo, const doubl
 		}
 		if (!isfinite(l) || !isfinite(h))
 			continue;
-		l *= p->y.scale;
-		h *= p->y.scale;
+		l = disp(&p->y, l);
+		h = disp(&p->y, h);
 		if (l > h) {
 			double t = l;
 			l = h;
@@ -955,8 +1034,8 @@ void eha_chart_hline(eha_chart *p, double y, int role)
 	int dx, dy;
 	if (!p->ready || !isfinite(y))
 		return;
-	double fy = map_y(p, y * p->y.scale);
-	if (fy < -0.5 || fy >= p->ny - 0.5)
+	double fy = map_y(p, disp(&p->y, y));
+	if (!isfinite(fy) || fy < -0.5 || fy >= p->ny - 0.5)
 		return;
 	clip_save s = area_clip(p);
 	eha_canvas_dotsize(p->cv, &dx, &dy);
@@ -975,8 +1054,8 @@ void eha_chart_vline(eha_chart *p, double x, int role)
 	int dx, dy;
 	if (!p->ready || !isfinite(x))
 		return;
-	double fx = map_x(p, x * p->x.scale);
-	if (fx < -0.5 || fx >= p->nx - 0.5)
+	double fx = map_x(p, disp(&p->x, x));
+	if (!isfinite(fx) || fx < -0.5 || fx >= p->nx - 0.5)
 		return;
 	clip_save s = area_clip(p);
 	eha_canvas_dotsize(p->cv, &dx, &dy);

@@ -171,13 +171,14 @@ typedef struct eha_chart_axis {
 	const char *title; /* "t [s]"; NULL or "": none.  Kept as a pointer */
 	double scale;      /* display value = data value * scale (default 1) */
 	int fixed;         /* range set by eha_chart_?range, not auto */
+	int log;           /* logarithmic (eha_chart_xlog): display = log10(data * scale) */
 	double flo, fhi;   /* that fixed range, data units */
 	double dlo, dhi;   /* data extent seen by eha_chart_fit, data units */
 	double lo, hi;     /* after layout: the drawn range, display units */
 	int seen;          /* eha_chart_fit found finite data */
 	double step;       /* tick step after layout (display units) */
 	int nticks;
-	double tick[EHA_CHART_TICKS_MAX];
+	double tick[EHA_CHART_TICKS_MAX];  /* display units (log10 on a log axis) */
 } eha_chart_axis;
 
 typedef struct eha_legend_entry {
@@ -203,6 +204,12 @@ void eha_chart_init(eha_chart *p, eha_canvas *cv, int x, int y, int w, int h);
 /* axis title (pointer kept) and data-to-display scale (<= 0 or NaN means 1) */
 void eha_chart_xaxis(eha_chart *p, const char *title, double scale);
 void eha_chart_yaxis(eha_chart *p, const char *title, double scale);
+/* A logarithmic x axis (a Bode plot's frequency): every position is
+   log10(x * scale) (lo, hi, tick[] hold those logarithms), points with
+   x <= 0 are left out like non-finite ones, an auto range is widened to
+   whole decades, and the ticks are the decades (1, 2, 5 of each decade when
+   they fit) labelled with their value, "0.1", "2", "10".  Before layout. */
+void eha_chart_xlog(eha_chart *p);
 /* Fixed ranges in data units (lo < hi, finite); layout keeps them as given
    and places ticks at the nice multiples inside.  Returns -1 if invalid. */
 int eha_chart_xrange(eha_chart *p, double lo, double hi);

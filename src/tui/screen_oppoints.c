@@ -318,7 +318,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	eha_plot_series ms[4], fsr[3];
 	int nm = 0, nfs = 0;
 	if (ws && ts)
-		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n };
+		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n, 0 };
 	if (os->env_ok) {
 		double wm = eha_envelope_speed_max(&os->env);
 		if (!isfinite(wm))
@@ -332,11 +332,11 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 			clo[k] = lo;
 		}
 		int curve = os->env.shape == EHA_ENV_CURVE;   /* one torque per speed: no lower line */
-		ms[nm++] = (eha_plot_series){ curve ? "stationary curve" : "peak limit", cw, chi, NCURVE };
+		ms[nm++] = (eha_plot_series){ curve ? "stationary curve" : "peak limit", cw, chi, NCURVE, 0 };
 		if (!curve)
-			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE };
+			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE, 0 };
 	}
-	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf };
+	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf, 0 };
 	/* the envelope through the stated points, in velocity order, closed to F = 0 */
 	int ne = 0, no = 0;
 	for (int i = 0; i < 3; i++)
@@ -355,7 +355,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	if (ne > 0) {
 		ex[ne] = ex[ne - 1];
 		ey[ne++] = 0.0;
-		fsr[nfs++] = (eha_plot_series){ "requirement envelope (OP0-OP2)", ex, ey, ne };
+		fsr[nfs++] = (eha_plot_series){ "requirement envelope (OP0-OP2)", ex, ey, ne, 0 };
 	}
 	/* each operating point as a small cross (the writer draws lines; a
 	   non-finite point separates the strokes) */
@@ -370,7 +370,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 				cy[m] = py[k];
 			}
 		}
-		ms[nm++] = (eha_plot_series){ "OP0-OP2 through the pump (T = D F/A, n = A v/D)", cx, cy, m };
+		ms[nm++] = (eha_plot_series){ "OP0-OP2 through the pump (T = D F/A, n = A v/D)", cx, cy, m, 0 };
 	}
 	eha_plot_panel panels[2] = {
 		{ "T [N m]", nm, ms, "n [rpm]" },
@@ -387,5 +387,5 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 const tui_screen tui_screen_oppoints = {
 	"Operating points", '3',
 	NULL,   /* no keys of its own: r runs, and the trajectories grow while it runs */
-	draw, NULL, export_plot, NULL
+	draw, NULL, export_plot, NULL, NULL
 };

@@ -386,5 +386,5 @@ const tui_screen tui_screen_params = {
 	"Enter      edit its value: units accepted (\"45 cm2\", \"25 MPa\"), a bare number is SI\n"
 	"           in the input line: Enter applies, Esc cancels, Up fills in the value\n"
 	"r          re-run: the Step screen overlays the new and the previous response\n",
-	draw, on_key, NULL, init
+	draw, on_key, NULL, init, NULL
 };

@@ -327,7 +327,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	for (int i = 0; i < cls->npower; i++) {
 		const eha_power_term *pt = &cls->power[i];
 		const double *y = eha_result_series(r, 1 + cls->noutputs + i);
-		eha_plot_series sr = { pt->name, ts, y, r->n };
+		eha_plot_series sr = { pt->name, ts, y, r->n, 0 };
 		if (pt->kind == EHA_PW_LOSS)
 			loss[nloss++] = sr;
 		else if (pt->kind != EHA_PW_STORED)
@@ -355,5 +355,5 @@ const tui_screen tui_screen_power = {
 	"Left Right  move the time cursor by 1 % of the run (Shift, PgUp PgDn: 10 %)\n"
 	"Home End    the start / the end of the run (the end follows a live run)\n"
 	"Up Down     scroll the stages when they do not fit\n",
-	draw, on_key, export_plot, init
+	draw, on_key, export_plot, init, NULL
 };

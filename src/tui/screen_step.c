@@ -293,10 +293,10 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		pmm[k] = 1e3 * pv.x[k];
 	eha_plot_series ser[5];
 	int ns = 0;
-	ser[ns++] = (eha_plot_series){ "command", v.t, xrmm, n };
-	ser[ns++] = (eha_plot_series){ "position", v.t, xmm, n };
+	ser[ns++] = (eha_plot_series){ "command", v.t, xrmm, n, 0 };
+	ser[ns++] = (eha_plot_series){ "position", v.t, xmm, n, 0 };
 	if (hp)
-		ser[ns++] = (eha_plot_series){ "previous", pv.t, pmm, np };
+		ser[ns++] = (eha_plot_series){ "previous", pv.t, pmm, np, 0 };
 	double frac = s->req.band > 0 ? s->req.band : 0.02;
 	double t_end = v.t_end > s->req.step_duration ? v.t_end : s->req.step_duration;
 	if (hp && pv.t_end > t_end)
@@ -308,8 +308,8 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		bt[1] = t_end;
 		lo[0] = lo[1] = 1e3 * (v.to - half);
 		hi[0] = hi[1] = 1e3 * (v.to + half);
-		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2 };
-		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2 };
+		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2, 0 };
+		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2, 0 };
 	}
 	eha_plot_panel panel = { "x [mm]", ns, ser, NULL };
 	char title[160];
@@ -330,4 +330,4 @@ static const char help[] =
 	"           settling into 2 % of the step, steady-state error = command - final\n"
 	"...        not known yet (the run is still playing)\n";
 
-const tui_screen tui_screen_step = { "Step", '1', help, draw, NULL, export_plot, NULL };
+const tui_screen tui_screen_step = { "Step", '1', help, draw, NULL, export_plot, NULL, NULL };

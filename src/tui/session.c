@@ -28,6 +28,7 @@
 
 #include "core/metrics.h"
 #include "lua/l_actuator.h"
+#include "lua/l_copy.h"
 #include "lua/l_result.h"
 #include "lua/sandbox.h"
 
@@ -625,6 +626,143 @@ const eha_system *tui_session_system(const tui_session *s)
 	return a != NULL && a->arena != NULL ? lx_actuator_system(a) : NULL;
 }
 
+/* the selected actuator's userdata (no Lua runs), NULL when none */
+static lx_actuator *selected_actuator(const tui_session *s)
+{
+	if (s->L == NULL || s->nact == 0 || !lua_checkstack(s->L, 3))
+		return NULL;
+	lua_rawgeti(s->L, LUA_REGISTRYINDEX, s->act[s->cur].ref);
+	lx_actuator *a = luaL_testudata(s->L, -1, LX_ACTUATOR);
+	lua_pop(s->L, 1);
+	return a != NULL && a->arena != NULL ? a : NULL;
+}
+
+int tui_session_freq_target(tui_session *s, tui_freq_target *out, eha_err *err)
+{
+	memset(out, 0, sizeof *out);
+	lx_actuator *a = selected_actuator(s);
+	if (a == NULL)
+		return eha_err_set(err, "no actuator loaded (l loads the script again)");
+	const eha_cylinder *cyl = &lx_actuator_rod(a)->cyl;
+	const eha_pid *ctrl = lx_actuator_control(a);
+	out->x_min = cyl->x_min;
+	out->x_max = cyl->x_max;
+	out->stroke = cyl->stroke;
+	out->lua_control = a->lua_control;
+	out->sys = lx_actuator_system(a);
+	/* as act:bode refuses it */
+	if (!a->lua_control && !(ctrl->kp > 0.0) && !(ctrl->ki > 0.0))
+		return eha_err_set(err, "this actuator has no position controller (its 'control'): a Bode needs the closed loop");
+	if (!a->lua_control) {
+		out->copy = lx_actuator_copy;
+		out->copy_size = lx_actuator_copy_size();
+		out->copy_user = a;
+	}
+	return 0;
+}
+
+/* ------------------------------------------------------ a frequency point */
+
+typedef struct freq_ctx {
+	tui_session *s;
+	double f, amplitude, around;
+	eha_freq_point *p;
+} freq_ctx;
+
+/* field `name`[1] of the table at idx, a number (NAN when absent) */
+static double first_of(lua_State *L, int idx, const char *name)
+{
+	lua_getfield(L, idx, name);
+	double v = NAN;
+	if (lua_istable(L, -1)) {
+		lua_rawgeti(L, -1, 1);
+		if (lua_type(L, -1) == LUA_TNUMBER)
+			v = lua_tonumber(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
+/* act:bode{ frequencies = { f }, amplitude, around } (args: ctx); the point from its table */
+static int freq_p(lua_State *L)
+{
+	freq_ctx *c = lua_touserdata(L, 1);
+	eha_freq_point *p = c->p;
+	lua_settop(L, 0);
+	lua_rawgeti(L, LUA_REGISTRYINDEX, c->s->act[c->s->cur].ref);  /* act */
+	lua_getfield(L, 1, "bode");                                    /* act bode */
+	lua_insert(L, 1);                                              /* bode act */
+	lua_createtable(L, 0, 3);
+	lua_createtable(L, 1, 0);
+	lua_pushnumber(L, c->f);
+	lua_rawseti(L, -2, 1);
+	lua_setfield(L, -2, "frequencies");
+	lua_pushnumber(L, c->amplitude);
+	lua_setfield(L, -2, "amplitude");
+	lua_pushnumber(L, c->around);
+	lua_setfield(L, -2, "around");
+	lua_call(L, 2, 1);                                             /* b */
+	if (!lua_istable(L, 1))
+		return luaL_error(L, "bode returned no table");
+	p->gain = first_of(L, 1, "gain");
+	p->phase = first_of(L, 1, "phase");
+	p->thd = first_of(L, 1, "thd");
+	p->explained = first_of(L, 1, "explained");
+	p->residual = first_of(L, 1, "residual");
+	p->t_settle = first_of(L, 1, "settled");
+	double v = first_of(L, 1, "measured");
+	p->periods = isfinite(v) ? (int)v : 0;
+	v = first_of(L, 1, "tries");
+	p->tries = isfinite(v) ? (int)v : 0;
+	v = first_of(L, 1, "steps");
+	p->stats.steps = isfinite(v) ? (long)v : 0;
+	lua_getfield(L, 1, "wall_time");
+	p->wall_time = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	lua_getfield(L, 1, "failed");
+	if (lua_istable(L, -1)) {
+		lua_rawgeti(L, -1, 1);
+		if (lua_istable(L, -1)) {
+			lua_getfield(L, -1, "message");
+			p->failed = 1;
+			p->status = EHA_ODE_FAILED;
+			snprintf(p->message, sizeof p->message, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "failed");
+		}
+	}
+	return 0;
+}
+
+int tui_session_freq_point(tui_session *s, double f, double amplitude, double around, eha_freq_point *p)
+{
+	memset(p, 0, sizeof *p);
+	p->freq = f;
+	p->status = EHA_ODE_OK;
+	p->gain = p->gain_db = p->phase = p->thd = p->explained = p->mean = p->residual = NAN;
+	for (int k = 0; k < EHA_FREQ_HARMONICS; k++)
+		p->harmonic[k] = NAN;
+	if (s->L == NULL || s->nact == 0) {
+		p->failed = 1;
+		p->status = EHA_ODE_BADINPUT;
+		snprintf(p->message, sizeof p->message, "at %g Hz: no actuator loaded", f);
+		return -1;
+	}
+	char msg[ERRN];
+	freq_ctx c = { s, f, amplitude, around, p };
+	s->interrupt = 0;
+	lua_pushcfunction(s->L, freq_p);
+	lua_pushlightuserdata(s->L, &c);
+	if (session_pcall(s, s->L, 1, 0, msg, sizeof msg) != LUA_OK) {
+		strip_traceback(msg);
+		p->failed = 1;
+		p->status = EHA_ODE_FAILED;
+		p->gain = p->phase = NAN;
+		snprintf(p->message, sizeof p->message, "at %g Hz: %.500s", f, msg);
+		return -1;
+	}
+	return p->failed ? -1 : 0;
+}
+
 int tui_session_select(tui_session *s, int i)
 {
 	if (i < 0 || i >= s->nact)
@@ -1053,6 +1191,7 @@ int tui_session_edit(tui_session *s, const char *slot, const char *name, const c
 	}
 	luaL_unref(s->L, LUA_REGISTRYINDEX, s->act[s->cur].ref);
 	s->act[s->cur].ref = e.new_ref;
+	s->edits++;
 	default_step(s);
 	char line[TUI_LOG_WIDTH];
 	snprintf(line, sizeof line, "%s.%s = %s (%.6g in SI, was %.6g)", slot, name, text, e.new_value, e.old_value);

@@ -22,6 +22,7 @@
 
 #include "core/err.h"
 #include "lua/lx.h"
+#include "study/freq.h"
 #include "study/run.h"
 
 #define TUI_MAX_ACTUATORS 16
@@ -99,6 +100,7 @@ struct tui_session {
 	   script cannot swallow the stop), and reviving it puts this one back */
 	lua_Hook limit_hook;
 	int limit_hook_count;
+	int edits;              /* successful parameter edits so far (an actuator's identity: load, cur, edits) */
 };
 
 /* a new session with the CLI's options (trust, limits, out dir); 0 or -1 with err.
@@ -203,6 +205,33 @@ const char *tui_session_history(const tui_session *s, int k);
    runs, when there is none, or when they could not be computed */
 struct eha_stepinfo;
 const struct eha_stepinfo *tui_session_stepinfo(const tui_session *s, int which);
+/*
+** What a frequency response of the selected actuator needs (the Frequency
+** screen), so that the screens include nothing of lua/ or system/: its
+** system (the prototype, valid as tui_session_system says), the copy a
+** worker thread runs (NULL for a control.lua law, which calls Lua: its
+** frequencies go one by one through tui_session_freq_point), and the
+** cylinder's stroke.  0, or -1 with err (no actuator, no position loop).
+*/
+typedef struct tui_freq_target {
+	eha_system *sys;
+	eha_system *(*copy)(void *user, const eha_system *proto, void *storage, eha_err *err);
+	size_t copy_size;
+	void *copy_user;
+	int lua_control;        /* a control.lua law: serial, and no linear model */
+	double x_min, x_max, stroke;   /* m */
+} tui_freq_target;
+int tui_session_freq_target(tui_session *s, tui_freq_target *out, eha_err *err);
+
+/*
+** One frequency of a sine dwell through act:bode{ frequencies = { f },
+** amplitude = amplitude, around = around } (the defaults of act:bode
+** otherwise) in the session's state, for an actuator that calls Lua during
+** a run.  The point is filled either way: 0, or -1 with p->failed and
+** p->message (a Lua error, an interrupt, the time limit).
+*/
+int tui_session_freq_point(tui_session *s, double f, double amplitude, double around, eha_freq_point *p);
+
 /* a value in SI written for the Parameters screen in a readable unit of
    the parameter's SI unit (4.5e-3 "m^2" is "45 cm^2", which the units parser reads back); buf returned */
 const char *tui_session_format(double value, const char *unit, char *buf, size_t n);

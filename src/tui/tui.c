@@ -67,7 +67,8 @@
 _Static_assert((int)TUI_ROLE_TITLE == (int)EHA_ROLE_COUNT, "tui.h's roles follow the canvas roles");
 
 const tui_screen *const tui_screens[] = {
-	&tui_screen_step, &tui_screen_power, &tui_screen_oppoints, &tui_screen_params, &tui_screen_console, NULL
+	&tui_screen_step, &tui_screen_power, &tui_screen_oppoints, &tui_screen_params, &tui_screen_console,
+	&tui_screen_freq, NULL
 };
 
 /* playback speeds ('+' and '-'); 0 is "max" */
@@ -77,11 +78,11 @@ static const double speeds[] = { 0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0, 0.0
 #define POLL_S 0.01         /* keys polled at least every 10 ms while a run plays */
 
 static const char common_help[] =
-	"1-5        show a screen (Step, Power, Operating points, Parameters, Console)\n"
-	"F2-F6      the same, also while the Console's prompt takes the printable keys\n"
+	"1-6        show a screen (Step, Power, Operating points, Parameters, Console, Frequency)\n"
+	"F2-F7      the same, also while the Console's prompt takes the printable keys\n"
 	"Tab S-Tab  next / previous screen\n"
-	"r          run the step test of the selected actuator (again)\n"
-	"x Esc      stop the run in progress (what was computed is kept)\n"
+	"r          run the step test of the selected actuator (again; Frequency: the sweep)\n"
+	"x Esc      stop the run in progress (what was computed is kept), or the sweep\n"
 	"+ -        faster / slower playback of runs (0.1x ... 100x, max)\n"
 	"a A        next / previous actuator of the script\n"
 	"l          load the script again (after editing it)\n"
@@ -461,7 +462,12 @@ static void draw_status(tui *t)
 	char buf[512], st[200], spd[16];
 	const eha_result *r = tui_result(t, 0);
 	format_speed(t, spd, sizeof spd);
-	if (s->running)
+	int own = 0;
+	if (t->task[0])
+		snprintf(st, sizeof st, "%s", t->task), own = 1;
+	else if (!s->running && current(t)->state && current(t)->state(t, st, sizeof st))
+		own = 1;
+	else if (s->running)
 		snprintf(st, sizeof st, "running t = %.3f s (%s)", r && r->n > 0 ? eha_result_series(r, 0)[r->n - 1] : 0.0, spd);
 	else if (r == NULL)
 		snprintf(st, sizeof st, "no run yet (r runs, %s)", spd);
@@ -473,7 +479,7 @@ static void draw_status(tui *t)
 		snprintf(st, sizeof st, "done");
 	const char *act = s->nact > 0 ? s->act[s->cur].name : "no actuator";
 	int len = snprintf(buf, sizeof buf, " %s | %s | %s", current(t)->name, act, st);
-	if (r && !s->running && len > 0 && (size_t)len < sizeof buf) {
+	if (r && !s->running && !own && len > 0 && (size_t)len < sizeof buf) {
 		double solve = s->run_wall - t->run_waited;
 		snprintf(buf + len, sizeof buf - (size_t)len, " | %ld steps, %ld RHS, %ld events | wall %.2f s, solver %.1f ms",
 		         r->stats.steps, r->stats.rhs_calls, r->stats.events, s->run_wall,
@@ -814,6 +820,53 @@ static void do_run(tui *t)
 	else
 		tui_status(t, 0, "run done: %ld frames in %.2f s (%.1f frames/s)", t->frames_drawn, wall,
 		           wall > 0 ? (double)t->frames_drawn / wall : 0.0);
+	s->stop_request = 0;
+	t->redraw = 1;
+}
+
+double tui_now(void)
+{
+	return now_s();
+}
+
+/*
+** A screen's task (tui.h): the frame's keys (run_key) every POLL_S, a
+** frame every FRAME_S, step in between.  The loop naps POLL_S when step
+** did not take that long itself, so that a task that only waits for its
+** threads costs no CPU.
+*/
+void tui_task(tui *t, int (*step)(tui *t, void *user), void *user)
+{
+	tui_session *s = t->s;
+	s->stop_request = 0;
+	nodelay(stdscr, TRUE);
+	double last_frame = 0.0, last_poll = 0.0;
+	for (;;) {
+		double a = now_s();
+		if (!step(t, user))
+			break;
+		double w = now_s();
+		if (w - last_poll >= POLL_S) {
+			last_poll = w;
+			int ch;
+			while ((ch = getch()) != ERR)
+				run_key(t, ch);
+		}
+		if (g_signal)
+			s->stop_request = 1, t->quit = 1;
+		if (w - last_frame >= FRAME_S) {
+			last_frame = w;
+			arm_limit(t);
+			draw_frame(t);
+		}
+		double took = now_s() - a;
+		if (took < POLL_S && !s->stop_request) {
+			struct timespec ts = { 0, (long)((POLL_S - took) * 1e9) };
+			nanosleep(&ts, NULL);
+		}
+	}
+	timeout(50);
+	t->task[0] = '\0';
 	s->stop_request = 0;
 	t->redraw = 1;
 }

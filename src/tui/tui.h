@@ -18,6 +18,8 @@
 
 #include "lua/lx.h"
 #include "study/envelope.h"
+#include "study/freq.h"
+#include "study/linear.h"
 #include "tui/session.h"
 
 struct eha_canvas;
@@ -38,13 +40,17 @@ typedef struct tui_screen {
 	/* set the screen's state (in t->screens) to what it is before the
 	   first frame: it starts zeroed, so only what is not zero.  May be NULL. */
 	void (*init)(tui *t);
+	/* the state of the screen's own study for the status line, in place of
+	   the step run's (the Frequency screen's sweep): 1 with the text in
+	   buf, 0 to show the run's.  May be NULL. */
+	int (*state)(tui *t, char *buf, size_t n);
 } tui_screen;
 
 /* the table of screens, in key order, NULL-terminated (tui.c) */
 extern const tui_screen *const tui_screens[];
 /* the screens (one file each) */
 extern const tui_screen tui_screen_step, tui_screen_power, tui_screen_oppoints, tui_screen_params,
-	tui_screen_console;
+	tui_screen_console, tui_screen_freq;
 
 /* extra colour roles of the workbench, after the canvas roles (canvas.h
    EHA_ROLE_COUNT = 16); tui_text takes either kind */
@@ -111,12 +117,62 @@ typedef struct tui_console_screen {
 	int scroll;                /* log lines scrolled back */
 } tui_console_screen;
 
+#define TUI_FREQ_MAX 64        /* frequencies of a sweep at most */
+#define TUI_FREQ_DENSE 121     /* frequencies of the linear model's curve */
+
+/* which actuator something was computed for: the state, its load, the
+   selected actuator and the edits so far (an edit rebuilds it) */
+typedef struct tui_act_key {
+	const lua_State *L;
+	int loads, cur, edits;
+} tui_act_key;
+
+/*
+** Frequency (screen_freq.c): the sine-dwell sweep of the selected actuator
+** as its points complete (study/freq_live.h runs it in the background; a
+** control.lua law runs point by point through the session), the linear
+** model at the same operating point, and the screen's options.  The points
+** stay when the actuator changes (marked as of an earlier one); the linear
+** model is computed again for the actuator shown.
+*/
+typedef struct tui_freq_screen {
+	/* options: indexes into the screen's tables of amplitudes, ranges, counts */
+	int amp_k, range_k, count_k;
+	/* the sweep */
+	int n;                             /* frequencies (0: none started yet) */
+	double freq[TUI_FREQ_MAX];
+	eha_freq_point pt[TUI_FREQ_MAX];   /* as done so far (not done: failed, "not run yet") */
+	unsigned char state[TUI_FREQ_MAX]; /* EHA_LIVE_PENDING, _RUNNING, _DONE (freq_live.h) */
+	eha_freq_result res;               /* pt's derived figures */
+	int ndone, workers, serial, running, stopped, next;
+	double amplitude, around, x_half;  /* m, as swept */
+	double amp_frac;                   /* the amplitude over x_half */
+	double started, wall;              /* monotonic s at the start; s it took */
+	struct eha_freq_live *live;        /* the background sweep while it runs */
+	tui_act_key key;                   /* the actuator swept */
+	char act_name[64];
+	int shown_failed;                  /* failed points already reported in the status line */
+	/* the linear model at the sweep's operating point, for lin_key */
+	tui_act_key lin_key;
+	int lin_range;                     /* range_k it was computed over */
+	int lin_tried, lin_ok;
+	char lin_msg[EHA_ERR_MSG + 64];
+	eha_linear lin;
+	double lin_f[TUI_FREQ_DENSE], lin_db[TUI_FREQ_DENSE], lin_ph[TUI_FREQ_DENSE];
+	eha_freq_point lin_pt[TUI_FREQ_DENSE];   /* the curve as points, for eha_freq_derive */
+	eha_freq_result lin_res;
+	/* the panel */
+	int sel, top;                      /* the selected point, the first row shown */
+	int modes_first;                   /* e: the modes' table before the points' */
+} tui_freq_screen;
+
 /* one of each; the Step screen keeps nothing between frames */
 typedef struct tui_screen_states {
 	tui_power_screen power;
 	tui_oppoints_screen oppoints;
 	tui_params_screen params;
 	tui_console_screen console;
+	tui_freq_screen freq;
 } tui_screen_states;
 
 struct tui {
@@ -152,6 +208,9 @@ struct tui {
 	/* the curses attributes of each colour role (colours_init): chtype
 	   values, kept as unsigned long so that only tui.c includes curses */
 	unsigned long attr[TUI_ROLE_COUNT];
+	/* a screen's task in progress (tui_task): what the status line shows
+	   instead of the run's state, "" when none */
+	char task[160];
 };
 
 /* options of `ehalab tui FILE`, or of `ehalab` with no command */
@@ -170,6 +229,20 @@ void tui_blit(tui *t, const struct eha_canvas *c, int y, int x);
 void tui_text(tui *t, int y, int x, int role, const char *text);
 /* the status line message (error: shown as an error until the next key) */
 void tui_status(tui *t, int error, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/*
+** A long task of a screen (the Frequency screen's sweep), run from its key
+** handler as a run is: step(t, user) is called again and again until it
+** returns 0.  In between, the keys are polled every 10 ms -- only the
+** frame's: screens, help, resize, x and Esc (they set s->stop_request,
+** which step must look at and end the task for), q (stops and quits) -- and
+** a frame is drawn every 50 ms.  step should return within a few ms (it
+** may block for one unit of work); it keeps t->task, the status line's
+** text, up to date.  t->task is cleared at the end.
+*/
+void tui_task(tui *t, int (*step)(tui *t, void *user), void *user);
+/* monotonic seconds */
+double tui_now(void);
+
 /* a key for a line being edited (Parameters value, Console prompt; screen_params.c):
    1 when it was a line-editing key; bytes >= 0x20 are inserted */
 int tui_line_key(char *e, size_t cap, int *pos, int ch);

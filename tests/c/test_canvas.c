@@ -549,8 +549,61 @@ static void test_errors(void)
 	eha_canvas_free(NULL);
 }
 
+/* (10) a logarithmic x axis: positions by log10, decade ticks labelled with
+   their values, 1-2-5 ticks when the area is wide enough, x <= 0 left out */
+static void test_logx(void)
+{
+	eha_err e = { "" };
+	eha_canvas *c = eha_canvas_new(40, 12, EHA_PIX_ASCII, &e);
+	eha_chart p;
+	eha_chart_init(&p, c, 0, 0, 40, 12);
+	eha_chart_xlog(&p);
+	tap_ok(eha_chart_xrange(&p, 0.0, 100.0) < 0, "logx: a range from 0 is refused");
+	tap_ok(eha_chart_xrange(&p, 0.1, 100.0) == 0, "logx: a range 0.1 .. 100 is taken");
+	eha_chart_yrange(&p, 0.0, 1.0);
+	tap_ok(eha_chart_layout(&p, &e) == 0, "logx: layout (%s)", e.msg);
+	/* three decades in a 36-cell area: the decades only (1-2-5 would be 9 intervals for a target of 7) */
+	int decades = p.x.nticks == 4 && fabs(p.x.tick[0] + 1) < 1e-12 && fabs(p.x.tick[3] - 2) < 1e-12;
+	tap_ok(decades, "logx: ticks at the decades 0.1, 1, 10, 100 (%d ticks)", p.x.nticks);
+	tap_near(p.x.lo, -1.0, 1e-12, "logx: the drawn range starts at log10 0.1");
+	const char *labels = row(c, 11);
+	const char *a1 = strstr(labels, "0.1"), *a2 = a1 ? strstr(a1 + 3, " 1 ") : NULL;
+	const char *a3 = a2 ? strstr(a2, "10") : NULL, *a4 = a3 ? strstr(a3 + 2, "100") : NULL;
+	tap_ok(a1 && a2 && a3 && a4, "logx: labels 0.1, 1, 10, 100 in order: \"%s\"", labels);
+	int cx = -1, cy = -1;
+	/* ASCII: one dot a cell; the area is 35 cells (the last label's half
+	   is the right margin), so 1 is round(34 / 3) = 11 along, 10 round(68 / 3) = 23 */
+	int rc = eha_chart_cell(&p, 1.0, 0.5, &cx, &cy);
+	tap_ok(p.aw == 35 && rc == 0 && cx == p.ax + 11, "logx: x = 1 lands a third along (col %d of %d)", cx - p.ax, p.aw);
+	rc = eha_chart_cell(&p, 10.0, 0.5, &cx, &cy);
+	tap_ok(rc == 0 && cx == p.ax + 23, "logx: x = 10 two thirds along (col %d)", cx - p.ax);
+	tap_ok(eha_chart_cell(&p, 0.0, 0.5, &cx, &cy) < 0 && eha_chart_cell(&p, -1.0, 0.5, &cx, &cy) < 0,
+	       "logx: x <= 0 has no cell");
+	double x[3] = { -1.0, 1.0, 10.0 }, y[3] = { 0.5, 0.5, 0.5 };
+	eha_chart_line(&p, x, y, 3, NULL, 0);
+	const eha_cell *mid = eha_canvas_cell(c, p.ax + 18, cy);
+	tap_ok(mid && strcmp(mid->g, "*") == 0, "logx: the line from 1 to 10 is drawn, the point at x = -1 left out");
+	eha_canvas_free(c);
+
+	/* an auto range out to whole decades, and 1-2-5 ticks in a wide area */
+	c = eha_canvas_new(120, 12, EHA_PIX_ASCII, &e);
+	eha_chart_init(&p, c, 0, 0, 120, 12);
+	eha_chart_xlog(&p);
+	double fx[3] = { 0.0, 0.3, 30.0 }, fy[3] = { 5.0, 0.0, 1.0 };
+	eha_chart_fit(&p, fx, fy, 3);
+	tap_ok(eha_chart_layout(&p, &e) == 0, "logx auto: layout (%s)", e.msg);
+	tap_ok(fabs(p.x.lo + 1) < 1e-12 && fabs(p.x.hi - 2) < 1e-12, "logx auto: 0.3 .. 30 widened to 0.1 .. 100");
+	tap_ok(p.y.hi < 5.0, "logx auto: the point at x = 0 does not count for y (y up to %g)", p.y.hi);
+	tap_ok(p.x.nticks == 10, "logx auto: 1, 2, 5 of each decade: 10 ticks (got %d)", p.x.nticks);
+	labels = row(c, 11);
+	tap_ok(strstr(labels, "0.2") && strstr(labels, "0.5") && strstr(labels, "20") && strstr(labels, "50"),
+	       "logx auto: labels 0.2 0.5 ... 20 50: \"%s\"", labels);
+	eha_canvas_free(c);
+}
+
 int main(void)
 {
+	test_logx();
 	test_ascii_plot();
 	test_dots();
 	test_nan();

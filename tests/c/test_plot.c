@@ -126,10 +126,10 @@ static void test_quote(void)
 static void test_stream(void)
 {
 	static const double x[] = { 0.1, 0.5, 1.0 }, y[] = { 1.0 / 3.0, 0.0 / 0.0, -2.5e-7 };
-	eha_plot_series s1[] = { { "MARKp_1 it's", x, y, 3 }, { NULL, x, x, 3 } };
-	eha_plot_series s2[] = { { "MARKq^2", x, y, 2 } };
+	eha_plot_series s1[] = { { "MARKp_1 it's", x, y, 3, 0 }, { NULL, x, x, 3, 0 } };
+	eha_plot_series s2[] = { { "MARKq^2", x, y, 2, 0 } };
 	eha_plot_panel pa[] = { { "MARKy [Pa]", 2, s1, NULL }, { "MARKz", 1, s2, NULL } };
-	eha_plot p = { "MARK title `x` system('id')", "MARK t [s]", 2, pa, "out/step.png", 0, 0 };
+	eha_plot p = { "MARK title `x` system('id')", "MARK t [s]", 2, pa, "out/step.png", 0, 0, 0 };
 	eha_err err;
 	char *s, *bare;
 	int rc;
@@ -202,9 +202,9 @@ static void test_stream(void)
 static int run_txt(const char *out, const char *title, const char *xlabel, const char *legend, eha_err *err)
 {
 	static double x[50], y[50];
-	eha_plot_series s = { legend, x, y, 50 };
+	eha_plot_series s = { legend, x, y, 50, 0 };
 	eha_plot_panel pa = { "p [MPa]", 1, &s, NULL };
-	eha_plot p = { title, xlabel, 1, &pa, out, 0, 0 };
+	eha_plot p = { title, xlabel, 1, &pa, out, 0, 0, 0 };
 	for (int i = 0; i < 50; i++) {
 		x[i] = i * 0.02;
 		y[i] = sin(6.0 * x[i]);
@@ -224,9 +224,9 @@ static void test_run(void)
 	setenv("EHALAB_GNUPLOT", "/nonexistent/gnuplot", 1);
 	{
 		double x[2] = { 0, 1 };
-		eha_plot_series s = { "a", x, x, 2 };
+		eha_plot_series s = { "a", x, x, 2, 0 };
 		eha_plot_panel pa = { NULL, 1, &s, NULL };
-		eha_plot p = { "t", NULL, 1, &pa, path_in("never.png"), 0, 0 };
+		eha_plot p = { "t", NULL, 1, &pa, path_in("never.png"), 0, 0, 0 };
 		FILE *f = tmpfile();
 		tap_ok(eha_plot_run(&p, f, &err) == 0 && ftell(f) > 0 && !exists(p.output),
 			"dump: stream written, gnuplot not started, no file");
@@ -273,9 +273,9 @@ static void test_run(void)
 
 	/* a real gnuplot error: nothing to plot */
 	{
-		eha_plot_series s = { "empty", NULL, NULL, 0 };
+		eha_plot_series s = { "empty", NULL, NULL, 0, 0 };
 		eha_plot_panel pa = { NULL, 1, &s, NULL };
-		eha_plot p = { "t", NULL, 1, &pa, path_in("empty.txt"), 0, 0 };
+		eha_plot p = { "t", NULL, 1, &pa, path_in("empty.txt"), 0, 0, 0 };
 		rc = eha_plot_run(&p, NULL, &err);
 		tap_ok(rc == -1, "empty series: real gnuplot fails");
 		tap_contains(err.msg, "gnuplot failed (exit status 1): line 1: x range is invalid",
@@ -309,9 +309,9 @@ static void test_run(void)
 static void test_png_svg(void)
 {
 	static double x[100], y[100];
-	eha_plot_series s = { "Q [L/min]", x, y, 100 };
+	eha_plot_series s = { "Q [L/min]", x, y, 100, 0 };
 	eha_plot_panel pa[2] = { { "Q", 1, &s, NULL }, { "p", 1, &s, NULL } };
-	eha_plot p = { "pump", "t [s]", 2, pa, NULL, 400, 300 };
+	eha_plot p = { "pump", "t [s]", 2, pa, NULL, 400, 300, 0 };
 	char terms[4096] = "";
 	size_t len;
 	const char *data;
@@ -349,9 +349,9 @@ static void test_png_svg(void)
 static void test_fail(void)
 {
 	static double x[200000];
-	eha_plot_series s = { "a", x, x, 200000 };
+	eha_plot_series s = { "a", x, x, 200000, 0 };
 	eha_plot_panel pa = { NULL, 1, &s, NULL };
-	eha_plot p = { "t", NULL, 1, &pa, NULL, 0, 0 };
+	eha_plot p = { "t", NULL, 1, &pa, NULL, 0, 0, 0 };
 	char *stub = path_in("stub.sh");
 	eha_err err;
 	int saved, fd, rc;
