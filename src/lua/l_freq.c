@@ -18,6 +18,7 @@
 
 #include "study/freq.h"
 #include "lua/l_actuator.h"
+#include "lua/l_copy.h"
 #include "lua/lx.h"
 
 #define PI 3.14159265358979323846
@@ -249,23 +250,7 @@ static int fn_law(void *user, double t, const double *out, double *u)
 
 /* ------------------------------------------------------ the copies */
 
-static eha_system *copy_actuator(void *user, const eha_system *proto, void *storage, eha_err *err)
-{
-	const lx_actuator *a = user;
-	lx_actuator *c = storage;
-	(void)proto;
-	memcpy(c, a, sizeof *c);
-	/* the class and the layout are inside the struct: rebuild them in the copy */
-	int rc = c->is_cva ? eha_cva_init(&c->cva, err) : eha_hydrostatic_init(&c->hyd, err);
-	if (rc < 0)
-		return NULL;
-	eha_system *s = lx_actuator_system(c);
-	s->command_fn = NULL;
-	s->load_fn = NULL;
-	s->sample_fn = NULL;
-	s->fn_user = NULL;
-	return s;
-}
+/* each worker's copy: lx_actuator_copy (l_copy.h), which the workbench's Frequency screen shares */
 
 /* ------------------------------------------------------ the result */
 
@@ -445,8 +430,8 @@ static int act_bode(lua_State *L)
 		law.cls = sys->cls;
 		sys->sample_period = 1.0 / lx_actuator_control(a)->sample_rate;
 	} else {
-		o.copy = copy_actuator;
-		o.copy_size = sizeof(lx_actuator);
+		o.copy = lx_actuator_copy;
+		o.copy_size = lx_actuator_copy_size();
 		o.copy_user = a;
 	}
 	eha_lua_ctx *c = lx_ctx(L);
@@ -457,7 +442,7 @@ static int act_bode(lua_State *L)
 	/* the workers' sample buffers and copies, and the points: one userdata the memory budget sees */
 	int nw = eha_freq_workers(&o);
 	size_t len = eha_freq_buffer_len(sys->cls, &o);
-	size_t copy_bytes = o.copy ? (sizeof(lx_actuator) + 15) / 16 * 16 : 0;
+	size_t copy_bytes = o.copy ? (lx_actuator_copy_size() + 15) / 16 * 16 : 0;
 	size_t bytes = sizeof(eha_freq_point) * (size_t)o.n + (size_t)nw * (copy_bytes + sizeof(double) * len);
 	char *mem = lua_newuserdatauv(L, bytes, 0);
 	eha_freq_point *pts = (eha_freq_point *)mem;

@@ -600,3 +600,15 @@ void eha_freq_derive(eha_freq_result *r)
 	r->peak_freq = exp(xv);
 	r->peak_db = yv - r->ref_db;
 }
+
+void eha_freq_point_empty(eha_freq_point *p, double f, const char *why)
+{
+	memset(p, 0, sizeof *p);
+	p->freq = f;
+	p->failed = 1;
+	p->status = EHA_ODE_INTERRUPTED;
+	p->gain = p->gain_db = p->phase = p->thd = p->explained = p->mean = p->residual = NAN;
+	for (int k = 0; k < EHA_FREQ_HARMONICS; k++)
+		p->harmonic[k] = NAN;
+	snprintf(p->message, sizeof p->message, "at %g Hz: %s", f, why);
+}

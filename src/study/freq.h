@@ -144,6 +144,9 @@ typedef struct eha_freq_result {
 	double wall_time;       /* s for the whole sweep */
 } eha_freq_result;
 
+/* a point that has no numbers (NAN), failed with the reason why ("not run yet", a bad option) */
+void eha_freq_point_empty(eha_freq_point *p, double f, const char *why);
+
 /* defaults: position; settle 0 periods, settle_time 0.5 s, settle_tol 1e-2, settle_max 8 s;
    measure 4 periods, measure_time 1 s; rtol 3e-6; all cores */
 void eha_freq_defaults(eha_freq_opts *o);

@@ -57,19 +57,6 @@ static int live_should_stop(void *user)
 	return 0;
 }
 
-/* a point with no numbers and a reason */
-static void point_empty(eha_freq_point *p, double f, const char *why)
-{
-	memset(p, 0, sizeof *p);
-	p->freq = f;
-	p->failed = 1;
-	p->status = EHA_ODE_INTERRUPTED;
-	p->gain = p->gain_db = p->phase = p->thd = p->explained = p->mean = p->residual = NAN;
-	for (int k = 0; k < EHA_FREQ_HARMONICS; k++)
-		p->harmonic[k] = NAN;
-	snprintf(p->message, sizeof p->message, "at %g Hz: %s", f, why);
-}
-
 /* one worker: the next frequency, as a sweep of that one, until none is left or it is told to stop */
 static void *worker(void *arg)
 {
@@ -99,7 +86,7 @@ static void *worker(void *arg)
 		int stopped = rc < 0 && atomic_load(&lv->stop) &&
 		              (p.status == EHA_ODE_INTERRUPTED || p.status == EHA_ODE_STOPPED);
 		if (rc < 0 && !stopped && !p.failed) {
-			point_empty(&p, lv->freq[i], err.msg);   /* bad options: the point says why */
+			eha_freq_point_empty(&p, lv->freq[i], err.msg);   /* bad options: the point says why */
 			p.status = EHA_ODE_BADINPUT;
 		}
 		pthread_mutex_lock(&lv->lock);
@@ -237,7 +224,7 @@ int eha_freq_live_read(eha_freq_live *lv, eha_freq_result *r, unsigned char *sta
 			done++;
 			failed += lv->pt[i].failed;
 		} else
-			point_empty(&r->pt[i], lv->freq[i], "not run yet");
+			eha_freq_point_empty(&r->pt[i], lv->freq[i], "not run yet");
 		if (state)
 			state[i] = lv->state[i];
 	}

@@ -83,19 +83,6 @@ static void log_spaced(double lo, double hi, int n, double *f)
 	f[n - 1] = hi;
 }
 
-/* a point with no numbers and a reason (not run yet) */
-static void point_empty(eha_freq_point *p, double f, const char *why)
-{
-	memset(p, 0, sizeof *p);
-	p->freq = f;
-	p->failed = 1;
-	p->status = EHA_ODE_INTERRUPTED;
-	p->gain = p->gain_db = p->phase = p->thd = p->explained = p->mean = p->residual = NAN;
-	for (int k = 0; k < EHA_FREQ_HARMONICS; k++)
-		p->harmonic[k] = NAN;
-	snprintf(p->message, sizeof p->message, "at %g Hz: %s", f, why);
-}
-
 static int done_ok(const tui_freq_screen *fs, int i)
 {
 	return fs->state[i] == EHA_LIVE_DONE && !fs->pt[i].failed;
@@ -334,7 +321,7 @@ static void start_sweep(tui *t)
 	fs->n = n;
 	log_spaced(lo, hi, n, fs->freq);
 	for (int i = 0; i < n; i++) {
-		point_empty(&fs->pt[i], fs->freq[i], "not run yet");
+		eha_freq_point_empty(&fs->pt[i], fs->freq[i], "not run yet");
 		fs->state[i] = EHA_LIVE_PENDING;
 	}
 	memset(&fs->res, 0, sizeof fs->res);
