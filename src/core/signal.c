@@ -168,3 +168,15 @@ int eha_signal_breaks(const eha_signal *s, double ta, double tb, double *out, in
 	}
 	return count;
 }
+
+double eha_signal_shortest_period(const eha_signal *s)
+{
+	switch (s->kind) {
+	case EHA_SIG_SINE:
+		return 1.0 / s->freq;
+	case EHA_SIG_CHIRP:
+		return 1.0 / fmax(s->freq, s->freq1);
+	default:
+		return INFINITY;
+	}
+}

@@ -50,4 +50,8 @@ double eha_signal_rate(const eha_signal *s, double t);
 */
 int eha_signal_breaks(const eha_signal *s, double ta, double tb, double *out, int max);
 
+/* the shortest period of an oscillating signal (a sine: 1/freq; a chirp:
+   1/max(freq, freq1)), INFINITY for the others */
+double eha_signal_shortest_period(const eha_signal *s);
+
 #endif

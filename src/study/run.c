@@ -276,11 +276,24 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 		return eha_err_set(err, "run: out of memory for the stop times");
 	}
 
+	/* the solver must see an oscillating input: in a quiescent state (a rod
+	   stuck by its break-away force) the error estimate is zero, and a step
+	   across whole periods of a sine load misses the roots that would release
+	   it.  Without a max_step of the caller's, a sixteenth of the shortest
+	   period of the command and the load signals. */
+	double hmax = o->hmax;
+	if (!(hmax > 0.0)) {
+		double period = s->command_fn ? INFINITY : eha_signal_shortest_period(&s->command);
+		if (s->has_load && !s->load_fn)
+			period = fmin(period, eha_signal_shortest_period(&s->load));
+		if (isfinite(period))
+			hmax = period / 16.0;
+	}
 	eha_ode_problem p = {
 		.n = cls->nstates, .nroots = cls->nroots, .nquad = cls->npower,
 		.rhs = cb_rhs, .roots = cls->nroots ? cb_roots : NULL, .event = cb_event,
 		.quad = cb_quad, .sample = cb_sample, .should_stop = cb_should_stop, .user = &c,
-		.rtol = o->rtol, .atol = atol, .hmax = o->hmax, .abort_flag = o->abort_flag,
+		.rtol = o->rtol, .atol = atol, .hmax = hmax, .abort_flag = o->abort_flag,
 		.stab_lim_det = cls->stab_lim_det,
 	};
 	struct timespec t0, t1;

@@ -182,3 +182,19 @@ test.procedure("metrics: a stuck or short response cannot pass", function(t)
   t:truth("PHY-MET-SHORT", string.format("1 s after a 50 mm step, %.2f mm short of a 0.5 mm band: not settled",
           r2.metrics.steady_state_error * 1e3), r2.metrics.settled == false and r2.metrics.steady_state_error > 0.5e-3)
 end)
+
+test.procedure("stiction: a sine load just above the break-away force releases the rod at every peak", function(t)
+  -- The EHA-SM at rest, its rod stuck, under 1.52 kN at 0.2 Hz: the rod
+  -- cannot move, so its pressures stay and the driving force is the load;
+  -- near each of the 8 peaks in 20 s it passes the 1.5 kN break-away force
+  -- and the rod must slide and stick again.  With no input step limit the
+  -- quiescent stuck state let CVODE step across whole periods and the rod
+  -- never moved (3 steps, 0 events).
+  local r = assert(sm.actuator:run { command = 0, duration = "20 s", dt = "10 ms",
+                                     load = eha.signal.sine { amplitude = "1.52 kN", frequency = "0.2 Hz" } })
+  local vmax = 0
+  for _, v in ipairs(r:series("v")) do vmax = math.max(vmax, math.abs(v)) end
+  t:min("PHY-SINE-RELEASE", "largest rod speed under the sine load (m/s)", vmax, 1e-4)
+  -- a release and a stick at each of the 8 peaks
+  t:min("PHY-SINE-EVENTS", "stick/slip events in 20 s", r.stats.events, 16)
+end)
