@@ -238,7 +238,7 @@ static double map_drain(const void *pump) { return ((const eha_pump_map *)pump)-
 static double no_breakaway(const void *pump) { (void)pump; return 0.0; }
 
 const eha_pump_ops eha_pump_map_ops = {
-	"pump.map", 0, 0, map_eval, map_speed_for, no_inertia, map_drain, no_breakaway
+	"pump.map", 0, 0, map_eval, map_speed_for, no_inertia, map_drain, no_breakaway, NULL, NULL
 };
 
 /* linear and servo: D_max times eps (1 for the fixed pump) */
@@ -274,9 +274,25 @@ static double linear_inertia(const void *pump) { return ((const eha_pump_linear 
 static double linear_drain(const void *pump) { return ((const eha_pump_linear *)pump)->drain; }
 static double linear_breakaway(const void *pump) { return ((const eha_pump_linear *)pump)->friction; }
 
+/* the servopump's largest displacement */
+static double servo_max_displacement(const void *pump) { return ((const eha_pump_linear *)pump)->displacement; }
+
+/* its displacement: a rate-limited PT2 with stops at +-1 (pump.h) */
+static void servo_rates(const void *pump, double eps, double r, double eps_cmd, double *deps, double *dr)
+{
+	const eha_pump_linear *p = pump;
+	double wn = p->wn, rate_max = 1.0 / p->stroke_time;
+	double epsd = r > rate_max ? rate_max : r < -rate_max ? -rate_max : r;
+	if ((eps >= 1.0 && epsd > 0.0) || (eps <= -1.0 && epsd < 0.0))
+		epsd = 0.0;
+	*deps = epsd;
+	*dr = wn * wn * (eps_cmd - eps) - 2.0 * p->zeta * wn * r;
+}
+
 const eha_pump_ops eha_pump_linear_ops = {
-	"pump.linear", 0, 0, linear_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway
+	"pump.linear", 0, 0, linear_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway, NULL, NULL
 };
 const eha_pump_ops eha_pump_servo_ops = {
-	"pump.servo", 1, 0, servo_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway
+	"pump.servo", 1, 0, servo_eval, linear_speed_for, linear_inertia, linear_drain, linear_breakaway,
+	servo_max_displacement, servo_rates
 };

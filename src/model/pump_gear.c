@@ -241,5 +241,5 @@ static double gear_none(const void *pump) { (void)pump; return 0.0; }
 
 /* no drain and no static friction in Yang's model (eqs 21-28) */
 const eha_pump_ops eha_pump_gear_ops = {
-	"pump.gear", 0, 1, gear_eval, gear_speed_for, gear_inertia, gear_none, gear_none
+	"pump.gear", 0, 1, gear_eval, gear_speed_for, gear_inertia, gear_none, gear_none, NULL, NULL
 };

@@ -33,6 +33,12 @@ typedef struct eha_pump_ops {
 	double (*inertia)(const void *pump);      /* rotor inertia added to the motor's, kg m^2 */
 	double (*drain)(const void *pump);        /* case drain of each port to the reservoir, m^3/(s Pa) */
 	double (*breakaway)(const void *pump);    /* static friction torque that holds the shaft, N m */
+	/* a variable pump (variable = 1; NULL for the fixed ones): its largest
+	   displacement, m^3/rad, and its displacement lag: the rates of eps
+	   (fraction of D_max) and of the lag's rate state r under the command
+	   eps_cmd */
+	double (*max_displacement)(const void *pump);
+	void (*displacement_rates)(const void *pump, double eps, double r, double eps_cmd, double *deps, double *dr);
 } eha_pump_ops;
 
 extern const eha_pump_ops eha_pump_map_ops, eha_pump_linear_ops, eha_pump_servo_ops, eha_pump_gear_ops;

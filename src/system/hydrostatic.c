@@ -150,6 +150,9 @@ static const void *motor_struct(const eha_hydrostatic *a) { return &a->lag2; }
 
 static int is_servo(const eha_hydrostatic *a) { return a->pump_ops->variable; }
 
+/* a servopump's largest displacement (only asked of a variable pump) */
+static double d_max(const eha_hydrostatic *a) { return a->pump_ops->max_displacement(pump_struct(a)); }
+
 /* the motor takes a voltage, not a speed */
 static int voltage_driven(const eha_hydrostatic *a) { return a->motor_ops->input == EHA_MOTOR_VOLTAGE; }
 
@@ -248,7 +251,7 @@ static void output_stage(const eha_hydrostatic *a, double u, double w, double dp
 	   speed the demand needs at full displacement, never below motor_speed */
 	double w_floor = fmax(fabs(w), 1e-3 * a->motor_speed);
 	if (a->out_kind == EHA_CTRL_DISPLACEMENT) {
-		request_displacement(c, g * u / a->plin.displacement);
+		request_displacement(c, g * u / d_max(a));
 		if (a->arch == EHA_ARCH_VPVS)
 			request_speed(a, a->motor_speed, c);
 		else
@@ -481,7 +484,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 			} else {
 				/* the drive's own input: a speed, a voltage or a displacement */
 				if (servo) {
-					eps = fmax(-1.0, fmin(1.0, cmd0 / a->plin.displacement));
+					eps = fmax(-1.0, fmin(1.0, cmd0 / d_max(a)));
 					w = a->motor_speed;
 					if (fixed_speed && steady_speed(a, 0.0, dp, eps, &w, err) < 0)
 						return -1;
@@ -530,7 +533,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 				case EHA_CTRL_DISPLACEMENT: break;
 				}
 			} else if (a->out_kind == EHA_CTRL_DISPLACEMENT)
-				u0 = eps * a->plin.displacement / g;
+				u0 = eps * d_max(a) / g;
 			else {
 				pump_state pq;    /* output_stage: eps = speed_for(q_dem at D_max) / w */
 				double w_full = eps * fmax(fabs(w), 1e-3 * a->motor_speed);
@@ -584,7 +587,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	if (s->open_loop) {
 		/* the command is the drive's own input */
 		if (is_servo(a)) {
-			request_displacement(&dc, cmd / a->plin.displacement);
+			request_displacement(&dc, cmd / d_max(a));
 			if (a->arch == EHA_ARCH_VPVS)
 				request_speed(a, a->motor_speed, &dc);
 			else
@@ -599,16 +602,10 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	}
 	int windup = a->ctrl.anti_windup > 0.5 && dc.limited && e * u > 0.0;
 
-	/* the servopump's displacement: rate-limited PT2 with stops at +-1 */
+	/* the servopump's displacement (its lag is the pump's operation) */
 	double eps = is_servo(a) ? Y[EPS] : 1.0;
-	if (is_servo(a)) {
-		double wn = a->plin.wn, rate_max = 1.0 / a->plin.stroke_time;
-		double epsd = clamp(Y[EPSR], rate_max);
-		if ((eps >= 1.0 && epsd > 0.0) || (eps <= -1.0 && epsd < 0.0))
-			epsd = 0.0;
-		D_[EPS] = epsd;
-		D_[EPSR] = wn * wn * (dc.eps_cmd - eps) - 2.0 * a->plin.zeta * wn * Y[EPSR];
-	}
+	if (is_servo(a))
+		a->pump_ops->displacement_rates(pump_struct(a), eps, Y[EPSR], dc.eps_cmd, &D_[EPS], &D_[EPSR]);
 
 	/* the pump at this speed and pressure */
 	double dir = a->shaft_hybrid ? (double)a->shaft : sgn(w);
@@ -710,7 +707,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_IMOT] = Y[I];
 		full[O_TMOT] = t_motor;
 		full[O_DISP] = ps.D;
-		full[O_DISPCMD] = dc.eps_cmd * a->plin.displacement;
+		full[O_DISPCMD] = is_servo(a) ? dc.eps_cmd * d_max(a) : 0.0;
 		full[O_QPUMP] = ps.q;
 		full[O_QLEAK] = ps.q_leak;
 		full[O_QDRAIN] = qd_a + qd_b;

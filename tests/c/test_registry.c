@@ -59,6 +59,9 @@ static void test_ops(void)
 			const eha_pump_ops *o = k->ops;
 			pumps++;
 			ok &= o && o->eval && o->speed_for && o->inertia && o->drain && o->breakaway;
+			/* a variable pump has its displacement lag, a fixed one none */
+			ok &= o && (o->variable ? o->max_displacement && o->displacement_rates
+			                        : !o->max_displacement && !o->displacement_rates);
 		}
 		if (strcmp(k->family, "motor") == 0) {
 			const eha_motor_ops *o = k->ops;
