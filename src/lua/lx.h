@@ -121,6 +121,7 @@ void lx_open_test(lua_State *L);         /* core._report, core._error, core._tra
 void lx_open_output(lua_State *L);       /* core.write_text, write_json, json_encode, json_array, json_null */
 void lx_open_input(lua_State *L);        /* core.read_csv */
 void lx_open_fit(lua_State *L);          /* core.fit and the Fit metatable */
+void lx_open_sensitivity(lua_State *L);  /* core.sensitivity */
 
 /* push the columns of a CSV file read as eha.read_csv does (the script's
    folder, then the current folder; sandboxed: no absolute path, no "..");
