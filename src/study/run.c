@@ -306,7 +306,7 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	close_ledger(s, e0, y, r);
 	if (r->status != EHA_ODE_OK) {
 		if (s->stop_reason[0])     /* the model said why it stopped */
-			snprintf(r->message, sizeof r->message, "%s: %s: %s", cls->architecture, e.msg, s->stop_reason);
+			snprintf(r->message, sizeof r->message, "%.16s: %.360s: %.127s", cls->architecture, e.msg, s->stop_reason);
 		else
 			snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);
 		eha_err_set(err, "%s", r->message);
