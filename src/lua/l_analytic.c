@@ -6,12 +6,6 @@
 #include "lua/l_actuator.h"
 #include "study/analytic.h"
 
-static void set_number(lua_State *L, const char *name, double v)
-{
-	lua_pushnumber(L, v);
-	lua_setfield(L, -2, name);
-}
-
 /* act:hydraulic_model() -> { formula, omega_h, f_h, zeta_h, velocity_gain, velocity_gain_unit, area, mass,
                               volume, beta, leakage, kq, kc, kv, displacement } */
 static int act_hydraulic_model(lua_State *L)
@@ -24,21 +18,21 @@ static int act_hydraulic_model(lua_State *L)
 	lua_createtable(L, 0, 16);
 	lua_pushstring(L, m.formula);
 	lua_setfield(L, -2, "formula");
-	set_number(L, "omega_h", m.omega_h);
-	set_number(L, "f_h", m.f_h);
-	set_number(L, "zeta_h", m.zeta_h);
-	set_number(L, "velocity_gain", m.velocity_gain);
+	lx_set_number(L, "omega_h", m.omega_h);
+	lx_set_number(L, "f_h", m.f_h);
+	lx_set_number(L, "zeta_h", m.zeta_h);
+	lx_set_number(L, "velocity_gain", m.velocity_gain);
 	lua_pushstring(L, m.velocity_gain_unit);
 	lua_setfield(L, -2, "velocity_gain_unit");
-	set_number(L, "area", m.area);
-	set_number(L, "mass", m.mass);
-	set_number(L, "volume", m.volume);
-	set_number(L, "beta", m.beta);
-	set_number(L, "leakage", m.leakage);
-	set_number(L, "kq", m.kq);
-	set_number(L, "kc", m.kc);
-	set_number(L, "kv", m.kv);
-	set_number(L, "displacement", m.displacement);
+	lx_set_number(L, "area", m.area);
+	lx_set_number(L, "mass", m.mass);
+	lx_set_number(L, "volume", m.volume);
+	lx_set_number(L, "beta", m.beta);
+	lx_set_number(L, "leakage", m.leakage);
+	lx_set_number(L, "kq", m.kq);
+	lx_set_number(L, "kc", m.kc);
+	lx_set_number(L, "kv", m.kv);
+	lx_set_number(L, "displacement", m.displacement);
 	return 1;
 }
 

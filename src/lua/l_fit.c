@@ -77,28 +77,6 @@ static int raw_error(lua_State *L, const char *fmt, ...)
 
 /* ---------------------------------------------------------------- options */
 
-/* a number, or a string with units of any dimension: SI into *v; *dim set when units were given */
-static int quantity_any(lua_State *L, int idx, const char *what, double *v, eha_dim *dim)
-{
-	if (lua_type(L, idx) == LUA_TNUMBER) {
-		*v = lua_tonumber(L, idx);
-		if (!isfinite(*v))
-			lx_error(L, "%s = %g is not a finite number", what, *v);
-		return 0;
-	}
-	if (lua_type(L, idx) != LUA_TSTRING)
-		lx_error(L, "%s: expected a number or a string with units, got a %s", what, luaL_typename(L, idx));
-	eha_quantity q;
-	eha_err err;
-	if (eha_units_parse(lua_tostring(L, idx), &q, &err) < 0)
-		lx_error(L, "%s: %s", what, err.msg);
-	if (!isfinite(q.value))
-		lx_error(L, "%s = '%s' is not a finite number", what, lua_tostring(L, idx));
-	*v = q.value;
-	*dim = q.dim;
-	return 1;
-}
-
 /* the dimension's name for messages: "a pressure (Pa)" */
 static void dim_text(eha_dim d, char *buf, size_t n)
 {
@@ -414,7 +392,7 @@ static void read_targets(lua_State *L, int opts, int keep, fit_ctx *c, const eha
 			if (!has_value)
 				lx_error(L, "%s needs its value second, e.g. { \"%s\", 0.15, tolerance = 0.005 }, or a 'series'",
 				         what, tg->name);
-			vunits = quantity_any(L, -1, vwhat, &tg->value, &vdim);
+			vunits = lx_quantity_any(L, -1, vwhat, &tg->value, &vdim);
 			if (lua_getfield(L, e, "channel") != LUA_TNIL || lua_getfield(L, e, "columns") != LUA_TNIL)
 				lx_error(L, "%s: 'channel' and 'columns' belong to a series target", what);
 		}
@@ -422,7 +400,7 @@ static void read_targets(lua_State *L, int opts, int keep, fit_ctx *c, const eha
 
 		if (lua_getfield(L, e, "tolerance") != LUA_TNIL) {
 			snprintf(vwhat, sizeof vwhat, "%s: tolerance", what);
-			tunits = quantity_any(L, -1, vwhat, &tg->scale, &tdim);
+			tunits = lx_quantity_any(L, -1, vwhat, &tg->scale, &tdim);
 			if (!(tg->scale > 0.0))
 				lx_error(L, "%s = %g must be > 0 (the absolute error that counts as one)", vwhat, tg->scale);
 			tg->has_tol = 1;
@@ -736,11 +714,6 @@ static void read_opts(lua_State *L, int t, eha_fit_opts *o)
 	}
 }
 
-static void set_number(lua_State *L, const char *k, double v)
-{
-	lua_pushnumber(L, v);
-	lua_setfield(L, -2, k);
-}
 
 /* the result table of a finished fit at the top */
 static void push_result(lua_State *L, fit_ctx *c, const eha_fit_opts *o, const eha_fit_result *res)
@@ -769,9 +742,9 @@ static void push_result(lua_State *L, fit_ctx *c, const eha_fit_opts *o, const e
 		lua_createtable(L, 0, 5);
 		lua_pushstring(L, scale);
 		lua_setfield(L, -2, "scale");
-		set_number(L, "column_norm", res->column_norm[j]);
-		set_number(L, "sigma", res->sigma[j]);
-		set_number(L, "sigma_fraction", res->sigma_fraction[j]);
+		lx_set_number(L, "column_norm", res->column_norm[j]);
+		lx_set_number(L, "sigma", res->sigma[j]);
+		lx_set_number(L, "sigma_fraction", res->sigma_fraction[j]);
 		lua_pushboolean(L, res->determined[j]);
 		lua_setfield(L, -2, "determined");
 		lua_setfield(L, -3, p->path.text);
@@ -782,10 +755,10 @@ static void push_result(lua_State *L, fit_ctx *c, const eha_fit_opts *o, const e
 		lua_setfield(L, -2, "scale");
 		lua_pushstring(L, p->path.param->unit);
 		lua_setfield(L, -2, "unit");
-		set_number(L, "lower", p->lower);
-		set_number(L, "upper", p->upper);
-		set_number(L, "start", p->start);
-		set_number(L, "value", res->x[j]);
+		lx_set_number(L, "lower", p->lower);
+		lx_set_number(L, "upper", p->upper);
+		lx_set_number(L, "start", p->start);
+		lx_set_number(L, "value", res->x[j]);
 		lua_rawseti(L, -2, j + 1);
 	}
 	lua_setfield(L, f, "parameters");
@@ -804,25 +777,25 @@ static void push_result(lua_State *L, fit_ctx *c, const eha_fit_opts *o, const e
 		lua_setfield(L, -2, "name");
 		if (tg->series) {
 			double e = sqrt(ss / tg->weight);   /* RMS of the normalised errors */
-			set_number(L, "residual", e * tg->scale);
-			set_number(L, "normalised", e);
+			lx_set_number(L, "residual", e * tg->scale);
+			lx_set_number(L, "normalised", e);
 			lua_pushinteger(L, tg->n);
 			lua_setfield(L, -2, "points");
 			lua_pushstring(L, tg->channel);
 			lua_setfield(L, -2, "channel");
 		} else {
 			double e = res->residuals[tg->offset] / sqrt(tg->weight);
-			set_number(L, "target", tg->value);
-			set_number(L, "value", tg->value + e * tg->scale);
-			set_number(L, "residual", e * tg->scale);
-			set_number(L, "normalised", e);
+			lx_set_number(L, "target", tg->value);
+			lx_set_number(L, "value", tg->value + e * tg->scale);
+			lx_set_number(L, "residual", e * tg->scale);
+			lx_set_number(L, "normalised", e);
 		}
-		set_number(L, "cost", ss);
+		lx_set_number(L, "cost", ss);
 		lua_rawseti(L, -2, i + 1);
 	}
 	lua_setfield(L, f, "residuals");
-	set_number(L, "cost", res->cost);
-	set_number(L, "cost_start", res->cost_start);
+	lx_set_number(L, "cost", res->cost);
+	lx_set_number(L, "cost_start", res->cost_start);
 	lua_pushinteger(L, res->improvements);
 	lua_setfield(L, f, "iterations");
 	lua_pushinteger(L, res->evaluations);
@@ -835,7 +808,7 @@ static void push_result(lua_State *L, fit_ctx *c, const eha_fit_opts *o, const e
 	lua_setfield(L, f, "status");
 	lua_pushstring(L, eha_fit_method_name(o->method));
 	lua_setfield(L, f, "method");
-	set_number(L, "condition", res->condition);
+	lx_set_number(L, "condition", res->condition);
 	luaL_setmetatable(L, LX_FIT);
 }
 

@@ -264,6 +264,17 @@ static void set_array(lua_State *L, int res, const char *name, const eha_freq_re
 	lua_setfield(L, res, name);
 }
 
+/* res[name] = the n integers of v */
+static void set_integers(lua_State *L, int res, const char *name, const lua_Integer *v, int n)
+{
+	lua_createtable(L, n, 0);
+	for (int i = 0; i < n; i++) {
+		lua_pushinteger(L, v[i]);
+		lua_rawseti(L, -2, i + 1);
+	}
+	lua_setfield(L, res, name);
+}
+
 static void push_result(lua_State *L, const eha_freq_result *r)
 {
 	lua_createtable(L, 0, 24);
@@ -288,24 +299,16 @@ static void push_result(lua_State *L, const eha_freq_result *r)
 	set_array(L, res, "explained", r, offsetof(eha_freq_point, explained));
 	set_array(L, res, "settled", r, offsetof(eha_freq_point, t_settle));
 	set_array(L, res, "residual", r, offsetof(eha_freq_point, residual));
-	lua_createtable(L, r->n, 0);
-	for (int i = 0; i < r->n; i++) {
-		lua_pushinteger(L, r->pt[i].periods);
-		lua_rawseti(L, -2, i + 1);
-	}
-	lua_setfield(L, res, "measured");
-	lua_createtable(L, r->n, 0);
-	for (int i = 0; i < r->n; i++) {
-		lua_pushinteger(L, r->pt[i].tries);
-		lua_rawseti(L, -2, i + 1);
-	}
-	lua_setfield(L, res, "tries");
-	lua_createtable(L, r->n, 0);
-	for (int i = 0; i < r->n; i++) {
-		lua_pushinteger(L, r->pt[i].stats.steps);
-		lua_rawseti(L, -2, i + 1);
-	}
-	lua_setfield(L, res, "steps");
+	lua_Integer counts[EHA_FREQ_MAX];
+	for (int i = 0; i < r->n; i++)
+		counts[i] = r->pt[i].periods;
+	set_integers(L, res, "measured", counts, r->n);
+	for (int i = 0; i < r->n; i++)
+		counts[i] = r->pt[i].tries;
+	set_integers(L, res, "tries", counts, r->n);
+	for (int i = 0; i < r->n; i++)
+		counts[i] = (lua_Integer)r->pt[i].stats.steps;
+	set_integers(L, res, "steps", counts, r->n);
 	if (r->kind == EHA_FREQ_STIFFNESS) {
 		lua_createtable(L, r->n, 0);
 		for (int i = 0; i < r->n; i++) {

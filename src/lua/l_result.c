@@ -360,25 +360,19 @@ static int r_plot(lua_State *L)
 
 /* ---------------------------------------------------------------- fields */
 
-static void set_num(lua_State *L, const char *k, double v)
-{
-	lua_pushnumber(L, v);
-	lua_setfield(L, -2, k);
-}
-
 static void push_stepinfo(lua_State *L, const eha_stepinfo *s)
 {
-	set_num(L, "rise_time", s->rise_time);
-	set_num(L, "settling_time", s->settling_time);
-	set_num(L, "settling_min", s->settling_min);
-	set_num(L, "settling_max", s->settling_max);
-	set_num(L, "overshoot", s->overshoot);
-	set_num(L, "undershoot", s->undershoot);
-	set_num(L, "peak", s->peak);
-	set_num(L, "peak_time", s->peak_time);
-	set_num(L, "initial_value", s->initial_value);
-	set_num(L, "final_value", s->final_value);
-	set_num(L, "steady_state_error", s->steady_state_error);
+	lx_set_number(L, "rise_time", s->rise_time);
+	lx_set_number(L, "settling_time", s->settling_time);
+	lx_set_number(L, "settling_min", s->settling_min);
+	lx_set_number(L, "settling_max", s->settling_max);
+	lx_set_number(L, "overshoot", s->overshoot);
+	lx_set_number(L, "undershoot", s->undershoot);
+	lx_set_number(L, "peak", s->peak);
+	lx_set_number(L, "peak_time", s->peak_time);
+	lx_set_number(L, "initial_value", s->initial_value);
+	lx_set_number(L, "final_value", s->final_value);
+	lx_set_number(L, "steady_state_error", s->steady_state_error);
 }
 
 static void push_metrics(lua_State *L, const lx_result *res)
@@ -394,10 +388,10 @@ static void push_metrics(lua_State *L, const lx_result *res)
 	lua_setfield(L, -2, "rose");
 	lua_pushboolean(L, s->settled);
 	lua_setfield(L, -2, "settled");
-	set_num(L, "step_from", res->step_from);
-	set_num(L, "step_to", res->step_to);
-	set_num(L, "step_at", res->step_at);
-	set_num(L, "settling_band", res->step_opts.settle_frac);
+	lx_set_number(L, "step_from", res->step_from);
+	lx_set_number(L, "step_to", res->step_to);
+	lx_set_number(L, "step_at", res->step_at);
+	lx_set_number(L, "settling_band", res->step_opts.settle_frac);
 	lua_pushstring(L, res->step_opts.rule == EHA_SETTLE_PEAK_ERROR ? "peak_error" : "step");
 	lua_setfield(L, -2, "settle_rule");
 }
@@ -406,19 +400,19 @@ static void push_stats(lua_State *L, const eha_result *r)
 {
 	const eha_ode_stats *s = &r->stats;
 	lua_createtable(L, 0, 14);
-	set_num(L, "steps", (double)s->steps);
-	set_num(L, "rhs_calls", (double)(s->rhs_calls + s->lin_rhs_calls));
-	set_num(L, "jac_evals", (double)s->jac_evals);
-	set_num(L, "err_test_fails", (double)s->err_test_fails);
-	set_num(L, "nonlin_iters", (double)s->nonlin_iters);
-	set_num(L, "nonlin_conv_fails", (double)s->nonlin_conv_fails);
-	set_num(L, "root_evals", (double)s->root_evals);
-	set_num(L, "events", (double)s->events);
-	set_num(L, "restarts", (double)s->restarts);
-	set_num(L, "last_step", s->last_step);
-	set_num(L, "wall_time", r->wall_time);
-	set_num(L, "samples", r->n);
-	set_num(L, "t_reached", r->t_reached);
+	lx_set_number(L, "steps", (double)s->steps);
+	lx_set_number(L, "rhs_calls", (double)(s->rhs_calls + s->lin_rhs_calls));
+	lx_set_number(L, "jac_evals", (double)s->jac_evals);
+	lx_set_number(L, "err_test_fails", (double)s->err_test_fails);
+	lx_set_number(L, "nonlin_iters", (double)s->nonlin_iters);
+	lx_set_number(L, "nonlin_conv_fails", (double)s->nonlin_conv_fails);
+	lx_set_number(L, "root_evals", (double)s->root_evals);
+	lx_set_number(L, "events", (double)s->events);
+	lx_set_number(L, "restarts", (double)s->restarts);
+	lx_set_number(L, "last_step", s->last_step);
+	lx_set_number(L, "wall_time", r->wall_time);
+	lx_set_number(L, "samples", r->n);
+	lx_set_number(L, "t_reached", r->t_reached);
 }
 
 static int r_index(lua_State *L)
@@ -454,16 +448,16 @@ static int r_index(lua_State *L)
 		push_stats(L, r);
 	else if (strcmp(key, "balance") == 0) {
 		lua_createtable(L, 0, 6);
-		set_num(L, "input", r->balance.input);
-		set_num(L, "output", r->balance.output);
-		set_num(L, "loss", r->balance.loss);
-		set_num(L, "stored", r->balance.stored);
-		set_num(L, "residual", r->balance.residual);
-		set_num(L, "relative", r->balance.relative);
+		lx_set_number(L, "input", r->balance.input);
+		lx_set_number(L, "output", r->balance.output);
+		lx_set_number(L, "loss", r->balance.loss);
+		lx_set_number(L, "stored", r->balance.stored);
+		lx_set_number(L, "residual", r->balance.residual);
+		lx_set_number(L, "relative", r->balance.relative);
 	} else if (strcmp(key, "energy") == 0) {
 		lua_createtable(L, 0, cls->npower);
 		for (int i = 0; i < cls->npower; i++)
-			set_num(L, cls->power[i].name, cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
+			lx_set_number(L, cls->power[i].name, cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
 	} else if (strcmp(key, "ledger") == 0) {
 		lua_createtable(L, cls->npower, 0);
 		for (int i = 0; i < cls->npower; i++) {
@@ -474,7 +468,7 @@ static int r_index(lua_State *L)
 			lua_setfield(L, -2, "kind");
 			lua_pushstring(L, eha_pw_stage_name(cls->power[i].stage));
 			lua_setfield(L, -2, "stage");
-			set_num(L, "energy", cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
+			lx_set_number(L, "energy", cls->power[i].kind == EHA_PW_STORED ? r->stored_delta[i] : r->energy[i]);
 			lua_pushstring(L, cls->power[i].doc);
 			lua_setfield(L, -2, "doc");
 			lua_rawseti(L, -2, i + 1);
@@ -487,10 +481,10 @@ static int r_index(lua_State *L)
 			lua_createtable(L, 0, 5);
 			lua_pushstring(L, cv[i].node);
 			lua_setfield(L, -2, "node");
-			set_num(L, "t_first", cv[i].t_first);
-			set_num(L, "t_last", cv[i].t_last);
-			set_num(L, "gas_max", cv[i].gas_max);
-			set_num(L, "p_min", cv[i].p_min);
+			lx_set_number(L, "t_first", cv[i].t_first);
+			lx_set_number(L, "t_last", cv[i].t_last);
+			lx_set_number(L, "gas_max", cv[i].gas_max);
+			lx_set_number(L, "p_min", cv[i].p_min);
 			lua_rawseti(L, -2, i + 1);
 		}
 	} else if (strcmp(key, "channels") == 0) {

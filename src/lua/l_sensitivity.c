@@ -38,28 +38,6 @@ static int compare_names(const void *a, const void *b)
 	return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
-/* one end of a range: a number in SI or a string with units; *dim set and 1 returned when units were given */
-static int range_end(lua_State *L, int idx, const char *what, double *v, eha_dim *dim)
-{
-	if (lua_type(L, idx) == LUA_TNUMBER) {
-		*v = lua_tonumber(L, idx);
-		if (!isfinite(*v))
-			lx_error(L, "%s = %g is not a finite number", what, *v);
-		return 0;
-	}
-	if (lua_type(L, idx) != LUA_TSTRING)
-		lx_error(L, "%s: expected a number or a string with units, got a %s", what, luaL_typename(L, idx));
-	eha_quantity q;
-	eha_err err;
-	if (eha_units_parse(lua_tostring(L, idx), &q, &err) < 0)
-		lx_error(L, "%s: %s", what, err.msg);
-	if (!isfinite(q.value))
-		lx_error(L, "%s = '%s' is not a finite number", what, lua_tostring(L, idx));
-	*v = q.value;
-	*dim = q.dim;
-	return 1;
-}
-
 /* the parameters table at t into a sorted userdata array, left on the stack; returns it */
 static sens_param *read_parameters(lua_State *L, int t, int *np)
 {
@@ -100,9 +78,9 @@ static sens_param *read_parameters(lua_State *L, int t, int *np)
 		snprintf(w0, sizeof w0, "%s: lo", what);
 		snprintf(w1, sizeof w1, "%s: hi", what);
 		lua_rawgeti(L, r, 1);
-		int u0 = range_end(L, -1, w0, &q->lo, &d0);
+		int u0 = lx_quantity_any(L, -1, w0, &q->lo, &d0);
 		lua_rawgeti(L, r, 2);
-		int u1 = range_end(L, -1, w1, &q->hi, &d1);
+		int u1 = lx_quantity_any(L, -1, w1, &q->hi, &d1);
 		if (u0 && u1 && memcmp(&d0, &d1, sizeof d0) != 0)
 			lx_error(L, "%s: lo '%s' and hi '%s' have different dimensions", what, lua_tostring(L, -2),
 			         lua_tostring(L, -1));

@@ -65,6 +65,34 @@ int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const ch
 	return 0;
 }
 
+/* see lx.h */
+int lx_quantity_any(lua_State *L, int idx, const char *what, double *v, eha_dim *dim)
+{
+	if (lua_type(L, idx) == LUA_TNUMBER) {
+		*v = lua_tonumber(L, idx);
+		if (!isfinite(*v))
+			lx_error(L, "%s = %g is not a finite number", what, *v);
+		return 0;
+	}
+	if (lua_type(L, idx) != LUA_TSTRING)
+		lx_error(L, "%s: expected a number or a string with units, got a %s", what, luaL_typename(L, idx));
+	eha_quantity q;
+	eha_err err;
+	if (eha_units_parse(lua_tostring(L, idx), &q, &err) < 0)
+		lx_error(L, "%s: %s", what, err.msg);
+	if (!isfinite(q.value))
+		lx_error(L, "%s = '%s' is not a finite number", what, lua_tostring(L, idx));
+	*v = q.value;
+	*dim = q.dim;
+	return 1;
+}
+
+void lx_set_number(lua_State *L, const char *k, double v)
+{
+	lua_pushnumber(L, v);
+	lua_setfield(L, -2, k);
+}
+
 double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, double def, const char *what)
 {
 	double v = def;

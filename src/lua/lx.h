@@ -84,6 +84,11 @@ void lx_kill(lua_State *L, const char *reason);
 int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const char *what, double *out, eha_err *err);
 /* optional field of the table at t: a quantity, or def when absent */
 double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, double def, const char *what);
+/* a number (SI) or a string with units of any dimension at idx, finite: SI into *v;
+   1 and *dim when units were given, 0 for a plain number; raises naming `what` */
+int lx_quantity_any(lua_State *L, int idx, const char *what, double *v, eha_dim *dim);
+/* t[k] = v for the table at the top */
+void lx_set_number(lua_State *L, const char *k, double v);
 
 /*
 ** Read the parameters of a component from the table at idx into obj

@@ -8,6 +8,8 @@
 #ifndef EHA_FIXTURE_MSD_H
 #define EHA_FIXTURE_MSD_H
 
+#include <string.h>
+
 #include "system/system.h"
 
 typedef struct msd {
@@ -69,5 +71,23 @@ static const eha_system_class msd_class = {
 	.outputs = msd_out, .power = msd_power, .out_position = 1, .out_command = 0,
 	.tolerances = msd_tolerances, .initial = msd_initial, .eval = msd_eval, .stored_energy = msd_stored,
 };
+
+/* m = 10 kg with natural frequency fn (Hz) and damping ratio zeta */
+static inline void make_msd_at(msd *a, double fn, double zeta)
+{
+	const double mass = 10.0, wn = 2 * 3.14159265358979323846 * fn;
+	memset(a, 0, sizeof *a);
+	a->base.cls = &msd_class;
+	a->m = mass;
+	a->k = mass * wn * wn;
+	a->c = mass * 2 * zeta * wn;
+}
+
+/* eha_freq_opts.copy: the struct is all there is */
+static inline eha_system *copy_msd(void *user, const eha_system *proto, void *storage, eha_err *err)
+{
+	memcpy(storage, proto, sizeof(msd));
+	return storage;
+}
 
 #endif

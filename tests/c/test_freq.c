@@ -34,27 +34,11 @@
 #include "fixture_msd.h"
 
 /* 20 Hz, zeta 0.3: its transient (time constant 1/(zeta w_n) = 27 ms) is gone after the default 0.5 s */
-static const double FN = 20.0, ZETA = 0.3, MASS = 10.0;
-
-static void make_msd_at(msd *a, double fn, double zeta)
-{
-	memset(a, 0, sizeof *a);
-	a->base.cls = &msd_class;
-	double wn = 2 * PI * fn;
-	a->m = MASS;
-	a->k = MASS * wn * wn;
-	a->c = MASS * 2 * zeta * wn;
-}
+static const double FN = 20.0, ZETA = 0.3;    /* the mass is fixture_msd.h's 10 kg */
 
 static void make_msd(msd *a)
 {
 	make_msd_at(a, FN, ZETA);
-}
-
-static eha_system *copy_msd(void *user, const eha_system *proto, void *storage, eha_err *err)
-{
-	memcpy(storage, proto, sizeof(msd));
-	return storage;
 }
 
 /* the analytic H(j 2 pi f): gain and phase (degrees) */

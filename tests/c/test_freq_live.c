@@ -27,20 +27,10 @@
 
 #include "fixture_msd.h"
 
+/* 20 Hz, zeta 0.3, as test_freq.c's */
 static void make_msd(msd *a)
 {
-	memset(a, 0, sizeof *a);
-	a->base.cls = &msd_class;
-	double wn = 2 * PI * 20.0;
-	a->m = 10.0;
-	a->k = a->m * wn * wn;
-	a->c = a->m * 2 * 0.3 * wn;
-}
-
-static eha_system *copy_msd(void *user, const eha_system *proto, void *storage, eha_err *err)
-{
-	memcpy(storage, proto, sizeof(msd));
-	return storage;
+	make_msd_at(a, 20.0, 0.3);
 }
 
 static void msd_opts(eha_freq_opts *o, const double *f, int n)
