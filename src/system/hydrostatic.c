@@ -160,7 +160,7 @@ static int voltage_driven(const eha_hydrostatic *a) { return a->motor_ops->input
    speed source has none of its own, the pump's is in its shaft power */
 static double shaft_inertia(const eha_hydrostatic *a)
 {
-	return a->motor_ops->inertia(motor_struct(a)) + a->pump_ops->inertia(pump_struct(a));
+	return a->motor_ops->inertia(motor_struct(a)) + a->j_pump;
 }
 
 /* static torque that holds the shaft (motor and pump break-away), where the
@@ -614,7 +614,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double t_pump = ps.t_ideal + ps.t_fric;
 
 	/* the motor */
-	eha_motor_in mi = { .w = w, .cmd = dc.cmd, .t_load = t_pump, .j_load = a->pump_ops->inertia(pump_struct(a)),
+	eha_motor_in mi = { .w = w, .cmd = dc.cmd, .t_load = t_pump, .j_load = a->j_pump,
 	                    .dir = dir, .stuck = a->shaft_hybrid && a->shaft == 0 };
 	eha_motor_out mo = { 0 };
 	a->motor_ops->eval(motor_struct(a), &Y[WD], &mi, &D_[WD], &mo);
@@ -970,6 +970,7 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 		return eha_err_set(err, "%s: the motor is not a motor kind (%s)", arch, a->motor_kind ? a->motor_kind->name : "none");
 	if (check_combination(a, err) < 0)
 		return -1;
+	a->j_pump = a->pump_ops->inertia(pump_struct(a));
 	const eha_motor_ops *mo = a->motor_ops;
 	int servo = is_servo(a);
 	eha_rod_setup(&a->rod);

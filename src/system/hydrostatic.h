@@ -88,6 +88,7 @@ typedef struct eha_hydrostatic {
 	eha_ctrl_output out_kind;
 	double out_gain;
 	double mu;                     /* dynamic viscosity at the fluid's temperature, Pa s */
+	double j_pump;                 /* the pump's rotor inertia on the shaft, kg m^2 (from its kind, by init) */
 } eha_hydrostatic;
 
 /*
