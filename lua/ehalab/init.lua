@@ -10,6 +10,9 @@ end
 
 M.test = require "ehalab.test"
 
+-- mission(act, spec): efficiency and losses over a mission profile (ehalab/study.lua)
+function M.mission(act, spec) return require("ehalab.study").mission(act, spec) end
+
 -- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
 function M.format(value, unit, digits)
   if value == nil then return "n/a" end

@@ -33,6 +33,25 @@ extern const luaL_Reg lx_actuator_study_methods[];
 extern const luaL_Reg lx_linear_methods[];
 extern const luaL_Reg lx_freq_methods[];
 extern const luaL_Reg lx_analytic_methods[];      /* l_analytic.c: Yang's power-element formulas */
+extern const luaL_Reg lx_studies_methods[];       /* l_studies.c: load spectra, velocity steps, load holding */
+
+/*
+** l_law.c: an actuator's control.lua law, called at its sample rate while a
+** study runs on the prototype (the law is Lua: one thread).  lx_law_push
+** pushes the traceback handler and the law (two slots) and sets the
+** system's sample period; set sys->sample_fn = lx_law_sample and
+** sys->fn_user = law for the run, clear them after; law->failed and
+** law->error say whether and why the law raised.
+*/
+typedef struct lx_law {
+	lua_State *L;
+	int msgh, law;                     /* stack slots */
+	const eha_system_class *cls;
+	int failed;
+	char error[EHA_ERR_MSG];
+} lx_law;
+void lx_law_push(lua_State *L, int act, lx_actuator *a, lx_law *law);
+int lx_law_sample(void *user, double t, const double *out, double *u);
 
 /* l_model.c, for act:with and eha.fit: the parameter descriptors of a
    component kind (part 0 its own, part 1 the fluid's viscosity; NULL when

@@ -193,61 +193,6 @@ static int read_count(lua_State *L, int t, const char *field, int def, int lo, i
 	return v;
 }
 
-/* ------------------------------------------------------ the Lua law */
-
-typedef struct law_ctx {
-	lua_State *L;
-	int msgh, law;                     /* stack slots */
-	const eha_system_class *cls;
-	int failed;
-	char error[EHA_ERR_MSG];
-} law_ctx;
-
-static int traceback_handler(lua_State *L)
-{
-	const char *msg = lua_tostring(L, 1);
-	luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
-	return 1;
-}
-
-/* control.lua: law(t, outputs) -> u (m), as act:run calls it (l_study.c) */
-static int fn_law(void *user, double t, const double *out, double *u)
-{
-	law_ctx *f = user;
-	lua_State *L = f->L;
-	lua_pushvalue(L, f->law);
-	lua_pushnumber(L, t);
-	lua_createtable(L, 0, f->cls->noutputs);
-	for (int k = 0; k < f->cls->noutputs; k++) {
-		lua_pushnumber(L, out[k]);
-		lua_setfield(L, -2, f->cls->outputs[k].name);
-	}
-	if (lua_pcall(L, 2, 1, f->msgh) != LUA_OK) {
-		if (!f->failed)
-			snprintf(f->error, sizeof f->error, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
-		f->failed = 1;
-		lua_pop(L, 1);
-		return -1;
-	}
-	int isnum;
-	double v = lua_tonumberx(L, -1, &isnum);
-	if (!isnum || !isfinite(v)) {
-		if (!f->failed) {
-			lua_Debug ar;
-			lua_pushvalue(L, f->law);
-			lua_getinfo(L, ">S", &ar);
-			snprintf(f->error, sizeof f->error, "%s:%d: control.lua law must return a finite number, got %s",
-			         ar.short_src, ar.linedefined, isnum ? "a non-finite number" : luaL_typename(L, -1));
-		}
-		f->failed = 1;
-		lua_pop(L, 1);
-		return -1;
-	}
-	lua_pop(L, 1);
-	*u = v;
-	return 0;
-}
-
 /* ------------------------------------------------------ the copies */
 
 /* each worker's copy: lx_actuator_copy (l_copy.h), which the workbench's Frequency screen shares */
@@ -419,19 +364,10 @@ static int act_bode(lua_State *L)
 		return lx_raise(L, &err);
 
 	/* copies on threads, unless the actuator calls Lua */
-	law_ctx law = { .L = L };
+	lx_law law = { .L = L };
 	eha_system *sys = lx_actuator_system(a);
 	if (a->lua_control) {
-		lua_pushcfunction(L, traceback_handler);
-		law.msgh = lua_gettop(L);
-		lua_getiuservalue(L, 1, 1);
-		lua_getfield(L, -1, "control");
-		lua_getfield(L, -1, "law");
-		lua_replace(L, -3);
-		lua_pop(L, 1);
-		law.law = lua_gettop(L);
-		law.cls = sys->cls;
-		sys->sample_period = 1.0 / lx_actuator_control(a)->sample_rate;
+		lx_law_push(L, 1, a, &law);
 	} else {
 		o.copy = lx_actuator_copy;
 		o.copy_size = lx_actuator_copy_size();
@@ -460,7 +396,7 @@ static int act_bode(lua_State *L)
 	}
 
 	if (a->lua_control) {
-		sys->sample_fn = fn_law;
+		sys->sample_fn = lx_law_sample;
 		sys->fn_user = &law;
 	}
 	eha_freq_result r = { .pt = pts };

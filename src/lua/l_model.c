@@ -1207,6 +1207,7 @@ void lx_open_model(lua_State *L)
 	luaL_setfuncs(L, lx_linear_methods, 0);
 	luaL_setfuncs(L, lx_freq_methods, 0);
 	luaL_setfuncs(L, lx_analytic_methods, 0);
+	luaL_setfuncs(L, lx_studies_methods, 0);
 	lua_pushcfunction(L, actuator_spec);
 	lua_setfield(L, -2, "spec");
 	lua_pushcfunction(L, lx_actuator_with);

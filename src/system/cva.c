@@ -221,6 +221,30 @@ static void cva_tolerances(const eha_system *s, double *nominal)
 	compress(a, full, nominal);
 }
 
+/*
+** The ideal open-loop command for the rod velocity v against the force f:
+** the spool opening that passes q = A v (A_A extending, A_B retracting) at
+** the no-load flow gain K_q0 reduced by the load pressure, q = K_q0 x_v
+** sqrt(1 - p_L / p_n) with p_L = f / A against the motion (Yang eq 16's
+** orifice law; doc/papers.md), the valve's command for x_v.  No leakage is
+** made up.
+*/
+static int cva_velocity_command(const eha_system *s, double v, double f, double *cmd, eha_err *err)
+{
+	const eha_cva *a = (const eha_cva *)s;
+	const double area = v >= 0.0 ? a->rod.cyl.area : a->rod.cyl.area_b;
+	const double p_load = (v >= 0.0 ? f : -f) / area;
+	if (!(a->kq0 > 0.0) || !(a->p_nominal > 0.0))
+		return eha_err_set(err, "cva: the servo valve has no flow gain at the supply pressure");
+	if (!(p_load < a->p_nominal))
+		return eha_err_set(err, "cva: the load of %g N needs %g MPa, at or above the supply's %g MPa: no opening "
+		                   "moves the rod against it", f, p_load * 1e-6, a->p_nominal * 1e-6);
+	const eha_spool *sp = spool_of(a);
+	double xv = area * v / (a->kq0 * sqrt(1.0 - p_load / a->p_nominal));
+	*cmd = xv / sp->command_gain;
+	return 0;
+}
+
 static int cva_initial(eha_system *s, double *y, eha_err *err)
 {
 	eha_cva *a = (eha_cva *)s;
@@ -691,6 +715,7 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	a->cls.component = cva_component;
 	a->cls.size = sizeof *a;
 	a->cls.modes = cva_modes;
+	a->cls.velocity_command = cva_velocity_command;
 	eha_layout_build(&a->layout, &a->cls, NFULL, states, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_cva_output(a, "x");
 	a->cls.out_command = eha_cva_output(a, "x_ref");

@@ -413,6 +413,44 @@ static int steady_speed(const eha_hydrostatic *a, double cmd, double dp, double 
 }
 
 /*
+** The ideal open-loop command for the rod velocity v: the pump's flow
+** D w = A v of the side it feeds (A_A extending, A_B retracting), at full
+** displacement for a fixed pump (the motor's steady command for that
+** speed under the pump's ideal torque D dp, dp = f/A: a speed command, or a
+** voltage with the winding's drop) or at the motor's speed for a servopump
+** (its displacement command).  No leakage is made up: a loss-free pump
+** delivers its displacement whatever the pressure.
+*/
+static int hyd_velocity_command(const eha_system *s, double v, double f, double *cmd, eha_err *err)
+{
+	const eha_hydrostatic *a = (const eha_hydrostatic *)s;
+	(void)f;
+	const double q = (v >= 0.0 ? a->rod.cyl.area : a->rod.cyl.area_b) * v;
+	if (is_servo(a)) {
+		if (!(a->motor_speed > 0.0))
+			return eha_err_set(err, "%s: the servopump's motor has no running speed", a->cls.architecture);
+		*cmd = q / a->motor_speed;
+		return 0;
+	}
+	if (a->motor_ops->input == EHA_MOTOR_FIXED)
+		return eha_err_set(err, "%s: the motor runs at its own speed: open loop it takes no command",
+		                   a->cls.architecture);
+	pump_state ps;
+	pump_eval(a, 1.0, 0.0, 1.0, 1.0, &ps);
+	if (!(ps.D > 0.0))
+		return eha_err_set(err, "%s: the pump has no displacement", a->cls.architecture);
+	/* the motor's own steady command for that speed under the pump's
+	   ideal torque D dp (a voltage motor's winding drop included) */
+	const double w = q / ps.D, dp = (v >= 0.0 ? f / a->rod.cyl.area : -f / a->rod.cyl.area_b);
+	double ms[EHA_MS_COUNT] = { 0 }, w_req;
+	eha_err why;
+	if (a->motor_ops->hold(motor_struct(a), w, ps.D * dp, ms, cmd, &w_req, &why) < 0)
+		return eha_err_set(err, "%s: the motor cannot drive %g mm/s against %g N: %s", a->cls.architecture, v * 1e3,
+		                   f, why.msg);
+	return 0;
+}
+
+/*
 ** The state a run starts in: the real steady state of the circuit under the
 ** initial load.  Closed loop, the rod rests at the command with the side
 ** pressures carrying the load (the low side at the boost pressure, see
@@ -1038,6 +1076,7 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	a->cls.component = hyd_component;
 	a->cls.size = sizeof *a;
 	a->cls.modes = hyd_modes;
+	a->cls.velocity_command = hyd_velocity_command;
 	eha_layout_build(&a->layout, &a->cls, NFULL, states, keep_s, NOUT, outputs, keep_o, NPOWER, terms, keep_p);
 	a->cls.out_position = eha_hydrostatic_output(a, "x");
 	a->cls.out_command = eha_hydrostatic_output(a, "x_ref");

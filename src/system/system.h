@@ -105,6 +105,14 @@ typedef struct eha_system_class {
 	   free; ..."), as snprintf returns; with hold (EHA_HOLD flags above),
 	   first fix them for a linear model: that changes s, so call it on a copy */
 	int (*modes)(eha_system *s, const double *y, int hold, char *buf, size_t n);
+	/* the ideal open-loop command for a rod velocity v (m/s) against the
+	   force f (N): what a loss-free drive needs -- the pump's displacement
+	   times its speed equal to A v, no leakage made up; a servo valve's
+	   opening at the load pressure f/A by its orifice law.  A velocity-step
+	   test commands it, and the leakage the real drive has makes the rod
+	   slower: that is what the test measures.  -1 with err when the drive
+	   has no such command. */
+	int (*velocity_command)(const eha_system *s, double v, double f, double *cmd, eha_err *err);
 } eha_system_class;
 
 /* a function of time supplied by the caller (a Lua function); sets *fail on error */
