@@ -6,6 +6,8 @@
 ** eha.json_array(t).
 */
 #include <ctype.h>
+#include <locale.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -427,6 +429,7 @@ static int l_json_array(lua_State *L)
 #define PLOT_PANELS 6
 #define PLOT_SERIES 12
 #define PLOT_POINTS 1000000
+#define PLOT_XTICS 1000
 
 /* series.x or series.y as doubles at *at (a number list of n entries); the count */
 static int plot_list(lua_State *L, int series, const char *field, int p, int k, double *at, int max)
@@ -448,83 +451,242 @@ static int plot_list(lua_State *L, int series, const char *field, int p, int k, 
 	return n;
 }
 
+/* the length of t.field when it is a table, else 0 */
+static size_t plot_len(lua_State *L, int t, const char *field)
+{
+	size_t n = lua_getfield(L, t, field) == LUA_TTABLE ? (size_t)luaL_len(L, -1) : 0;
+	lua_pop(L, 1);
+	return n;
+}
+
+/*
+** The named x tics of panel p (at index pt) into at[0..max): 'categories'
+** (names at 1..n) or 'xtics' (names at 1..n, or { position, name } pairs).
+** The names are the table's own strings, kept alive by the option table.
+** Returns the count (0: none).
+*/
+static int plot_xtics(lua_State *L, int pt, int p, eha_plot_xtic *at, int max)
+{
+	int has_c = lua_getfield(L, pt, "categories") != LUA_TNIL;
+	int has_x = lua_getfield(L, pt, "xtics") != LUA_TNIL;
+	if (has_c && has_x)
+		return lx_error(L, "plot: panel %d: give 'categories' or 'xtics', not both", p);
+	const char *field = has_c ? "categories" : "xtics";
+	if (has_c)
+		lua_pop(L, 1);                      /* xtics (nil): categories on top */
+	else
+		lua_remove(L, -2);                  /* categories (nil): xtics on top */
+	if (!has_c && !has_x) {
+		lua_pop(L, 1);
+		return 0;
+	}
+	if (!lua_istable(L, -1))
+		return lx_error(L, "plot: panel %d: '%s' must be a list of names {\"motor\", \"pump\", ...}%s, not a %s",
+		                p, field, has_x ? " or of { position, name }" : "", luaL_typename(L, -1));
+	int n = (int)luaL_len(L, -1);
+	if (n < 1 || n > max)
+		return lx_error(L, "plot: panel %d: '%s' has %d entries (1 to %d)", p, field, n, max);
+	for (int i = 1; i <= n; i++) {
+		int t = lua_rawgeti(L, -1, i);
+		if (t == LUA_TSTRING) {
+			at[i - 1] = (eha_plot_xtic){ (double)i, lua_tostring(L, -1) };
+		} else if (t == LUA_TTABLE && has_x) {
+			lua_rawgeti(L, -1, 1);
+			lua_rawgeti(L, -2, 2);
+			if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TSTRING)
+				return lx_error(L, "plot: panel %d: xtics[%d] must be { position (a number), name (a string) }",
+				                p, i);
+			at[i - 1] = (eha_plot_xtic){ lua_tonumber(L, -2), lua_tostring(L, -1) };
+			lua_pop(L, 2);
+			if (!isfinite(at[i - 1].at))
+				return lx_error(L, "plot: panel %d: xtics[%d] is at %g (a position must be finite)",
+				                p, i, at[i - 1].at);
+		} else {
+			return lx_error(L, "plot: panel %d: %s[%d] is a %s: a %s is a name (a string%s)", p, field, i,
+			                luaL_typename(L, -1), has_c ? "category" : "tic",
+			                has_c ? ", e.g. \"2024\"" : ", or { position, name }");
+		}
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
+	return n;
+}
+
+/*
+** The text on the stack top (a string, a number or nil) as a C string that
+** stays valid while the anchor table lives: a number's string is made here
+** and would be collected once popped, so it is kept in the anchor.
+*/
+static const char *plot_text(lua_State *L, int anchor)
+{
+	if (lua_type(L, -1) != LUA_TNUMBER)
+		return lua_tostring(L, -1);            /* a string: kept alive by the option table */
+	lua_pushvalue(L, -1);
+	const char *s = lua_tostring(L, -1);
+	lua_rawseti(L, anchor, (lua_Integer)luaL_len(L, anchor) + 1);
+	return s;
+}
+
+/* series.style (and the older points = true) as EHA_PLOT_* */
+static int plot_style(lua_State *L, int se, int p, int k)
+{
+	static const char *const names[] = { "lines", "points", "bars", NULL };
+	int style = EHA_PLOT_LINES;
+	lua_getfield(L, se, "points");
+	int points = lua_toboolean(L, -1);
+	if (lua_getfield(L, se, "style") != LUA_TNIL) {
+		const char *s = lua_tostring(L, -1);
+		int i = 0;
+		while (s != NULL && lua_type(L, -1) == LUA_TSTRING && names[i] && strcmp(names[i], s) != 0)
+			i++;
+		if (s == NULL || lua_type(L, -1) != LUA_TSTRING || names[i] == NULL)
+			return lx_error(L, "plot: panel %d, series %d: style '%s' (accepted: lines, points, bars)",
+			                p, k, lua_type(L, -1) == LUA_TSTRING ? s : luaL_typename(L, -1));
+		style = i;   /* the order of names is EHA_PLOT_LINES, _POINTS, _BARS */
+		if (points && style != EHA_PLOT_POINTS)
+			return lx_error(L, "plot: panel %d, series %d: points = true and style = '%s' disagree "
+			                "(points = true is style = \"points\")", p, k, s);
+	} else if (points) {
+		style = EHA_PLOT_POINTS;
+	}
+	lua_pop(L, 2);
+	return style;
+}
+
 /*
 ** eha.plot{ title =, xlabel =, logx = true, output = "bode.png", width =, height =,
-**           panels = { { ylabel = "gain [dB]", series = { { label =, x = {...}, y = {...}, points = true }, ... } }, ... } }
+**           panels = { { ylabel = "gain [dB]", categories = {...} or xtics = {...}, stacked = true,
+**                        series = { { label =, x = {...}, y = {...}, style = "lines" | "points" | "bars" },
+**                                   ... } }, ... } }
 ** -> the output path (true for a window), or nil, message.  Curves that are
-** not a result's channels: a Bode, a bound, a sweep.
+** not a result's channels: a Bode, a bound, a sweep; bars of named items
+** (loss shares, sensitivity indices), where x may be left out: the
+** categories' positions.  A description that cannot be right raises; what
+** gnuplot or the data refuse returns nil, message.
 */
 static int l_plot(lua_State *L)
 {
 	eha_lua_ctx *c = lx_ctx(L);
 	luaL_checktype(L, 1, LUA_TTABLE);
 	static const char *const known[] = { "panels", "title", "xlabel", "logx", "output", "width", "height", NULL };
+	static const char *const panel_keys[] = { "ylabel", "series", "categories", "xtics", "stacked", NULL };
+	static const char *const series_keys[] = { "label", "x", "y", "style", "points", NULL };
+	char what[64];
 	lx_check_keys(L, 1, "plot", known, 0);
+	lua_getfield(L, 1, "logx");
+	int logx = lua_toboolean(L, -1);
+	lua_pop(L, 1);
 	lua_getfield(L, 1, "panels");
 	if (!lua_istable(L, -1))
 		return lx_error(L, "plot: 'panels' = { { ylabel = ..., series = { { label =, x = {...}, y = {...} } } }, ... }");
 	int panels_t = lua_gettop(L), np = (int)luaL_len(L, panels_t);
 	if (np < 1 || np > PLOT_PANELS)
 		return lx_error(L, "plot: 'panels' lists 1 to %d panels, got %d", PLOT_PANELS, np);
-	/* count the points first: one userdata holds them all, collected even if gnuplot fails */
-	size_t total = 0;
+	/* count the points and tics first: two userdata hold them all, collected even if gnuplot fails */
+	size_t total = 0, ntics = 0;
 	int ns[PLOT_PANELS];
 	for (int p = 1; p <= np; p++) {
 		lua_rawgeti(L, panels_t, p);
 		if (!lua_istable(L, -1) || lua_getfield(L, -1, "series") != LUA_TTABLE)
 			return lx_error(L, "plot: panel %d needs 'series' = { { label =, x = {...}, y = {...} }, ... }", p);
+		snprintf(what, sizeof what, "plot: panel %d", p);
+		lx_check_keys(L, -2, what, panel_keys, 0);
 		ns[p - 1] = (int)luaL_len(L, -1);
 		if (ns[p - 1] < 1 || ns[p - 1] > PLOT_SERIES)
 			return lx_error(L, "plot: panel %d lists 1 to %d series, got %d", p, PLOT_SERIES, ns[p - 1]);
+		size_t ptics = plot_len(L, -2, "categories") + plot_len(L, -2, "xtics");
+		ntics += ptics;
 		for (int k = 1; k <= ns[p - 1]; k++) {
 			lua_rawgeti(L, -1, k);
 			if (!lua_istable(L, -1))
 				return lx_error(L, "plot: panel %d, series %d must be a table { label =, x =, y = }", p, k);
-			lua_getfield(L, -1, "x");
-			total += lua_istable(L, -1) ? luaL_len(L, -1) : 0;
-			lua_pop(L, 2);
+			snprintf(what, sizeof what, "plot: panel %d, series %d", p, k);
+			lx_check_keys(L, -1, what, series_keys, 0);
+			/* room for the longer of x and y, so that a mismatch is reported as one */
+			size_t nx = plot_len(L, -1, "x"), ny = plot_len(L, -1, "y");
+			if (lua_getfield(L, -1, "x") == LUA_TNIL)
+				nx = ptics;     /* x left out: the categories' positions */
+			lua_pop(L, 1);
+			total += nx > ny ? nx : ny;
+			lua_pop(L, 1);
 		}
 		lua_pop(L, 2);
 	}
 	if (total > PLOT_POINTS)
 		return lx_error(L, "plot: %zu points in all, at most %d", total, PLOT_POINTS);
 	double *data = lua_newuserdatauv(L, sizeof(double) * 2 * (total + 1), 0);
-	int data_slot = lua_gettop(L);
+	eha_plot_xtic *tics = lua_newuserdatauv(L, sizeof *tics * (ntics + 1), 0);
+	lua_newtable(L);
+	int anchor = lua_gettop(L);
 	eha_plot_series series[PLOT_PANELS][PLOT_SERIES];
 	eha_plot_panel panels[PLOT_PANELS];
-	size_t used = 0;
+	size_t used = 0, tics_used = 0;
 	for (int p = 1; p <= np; p++) {
 		lua_rawgeti(L, panels_t, p);
 		int pt = lua_gettop(L);
+		eha_plot_xtic *pxt = tics + tics_used;
+		int nxt = plot_xtics(L, pt, p, pxt, PLOT_XTICS);
+		tics_used += (size_t)nxt;
+		lua_getfield(L, pt, "stacked");
+		int stacked = lua_toboolean(L, -1), bars = 0;
+		lua_pop(L, 1);
 		lua_getfield(L, pt, "series");
 		int st = lua_gettop(L);
 		for (int k = 1; k <= ns[p - 1]; k++) {
 			lua_rawgeti(L, st, k);
 			int se = lua_gettop(L);
-			double *x = data + used;
-			int nx = plot_list(L, se, "x", p, k, x, (int)(2 * (total + 1) - used));
-			double *y = x + nx;
-			int ny = plot_list(L, se, "y", p, k, y, (int)(2 * (total + 1) - used - (size_t)nx));
+			int style = plot_style(L, se, p, k);
+			double *x = data + used, *y;
+			int nx, ny;
+			size_t room = 2 * (total + 1) - used;
+			if (style == EHA_PLOT_BARS && logx)
+				return lx_error(L, "plot: panel %d, series %d: style 'bars' on a logarithmic x axis "
+				                "(logx = true): bars need a linear axis", p, k);
+			bars |= style == EHA_PLOT_BARS;
+			if (lua_getfield(L, se, "x") == LUA_TNIL && nxt > 0) {
+				/* one value per category, at the categories' positions */
+				lua_pop(L, 1);
+				nx = nxt;
+				if (2 * (size_t)nx > room)
+					return lx_error(L, "plot: panel %d, series %d: out of room for %d points", p, k, nx);
+				y = x + nx;
+				ny = plot_list(L, se, "y", p, k, y, (int)(room - (size_t)nx));
+				if (ny != nxt)
+					return lx_error(L, "plot: panel %d, series %d: y has %d values, the panel has %d %s "
+					                "(x left out: one y per category)", p, k, ny, nxt,
+					                plot_len(L, pt, "categories") ? "categories" : "xtics");
+				for (int i = 0; i < nx; i++)
+					x[i] = pxt[i].at;
+			} else {
+				int isnil = lua_isnil(L, -1);
+				lua_pop(L, 1);
+				if (isnil)
+					return lx_error(L, "plot: panel %d, series %d: 'x' must be a list of numbers (it may "
+					                "be left out only when the panel has 'categories' or 'xtics')", p, k);
+				nx = plot_list(L, se, "x", p, k, x, (int)room);
+				y = x + nx;
+				ny = plot_list(L, se, "y", p, k, y, (int)(room - (size_t)nx));
+			}
 			if (nx != ny)
 				return lx_error(L, "plot: panel %d, series %d: x has %d points, y %d", p, k, nx, ny);
 			used += 2 * (size_t)nx;
 			lua_getfield(L, se, "label");
-			const char *label = lua_tostring(L, -1);        /* kept alive by the option table */
-			lua_getfield(L, se, "points");
-			int points = lua_toboolean(L, -1);
-			lua_pop(L, 3);
-			series[p - 1][k - 1] = (eha_plot_series){ label, x, y, nx, points };
+			const char *label = plot_text(L, anchor);
+			lua_pop(L, 2);
+			series[p - 1][k - 1] = (eha_plot_series){ label, x, y, nx, style };
 		}
+		if (stacked && !bars)
+			return lx_error(L, "plot: panel %d: stacked = true, but no series has style = \"bars\"", p);
 		lua_getfield(L, pt, "ylabel");
-		panels[p - 1] = (eha_plot_panel){ lua_tostring(L, -1), ns[p - 1], series[p - 1], NULL };
+		panels[p - 1] = (eha_plot_panel){ .ylabel = plot_text(L, anchor), .nseries = ns[p - 1],
+		                                  .series = series[p - 1], .nxtics = nxt, .xtics = pxt,
+		                                  .stacked = stacked };
 		lua_pop(L, 3);
 	}
 	lua_getfield(L, 1, "title");
 	const char *title = lua_tostring(L, -1);
 	lua_getfield(L, 1, "xlabel");
 	const char *xlabel = lua_tostring(L, -1);
-	lua_getfield(L, 1, "logx");
-	int logx = lua_toboolean(L, -1);
 	lua_getfield(L, 1, "output");
 	const char *output = lua_tostring(L, -1);
 	lua_getfield(L, 1, "width");
@@ -543,11 +705,46 @@ static int l_plot(lua_State *L)
 		lua_pushstring(L, err.msg);
 		return 2;
 	}
-	(void)data_slot;
 	if (output)
 		lua_pushstring(L, output);
 	else
 		lua_pushboolean(L, 1);
+	return 1;
+}
+
+/*
+** eha.format_number(x) -> the fewest digits that read back as x ("0.1",
+** "1e300", "-2.5e-7"; an integer as it is; "nan", "inf", "-inf"): a
+** number in a CSV or a report that loses nothing.  The shortening is
+** json.c's, so JSON and CSV files write a number the same way.
+*/
+static int l_format_number(lua_State *L)
+{
+	char buf[64];
+	luaL_checknumber(L, 1);
+	if (lua_isinteger(L, 1)) {
+		lua_pushfstring(L, "%I", (LUAI_UACINT)lua_tointeger(L, 1));
+		return 1;
+	}
+	double x = lua_tonumber(L, 1);
+	if (isnan(x)) {
+		lua_pushliteral(L, "nan");
+		return 1;
+	}
+	if (isinf(x)) {
+		lua_pushstring(L, x > 0 ? "inf" : "-inf");
+		return 1;
+	}
+	/* "%.17g" in the C locale reads back exactly; the shortening keeps that */
+	locale_t cloc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+	if (cloc == (locale_t)0)
+		return lx_error(L, "format_number: cannot select the C locale");
+	locale_t old = uselocale(cloc);
+	snprintf(buf, sizeof buf, "%.17g", x);
+	eha_json_shorten_reals(buf);
+	uselocale(old);
+	freelocale(cloc);
+	lua_pushstring(L, buf);
 	return 1;
 }
 
@@ -557,6 +754,8 @@ void lx_open_output(lua_State *L)
 	lua_setfield(L, -2, "write_text");
 	lua_pushcfunction(L, l_plot);
 	lua_setfield(L, -2, "plot");
+	lua_pushcfunction(L, l_format_number);
+	lua_setfield(L, -2, "format_number");
 	luaL_newmetatable(L, JSON_BOX);
 	lua_pushcfunction(L, json_box_gc);
 	lua_setfield(L, -2, "__gc");

@@ -340,9 +340,9 @@ static int r_plot(lua_State *L)
 			double *ys = scaled + (size_t)used++ * (size_t)r->n;
 			for (int k = 0; k < r->n; k++)
 				ys[k] = y[k] * scale[p];
-			series[p][s] = (eha_plot_series){ labels[p][s], eha_result_series(r, 0), ys, r->n, 0 };
+			series[p][s] = (eha_plot_series){ labels[p][s], eha_result_series(r, 0), ys, r->n, EHA_PLOT_LINES };
 		}
-		panels[p] = (eha_plot_panel){ ylabel[p], nser[p], series[p], NULL };
+		panels[p] = (eha_plot_panel){ .ylabel = ylabel[p], .nseries = nser[p], .series = series[p] };
 	}
 	eha_plot plot = { title, xlabel, npanels, panels, output, width, height, 0 };
 	eha_err err;

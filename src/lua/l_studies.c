@@ -634,12 +634,13 @@ static int act_velocity_step(lua_State *L)
 /* ------------------------------------------------------------- holding */
 
 static const char *const holding_known[] = {
-	"force", "forces", "at", "ramp", "hold", "window", "dt", "rtol", "max_step", "workers", NULL
+	"force", "forces", "at", "ramp", "hold", "window", "dt", "rtol", "max_step", "workers", "simulate", NULL
 };
 
 /*
 ** act:holding{ forces = { ... } | force =, at = <mid-stroke>, ramp = "0.5 s", hold = "1.5 s",
-**              window = "0.5 s", dt = "1 ms", workers =, rtol =, max_step = }
+**              window = "0.5 s", dt = "1 ms", workers =, rtol =, max_step =, simulate = true }
+** (simulate = false: the equilibria alone)
 */
 static int act_holding(lua_State *L)
 {
@@ -659,6 +660,9 @@ static int act_holding(lua_State *L)
 	o.rtol = lx_opt_field(L, 2, "rtol", &EHA_DIM_NONE, o.rtol, what);
 	o.hmax = lx_opt_field(L, 2, "max_step", &EHA_DIM_TIME, 0.0, what);
 	int workers = read_count(L, 2, "workers", 0, 0, EHA_BATCH_MAX_WORKERS, what);
+	lua_getfield(L, 2, "simulate");
+	const int simulate = lua_isnil(L, -1) || lua_toboolean(L, -1);
+	lua_pop(L, 1);
 	eha_err err;
 	if (eha_holding_check(&o, &err) < 0)
 		lx_error(L, "%s", err.msg);
@@ -714,23 +718,26 @@ static int act_holding(lua_State *L)
 	lua_pop(L, 1);
 
 	double t0 = lx_now();
-	int first, nw;
-	run_jobs(L, a, jobs, n, workers, &first, &nw);
-	all_bad(L, jobs, n, what);
+	int first = 0, nw = 0;
+	if (simulate) {
+		run_jobs(L, a, jobs, n, workers, &first, &nw);
+		all_bad(L, jobs, n, what);
+	}
 
 	lua_createtable(L, n, 4);
 	int list = lua_gettop(L);
 	for (int i = 0; i < n; i++) {
 		eha_holding_result *h = &res[i];
-		const eha_system_class *cls = jobs[i].result->cls;
+		const eha_system_class *cls = lx_actuator_system(a)->cls;
 		lua_createtable(L, 0, 16);
 		lx_set_number(L, "force", h->force);
 		lx_set_number(L, "at", o.position);
-		set_outcome(L, first + i, &jobs[i]);
-		if (jobs[i].rc == 0 && eha_holding_analyse(&o, jobs[i].result, h, &err) < 0) {
+		if (simulate)
+			set_outcome(L, first + i, &jobs[i]);
+		if (simulate && jobs[i].rc == 0 && eha_holding_analyse(&o, jobs[i].result, h, &err) < 0) {
 			lua_pushstring(L, err.msg);
 			lua_setfield(L, -2, "error");
-		} else if (jobs[i].rc == 0) {
+		} else if (simulate && jobs[i].rc == 0) {
 			lx_set_number(L, "input", h->input);
 			lx_set_number(L, "output", h->output);
 			lx_set_number(L, "loss", h->loss);
@@ -765,7 +772,29 @@ static int act_holding(lua_State *L)
 	return finish(L, list, n, listed, nw, t0);
 }
 
+/*
+** act:velocity_command(v, F) -> the drive's ideal open-loop command for the
+** rod velocity v against the force F (system.h velocity_command), in the
+** drive's SI unit: what act:velocity_step commands by default.
+*/
+static int act_velocity_command(lua_State *L)
+{
+	lx_actuator *a = lx_check_actuator(L, 1);
+	double v, F = 0.0;
+	eha_err err;
+	if (lx_quantity(L, 2, &EHA_DIM_VELOCITY, 0, "velocity_command: velocity", &v, &err) < 0)
+		return lx_raise(L, &err);
+	if (!lua_isnoneornil(L, 3) && lx_quantity(L, 3, &EHA_DIM_FORCE, 0, "velocity_command: force", &F, &err) < 0)
+		return lx_raise(L, &err);
+	double cmd;
+	if (eha_vstep_command(lx_actuator_system(a), v, F, &cmd, &err) < 0)
+		return lx_error(L, "velocity_command: %s", strncmp(err.msg, "velocity step: ", 15) == 0 ? err.msg + 15 : err.msg);
+	lua_pushnumber(L, cmd);
+	return 1;
+}
+
 const luaL_Reg lx_studies_methods[] = {
+	{ "velocity_command", act_velocity_command },
 	{ "load_spectrum", act_load_spectrum },
 	{ "velocity_step", act_velocity_step },
 	{ "holding", act_holding },

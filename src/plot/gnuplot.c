@@ -148,6 +148,7 @@ static int gp_check(const eha_plot *p, eha_err *err)
 		return eha_err_set(err, "plot: size %dx%d (need >= 0; 0 = default)", p->width, p->height);
 	for (i = 0; i < p->npanels; i++) {
 		const eha_plot_panel *pa = &p->panels[i];
+		int bars = 0;
 		if (pa->nseries < 1 || pa->series == NULL)
 			return eha_err_set(err, "plot panel %d: no series", i + 1);
 		for (k = 0; k < pa->nseries; k++) {
@@ -155,12 +156,164 @@ static int gp_check(const eha_plot *p, eha_err *err)
 			if (s->n < 0 || (s->n > 0 && (s->x == NULL || s->y == NULL)))
 				return eha_err_set(err, "plot panel %d, series %d: %d points, x or y missing",
 					i + 1, k + 1, s->n);
+			if (s->style < EHA_PLOT_LINES || s->style > EHA_PLOT_BARS)
+				return eha_err_set(err, "plot panel %d, series %d: style %d (accepted: %d lines, "
+				                   "%d points, %d bars)", i + 1, k + 1, s->style,
+				                   EHA_PLOT_LINES, EHA_PLOT_POINTS, EHA_PLOT_BARS);
+			if (s->style == EHA_PLOT_BARS) {
+				bars = 1;
+				/* a box from 0 has no place on a log axis, where 0 is -infinity */
+				if (p->logx)
+					return eha_err_set(err, "plot panel %d, series %d: bars on a logarithmic x axis "
+					                   "(bars need a linear x axis: no logx)", i + 1, k + 1);
+				for (int j = 0; j < s->n; j++)
+					if (!isfinite(s->x[j]))
+						return eha_err_set(err, "plot panel %d, series %d: x[%d] = %g: "
+						                   "a bar needs a finite x", i + 1, k + 1, j + 1, s->x[j]);
+			}
 			for (int j = 0; p->logx && j < s->n; j++)
 				if (!(s->x[j] > 0.0))
 					return eha_err_set(err, "plot panel %d, series %d: x[%d] = %g on a logarithmic axis "
 					                   "(must be > 0)", i + 1, k + 1, j + 1, s->x[j]);
 		}
+		if (pa->stacked && !bars)
+			return eha_err_set(err, "plot panel %d: stacked, but no series has the style bars", i + 1);
+		if (pa->nxtics < 0 || (pa->nxtics > 0 && pa->xtics == NULL))
+			return eha_err_set(err, "plot panel %d: %d x tics, list missing", i + 1, pa->nxtics);
+		for (k = 0; k < pa->nxtics; k++) {
+			double at = pa->xtics[k].at;
+			if (!isfinite(at) || (p->logx && !(at > 0.0)))
+				return eha_err_set(err, "plot panel %d: x tic %d at %g (must be finite%s)",
+				                   i + 1, k + 1, at, p->logx ? " and > 0 on a logarithmic axis" : "");
+		}
 	}
+	return 0;
+}
+
+/*
+** Bar geometry of one panel.  The boxes are written as their corners
+** (boxxyerror: x y xlow xhigh ylow yhigh), computed here rather than by
+** gnuplot's histogram styles, so that side by side, stacked, numeric or
+** named x and negative values are all one plain style.
+*/
+typedef struct gp_bars {
+	int nbars, kbar;		/* bar series in the panel; the next one's index */
+	double gap;			/* smallest gap between distinct bar x (1 with one) */
+	double lo, hi;			/* x extent to show (bar centres +- gap/2, tics, lines) */
+	double ymin, ymax;		/* box extent (0 included) */
+	size_t nx;			/* distinct bar x, sorted, with the stacked sums */
+	double *xs, *pos, *neg;
+} gp_bars;
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return x < y ? -1 : x > y;
+}
+
+static void bars_free(gp_bars *b)
+{
+	free(b->xs);
+	free(b->pos);
+	free(b->neg);
+	b->xs = b->pos = b->neg = NULL;
+}
+
+static int bars_init(const eha_plot_panel *pa, gp_bars *b, eha_err *err)
+{
+	size_t total = 0, n = 0;
+	int k, j;
+
+	memset(b, 0, sizeof *b);
+	b->lo = INFINITY;
+	b->hi = -INFINITY;
+	b->gap = 1.0;
+	for (k = 0; k < pa->nseries; k++)
+		if (pa->series[k].style == EHA_PLOT_BARS) {
+			b->nbars++;
+			total += (size_t)pa->series[k].n;
+		}
+	if (b->nbars == 0 || total == 0)
+		return 0;
+	b->xs = malloc(total * sizeof *b->xs);
+	if (b->xs == NULL)
+		return eha_err_set(err, "plot: out of memory for %zu bars", total);
+	for (k = 0; k < pa->nseries; k++)
+		for (j = 0; pa->series[k].style == EHA_PLOT_BARS && j < pa->series[k].n; j++)
+			b->xs[n++] = pa->series[k].x[j];
+	qsort(b->xs, n, sizeof *b->xs, cmp_double);
+	b->nx = 0;
+	for (size_t i = 0; i < n; i++)
+		if (b->nx == 0 || b->xs[i] != b->xs[b->nx - 1])
+			b->xs[b->nx++] = b->xs[i];
+	for (size_t i = 1; i < b->nx; i++)
+		if (i == 1 || b->xs[i] - b->xs[i - 1] < b->gap)
+			b->gap = b->xs[i] - b->xs[i - 1];
+	b->pos = calloc(b->nx, sizeof *b->pos);
+	b->neg = calloc(b->nx, sizeof *b->neg);
+	if (b->pos == NULL || b->neg == NULL) {
+		bars_free(b);
+		return eha_err_set(err, "plot: out of memory for %zu bars", total);
+	}
+	b->lo = b->xs[0] - 0.5 * b->gap;
+	b->hi = b->xs[b->nx - 1] + 0.5 * b->gap;
+	return 0;
+}
+
+/* one bar series as a datablock of box corners; NaN y: a row gnuplot skips */
+static void bars_block(FILE *f, const eha_plot_series *s, int stacked, gp_bars *b)
+{
+	double w = stacked ? 0.6 * b->gap : 0.8 * b->gap / b->nbars;
+	double shift = stacked ? 0.0 : (b->kbar - 0.5 * (b->nbars - 1)) * w;
+
+	b->kbar++;
+	for (int j = 0; j < s->n; j++) {
+		double c = s->x[j] + shift, y = s->y[j], y0 = 0.0, y1 = y;
+		if (stacked && isfinite(y)) {
+			double *xs = bsearch(&s->x[j], b->xs, b->nx, sizeof *b->xs, cmp_double);
+			double *sum = y >= 0.0 ? &b->pos[xs - b->xs] : &b->neg[xs - b->xs];
+			y0 = *sum;
+			y1 = *sum += y;
+		}
+		if (isfinite(y)) {
+			b->ymin = fmin(b->ymin, fmin(y0, y1));
+			b->ymax = fmax(b->ymax, fmax(y0, y1));
+		} else {
+			y0 = y1 = NAN;
+		}
+		gp_number(f, c);
+		fputc(' ', f);
+		gp_number(f, y1);
+		fputc(' ', f);
+		gp_number(f, c - 0.5 * w);
+		fputc(' ', f);
+		gp_number(f, c + 0.5 * w);
+		fputc(' ', f);
+		gp_number(f, fmin(y0, y1));
+		fputc(' ', f);
+		gp_number(f, fmax(y0, y1));
+		fputc('\n', f);
+	}
+}
+
+/* "set xtics ('motor' 1, 'pump' 2) noenhanced": every label quoted */
+static int gp_xtics(FILE *f, const eha_plot_panel *pa, eha_err *err)
+{
+	size_t chars = 0;
+
+	fputs("set xtics (", f);
+	for (int k = 0; k < pa->nxtics; k++) {
+		const char *l = pa->xtics[k].label;
+		if (k)
+			fputs(", ", f);
+		if (gp_text(f, l, err) != 0)
+			return -1;
+		fputc(' ', f);
+		gp_number(f, pa->xtics[k].at);
+		chars += (l ? strlen(l) : 0) + 2;
+	}
+	/* long names would run into each other: slant them */
+	fprintf(f, ")%s noenhanced\n", chars > 70 ? " rotate by 30 right" : "");
 	return 0;
 }
 
@@ -168,10 +321,14 @@ static int gp_check(const eha_plot *p, eha_err *err)
 ** The stream: encoding, terminal, data as $EHA_n datablocks (numbers only),
 ** then the panels.  Numbers are printed in the C locale: a curses front end
 ** calls setlocale(LC_ALL, ""), and "0,5" would be two columns to gnuplot.
+** A bar panel changes the x tics, the x range, the offsets and the grid;
+** in a multiplot those settings would carry over to the next panel, so
+** they are put back after it.
 */
 static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 {
-	int i, k, j, block = 0;
+	int i, k, j, block = 0, anybars = 0, rc = -1;
+	gp_bars *bars;
 
 	if (gp_check(p, err) != 0)
 		return -1;
@@ -179,19 +336,42 @@ static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 	if (gp_terminal(f, p, out, err) != 0)
 		return -1;
 	fputs("set termoption noenhanced\n", f);
-	for (i = 0; i < p->npanels; i++)
-		for (k = 0; k < p->panels[i].nseries; k++) {
-			const eha_plot_series *s = &p->panels[i].series[k];
+	bars = calloc((size_t)p->npanels, sizeof *bars);
+	if (bars == NULL)
+		return eha_err_set(err, "plot: out of memory");
+	for (i = 0; i < p->npanels; i++) {
+		const eha_plot_panel *pa = &p->panels[i];
+		if (bars_init(pa, &bars[i], err) != 0)
+			goto done;
+		anybars |= bars[i].nbars > 0;
+		for (k = 0; k < pa->nseries; k++) {
+			const eha_plot_series *s = &pa->series[k];
 			fprintf(f, "$EHA_%d << EOD\n", ++block);
-			for (j = 0; j < s->n; j++) {
-				gp_number(f, s->x[j]);
-				fputc(' ', f);
-				gp_number(f, s->y[j]);
-				fputc('\n', f);
+			if (s->style == EHA_PLOT_BARS) {
+				bars_block(f, s, pa->stacked, &bars[i]);
+			} else {
+				for (j = 0; j < s->n; j++) {
+					gp_number(f, s->x[j]);
+					fputc(' ', f);
+					gp_number(f, s->y[j]);
+					fputc('\n', f);
+					if (bars[i].nbars > 0 && s->style != EHA_PLOT_BARS && isfinite(s->x[j])) {
+						bars[i].lo = fmin(bars[i].lo, s->x[j]);
+						bars[i].hi = fmax(bars[i].hi, s->x[j]);
+					}
+				}
 			}
 			fputs("EOD\n", f);
 		}
+		for (k = 0; bars[i].nbars > 0 && k < pa->nxtics; k++) {
+			bars[i].lo = fmin(bars[i].lo, pa->xtics[k].at - 0.5 * bars[i].gap);
+			bars[i].hi = fmax(bars[i].hi, pa->xtics[k].at + 0.5 * bars[i].gap);
+		}
+		bars_free(&bars[i]);
+	}
 	fputs("set grid\n", f);
+	if (anybars)
+		fputs("set style fill solid 0.8 border -1\n", f);
 	if (p->logx)
 		fputs("set logscale x\nset grid mxtics\n", f);
 	if (p->npanels > 1) {
@@ -199,41 +379,71 @@ static int gp_stream(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 		if (p->title != NULL) {
 			fputs(" title ", f);
 			if (gp_text(f, p->title, err) != 0)
-				return -1;
+				goto done;
 			fputs(" noenhanced", f);
 		}
 		fputc('\n', f);
 	} else if (gp_set_text(f, "title", p->title, err) != 0) {
-		return -1;
+		goto done;
 	}
 	block = 0;
 	for (i = 0; i < p->npanels; i++) {
 		const eha_plot_panel *pa = &p->panels[i];
+		const gp_bars *b = &bars[i];
+		int last = i == p->npanels - 1;
 		/* stacked panels share x: label only the bottom one, unless a
 		   panel has its own x axis */
-		const char *xl = pa->xlabel ? pa->xlabel : i == p->npanels - 1 ? p->xlabel : NULL;
+		const char *xl = pa->xlabel ? pa->xlabel : last ? p->xlabel : NULL;
 		if (gp_set_text(f, "xlabel", xl, err) != 0 ||
 		    gp_set_text(f, "ylabel", pa->ylabel, err) != 0)
-			return -1;
+			goto done;
+		if (pa->nxtics > 0 && gp_xtics(f, pa, err) != 0)
+			goto done;
+		if (b->nbars > 0) {
+			/* the range centres the outer bars; the offsets keep the
+			   tallest box off the frame (and the legend) */
+			fputs("set grid noxtics\nset xrange [", f);
+			gp_number(f, b->lo < b->hi ? b->lo : -0.5);
+			fputc(':', f);
+			gp_number(f, b->lo < b->hi ? b->hi : 0.5);
+			fprintf(f, "]\nset offsets 0, 0, %s, %s\n", b->ymax > 0.0 ? "graph 0.1" : "0",
+			        b->ymin < 0.0 ? "graph 0.1" : "0");
+			if (b->ymin < 0.0)
+				fputs("set xzeroaxis lt -1\n", f);
+		}
 		fputs("plot ", f);
 		for (k = 0; k < pa->nseries; k++) {
-			fprintf(f, "%s$EHA_%d using 1:2 with %s ", k ? ", " : "", ++block,
-			        pa->series[k].points ? "linespoints pointtype 7 pointsize 0.6" : "lines");
+			static const char *const with[] = {
+				"using 1:2 with lines",
+				"using 1:2 with linespoints pointtype 7 pointsize 0.6",
+				"using 1:2:3:4:5:6 with boxxyerror",
+			};
+			fprintf(f, "%s$EHA_%d %s ", k ? ", " : "", ++block, with[pa->series[k].style]);
 			if (pa->series[k].label == NULL) {
 				fputs("notitle", f);
 				continue;
 			}
 			fputs("title ", f);
 			if (gp_text(f, pa->series[k].label, err) != 0)
-				return -1;
+				goto done;
 			fputs(" noenhanced", f);
 		}
 		fputc('\n', f);
+		if (!last && pa->nxtics > 0)
+			fputs("set xtics autofreq norotate autojustify\n", f);
+		if (!last && b->nbars > 0)
+			fprintf(f, "set grid xtics\nset autoscale x\nset offsets 0, 0, 0, 0\n%s",
+			        b->ymin < 0.0 ? "unset xzeroaxis\n" : "");
 	}
 	if (p->npanels > 1)
 		fputs("unset multiplot\n", f);
 	fputs("unset output\n", f);
-	return 0;
+	rc = 0;
+done:
+	for (i = 0; i < p->npanels; i++)
+		bars_free(&bars[i]);
+	free(bars);
+	return rc;
 }
 
 /* the whole stream in a malloc'ed buffer (*buf, *len); nothing on error */

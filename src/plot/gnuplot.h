@@ -14,18 +14,43 @@
 
 #include "core/err.h"
 
+/* how a series is drawn (eha_plot_series.style) */
+enum {
+	EHA_PLOT_LINES = 0,		/* a line through the points */
+	EHA_PLOT_POINTS = 1,		/* a line and a mark at each point (measured points) */
+	EHA_PLOT_BARS = 2		/* a filled box from 0 to each y, centred on its x (see the panel) */
+};
+
 typedef struct eha_plot_series {
 	const char *label;		/* legend entry; NULL: none */
-	const double *x, *y;		/* n points; non-finite values leave a gap */
+	const double *x, *y;		/* n points; non-finite values leave a gap (bars: no box) */
 	int n;
-	int points;			/* 1: a mark at each point (measured points), 0: a line only */
+	int style;			/* EHA_PLOT_LINES, EHA_PLOT_POINTS or EHA_PLOT_BARS */
 } eha_plot_series;
 
+/* a named tic on the x axis: a category of a bar chart */
+typedef struct eha_plot_xtic {
+	double at;			/* position on the x axis */
+	const char *label;		/* NULL: '' */
+} eha_plot_xtic;
+
+/*
+** Bars of one panel share the width: 0.8 of the smallest gap between the
+** x values of its bar series (1 when there is one x).  Side by side
+** (stacked = 0), the k-th of m bar series gets 1/m of it, shifted so the
+** group is centred on x; stacked, every bar series gets 0.6 of the gap and
+** starts where the previous ones ended at the same x (positives up from the
+** sum of the positive values below, negatives down from the negative sum),
+** for a breakdown (losses per component).  Bars need a linear x axis.
+*/
 typedef struct eha_plot_panel {
 	const char *ylabel;		/* NULL: none */
 	int nseries;			/* >= 1 */
 	const eha_plot_series *series;
 	const char *xlabel;		/* a panel with its own x axis (NULL: the figure's, on the bottom panel) */
+	int nxtics;			/* > 0: these named tics replace the numbers of the x axis */
+	const eha_plot_xtic *xtics;
+	int stacked;			/* 1: bar series stacked (needs a bar series) */
 } eha_plot_panel;
 
 typedef struct eha_plot {

@@ -870,15 +870,16 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	eha_plot_series gs[3], ps[2];
 	int ng = 0, np = 0;
 	if (nn > 0) {
-		gs[ng++] = (eha_plot_series){ lab_nl, nf, ndb, nn, 1 };
-		ps[np++] = (eha_plot_series){ lab_nl, nf, nph, nn, 1 };
+		gs[ng++] = (eha_plot_series){ lab_nl, nf, ndb, nn, EHA_PLOT_POINTS };
+		ps[np++] = (eha_plot_series){ lab_nl, nf, nph, nn, EHA_PLOT_POINTS };
 	}
 	if (fs->lin_ok) {
-		gs[ng++] = (eha_plot_series){ lab_lin, fs->lin_f, fs->lin_db, TUI_FREQ_DENSE, 0 };
-		ps[np++] = (eha_plot_series){ lab_lin, fs->lin_f, fs->lin_ph, TUI_FREQ_DENSE, 0 };
+		gs[ng++] = (eha_plot_series){ lab_lin, fs->lin_f, fs->lin_db, TUI_FREQ_DENSE, EHA_PLOT_LINES };
+		ps[np++] = (eha_plot_series){ lab_lin, fs->lin_f, fs->lin_ph, TUI_FREQ_DENSE, EHA_PLOT_LINES };
 	}
-	gs[ng++] = (eha_plot_series){ lab_bound, bf, bdb, TUI_FREQ_DENSE, 0 };
-	eha_plot_panel panels[2] = { { "gain [dB]", ng, gs, NULL }, { "phase [deg]", np, ps, NULL } };
+	gs[ng++] = (eha_plot_series){ lab_bound, bf, bdb, TUI_FREQ_DENSE, EHA_PLOT_LINES };
+	eha_plot_panel panels[2] = { { .ylabel = "gain [dB]", .nseries = ng, .series = gs },
+	                             { .ylabel = "phase [deg]", .nseries = np, .series = ps } };
 	char title[256], vt[64] = "";
 	eha_bode_verdict v;
 	if (fs->n > 0 && verdict_of(fs, &v) == 0)

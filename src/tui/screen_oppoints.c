@@ -318,7 +318,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	eha_plot_series ms[4], fsr[3];
 	int nm = 0, nfs = 0;
 	if (ws && ts)
-		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n, 0 };
+		ms[nm++] = (eha_plot_series){ "trajectory", rpm, tq, n, EHA_PLOT_LINES };
 	if (os->env_ok) {
 		double wm = eha_envelope_speed_max(&os->env);
 		if (!isfinite(wm))
@@ -332,11 +332,11 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 			clo[k] = lo;
 		}
 		int curve = os->env.shape == EHA_ENV_CURVE;   /* one torque per speed: no lower line */
-		ms[nm++] = (eha_plot_series){ curve ? "stationary curve" : "peak limit", cw, chi, NCURVE, 0 };
+		ms[nm++] = (eha_plot_series){ curve ? "stationary curve" : "peak limit", cw, chi, NCURVE, EHA_PLOT_LINES };
 		if (!curve)
-			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE, 0 };
+			ms[nm++] = (eha_plot_series){ NULL, cw, clo, NCURVE, EHA_PLOT_LINES };
 	}
-	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf, 0 };
+	fsr[nfs++] = (eha_plot_series){ "trajectory", vmm, fkn, nf, EHA_PLOT_LINES };
 	/* the envelope through the stated points, in velocity order, closed to F = 0 */
 	int ne = 0, no = 0;
 	for (int i = 0; i < 3; i++)
@@ -355,7 +355,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	if (ne > 0) {
 		ex[ne] = ex[ne - 1];
 		ey[ne++] = 0.0;
-		fsr[nfs++] = (eha_plot_series){ "requirement envelope (OP0-OP2)", ex, ey, ne, 0 };
+		fsr[nfs++] = (eha_plot_series){ "requirement envelope (OP0-OP2)", ex, ey, ne, EHA_PLOT_LINES };
 	}
 	/* each operating point as a small cross (the writer draws lines; a
 	   non-finite point separates the strokes) */
@@ -370,11 +370,11 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 				cy[m] = py[k];
 			}
 		}
-		ms[nm++] = (eha_plot_series){ "OP0-OP2 through the pump (T = D F/A, n = A v/D)", cx, cy, m, 0 };
+		ms[nm++] = (eha_plot_series){ "OP0-OP2 through the pump (T = D F/A, n = A v/D)", cx, cy, m, EHA_PLOT_LINES };
 	}
 	eha_plot_panel panels[2] = {
-		{ "T [N m]", nm, ms, "n [rpm]" },
-		{ "F [kN]", nfs, fsr, "v [mm/s]" },
+		{ .ylabel = "T [N m]", .nseries = nm, .series = ms, .xlabel = "n [rpm]" },
+		{ .ylabel = "F [kN]", .nseries = nfs, .series = fsr, .xlabel = "v [mm/s]" },
 	};
 	char title[160];
 	snprintf(title, sizeof title, "Operating points: %s", s->nact > 0 ? s->act[s->cur].name : "actuator");

@@ -327,13 +327,14 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	for (int i = 0; i < cls->npower; i++) {
 		const eha_power_term *pt = &cls->power[i];
 		const double *y = eha_result_series(r, 1 + cls->noutputs + i);
-		eha_plot_series sr = { pt->name, ts, y, r->n, 0 };
+		eha_plot_series sr = { pt->name, ts, y, r->n, EHA_PLOT_LINES };
 		if (pt->kind == EHA_PW_LOSS)
 			loss[nloss++] = sr;
 		else if (pt->kind != EHA_PW_STORED)
 			io[nio++] = sr;
 	}
-	eha_plot_panel panels[2] = { { "input, output [W]", nio, io, NULL }, { "losses [W]", nloss, loss, NULL } };
+	eha_plot_panel panels[2] = { { .ylabel = "input, output [W]", .nseries = nio, .series = io },
+	                             { .ylabel = "losses [W]", .nseries = nloss, .series = loss } };
 	char title[160];
 	snprintf(title, sizeof title, "Power flow: %s", t->s->nact > 0 ? t->s->act[t->s->cur].name : "actuator");
 	eha_plot gp = { .title = title, .xlabel = "t [s]", .npanels = nloss > 0 ? 2 : 1, .panels = panels, .output = path };

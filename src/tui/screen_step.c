@@ -293,10 +293,10 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		pmm[k] = 1e3 * pv.x[k];
 	eha_plot_series ser[5];
 	int ns = 0;
-	ser[ns++] = (eha_plot_series){ "command", v.t, xrmm, n, 0 };
-	ser[ns++] = (eha_plot_series){ "position", v.t, xmm, n, 0 };
+	ser[ns++] = (eha_plot_series){ "command", v.t, xrmm, n, EHA_PLOT_LINES };
+	ser[ns++] = (eha_plot_series){ "position", v.t, xmm, n, EHA_PLOT_LINES };
 	if (hp)
-		ser[ns++] = (eha_plot_series){ "previous", pv.t, pmm, np, 0 };
+		ser[ns++] = (eha_plot_series){ "previous", pv.t, pmm, np, EHA_PLOT_LINES };
 	double frac = s->req.band > 0 ? s->req.band : 0.02;
 	double t_end = v.t_end > s->req.step_duration ? v.t_end : s->req.step_duration;
 	if (hp && pv.t_end > t_end)
@@ -308,10 +308,10 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		bt[1] = t_end;
 		lo[0] = lo[1] = 1e3 * (v.to - half);
 		hi[0] = hi[1] = 1e3 * (v.to + half);
-		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2, 0 };
-		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2, 0 };
+		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2, EHA_PLOT_LINES };
+		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2, EHA_PLOT_LINES };
 	}
-	eha_plot_panel panel = { "x [mm]", ns, ser, NULL };
+	eha_plot_panel panel = { .ylabel = "x [mm]", .nseries = ns, .series = ser };
 	char title[160];
 	snprintf(title, sizeof title, "Step response: %s", s->nact > 0 ? s->act[s->cur].name : "actuator");
 	eha_plot gp = { .title = title, .xlabel = "t [s]", .npanels = 1, .panels = &panel, .output = path };

@@ -126,9 +126,10 @@ static void test_quote(void)
 static void test_stream(void)
 {
 	static const double x[] = { 0.1, 0.5, 1.0 }, y[] = { 1.0 / 3.0, 0.0 / 0.0, -2.5e-7 };
-	eha_plot_series s1[] = { { "MARKp_1 it's", x, y, 3, 0 }, { NULL, x, x, 3, 0 } };
-	eha_plot_series s2[] = { { "MARKq^2", x, y, 2, 0 } };
-	eha_plot_panel pa[] = { { "MARKy [Pa]", 2, s1, NULL }, { "MARKz", 1, s2, NULL } };
+	eha_plot_series s1[] = { { "MARKp_1 it's", x, y, 3, EHA_PLOT_LINES }, { NULL, x, x, 3, EHA_PLOT_LINES } };
+	eha_plot_series s2[] = { { "MARKq^2", x, y, 2, EHA_PLOT_LINES } };
+	eha_plot_panel pa[] = { { .ylabel = "MARKy [Pa]", .nseries = 2, .series = s1 },
+	                        { .ylabel = "MARKz", .nseries = 1, .series = s2 } };
 	eha_plot p = { "MARK title `x` system('id')", "MARK t [s]", 2, pa, "out/step.png", 0, 0, 0 };
 	eha_err err;
 	char *s, *bare;
@@ -198,12 +199,119 @@ static void test_stream(void)
 	free(s);
 }
 
+/*
+** Bars: the box corners in the datablocks (values picked so that every
+** corner is an exact double: gap 5, two series side by side -> width 2),
+** stacking with both signs, the named tics, the settings put back after a
+** bar panel of a multiplot, and what is refused.
+*/
+static void test_bars(void)
+{
+	static const double x[] = { 5, 10 }, y1[] = { 3, 4 }, y2[] = { 2, NAN }, ly[] = { 2.5, 2.5 };
+	static const double sx[] = { 10, 20 }, a1[] = { 2, -1 }, a2[] = { 3, -2 }, a3[] = { -1, 4 };
+	eha_plot_series s[] = { { "a", x, y1, 2, EHA_PLOT_BARS }, { "b", x, y2, 2, EHA_PLOT_BARS },
+	                        { "bound", x, ly, 2, EHA_PLOT_LINES } };
+	eha_plot_series ss[] = { { "s1", sx, a1, 2, EHA_PLOT_BARS }, { "s2", sx, a2, 2, EHA_PLOT_BARS },
+	                         { "s3", sx, a3, 2, EHA_PLOT_BARS } };
+	eha_plot_xtic t[] = { { 5, "MARK motor" }, { 10, "a'; system('touch pwned'); '" } };
+	eha_plot_panel pa[] = { { .ylabel = "E [J]", .nseries = 3, .series = s, .nxtics = 2, .xtics = t },
+	                        { .ylabel = "share", .nseries = 3, .series = ss, .stacked = 1 } };
+	eha_plot p = { "losses", "component", 2, pa, "bars.svg", 0, 0, 0 };
+	eha_err err;
+	char *str, *bare;
+	int rc;
+
+	str = dump(&p, &err, &rc);
+	tap_ok(rc == 0, "bar stream written (%s)", rc ? err.msg : "ok");
+	has(str, "$EHA_1 << EOD\n4 3 3 5 0 3\n9 4 8 10 0 4\nEOD\n",
+		"side by side, 1st of 2: centre x - 1, box [x-2, x] from 0 to y (x y xlow xhigh ylow yhigh)");
+	has(str, "$EHA_2 << EOD\n6 2 5 7 0 2\n11 NaN 10 12 NaN NaN\nEOD\n",
+		"2nd of 2: centre x + 1; a NaN y is a row without a box");
+	has(str, "$EHA_3 << EOD\n5 2.5\n10 2.5\nEOD\n", "a line in a bar panel keeps its two columns");
+	has(str, "$EHA_4 << EOD\n10 2 7 13 0 2\n20 -1 17 23 -1 0\nEOD\n", "stacked 1st: from 0, width 0.6 x gap (6)");
+	has(str, "$EHA_5 << EOD\n10 5 7 13 2 5\n20 -3 17 23 -3 -1\nEOD\n",
+		"stacked 2nd: positives on the positives (2..5), negatives under the negatives (-3..-1)");
+	has(str, "$EHA_6 << EOD\n10 -1 7 13 -1 0\n20 4 17 23 0 4\nEOD\n",
+		"stacked 3rd: a negative from 0 where nothing negative is below, a positive likewise");
+	has(str, "set grid\nset style fill solid 0.8 border -1\n", "boxes filled, with a black border");
+	has(str, "set xtics ('MARK motor' 5, 'a''; system(''touch pwned''); ''' 10) noenhanced\n",
+		"category names as quoted tics");
+	has(str, "set grid noxtics\nset xrange [2.5:12.5]\nset offsets 0, 0, graph 0.1, 0\nplot ",
+		"bar panel: no grid through the bars, half a gap beyond the outer bars, room above");
+	has(str, "plot $EHA_1 using 1:2:3:4:5:6 with boxxyerror title 'a' noenhanced, "
+		"$EHA_2 using 1:2:3:4:5:6 with boxxyerror title 'b' noenhanced, "
+		"$EHA_3 using 1:2 with lines title 'bound' noenhanced\n", "bars drawn as boxes, the line as a line");
+	has(str, "noenhanced\nset xtics autofreq norotate autojustify\nset grid xtics\nset autoscale x\n"
+		"set offsets 0, 0, 0, 0\nset xlabel 'component'", "the bar panel's settings put back before the next");
+	has(str, "set xrange [5:25]\nset offsets 0, 0, graph 0.1, graph 0.1\nset xzeroaxis lt -1\nplot $EHA_4",
+		"negative boxes: room below too, and a zero axis");
+	tap_ok(str && !strcmp(str + strlen(str) - 29, "unset multiplot\nunset output\n"),
+		"the last (bar) panel is not followed by resets");
+	bare = calloc(1, str ? strlen(str) + 1 : 1);
+	strip_quoted(str ? str : "", bare);
+	tap_ok(strstr(bare, "MARK") == NULL && strstr(bare, "system") == NULL && strstr(bare, "pwned") == NULL,
+		"no category text outside single quotes");
+	free(bare);
+	free(str);
+
+	{	/* long names are slanted; one bar x: gap 1 */
+		static const double one[] = { 1 }, v[] = { 7 };
+		eha_plot_series b = { NULL, one, v, 1, EHA_PLOT_BARS };
+		eha_plot_xtic lt[] = { { 1, "a very long category name that would run into the next one" },
+		                       { 2, "and the next one, which is long as well" } };
+		eha_plot_panel lp = { .nseries = 1, .series = &b, .nxtics = 2, .xtics = lt };
+		eha_plot q = { NULL, NULL, 1, &lp, "long.txt", 0, 0, 0 };
+		str = dump(&q, &err, &rc);
+		has(str, "' 2) rotate by 30 right noenhanced\n", "long names: tics rotated");
+		has(str, "$EHA_1 << EOD\n1 7 0.59999999999999998 1.3999999999999999 0 7\nEOD\n",
+			"a single bar x: gap 1, width 0.8");
+		has(str, "set xrange [0.5:2.5]", "the range covers the named tics as well as the bars");
+		free(str);
+	}
+
+	/* refused before anything is written */
+	s[0].style = 7;
+	str = dump(&p, &err, &rc);
+	tap_ok(rc == -1 && (str == NULL || !str[0]), "style 7 refused, nothing written");
+	tap_contains(err.msg, "plot panel 1, series 1: style 7 (accepted: 0 lines, 1 points, 2 bars)", "style message");
+	free(str);
+	s[0].style = EHA_PLOT_BARS;
+	p.logx = 1;
+	str = dump(&p, &err, &rc);
+	tap_contains(rc ? err.msg : "", "plot panel 1, series 1: bars on a logarithmic x axis", "bars with logx refused");
+	free(str);
+	p.logx = 0;
+	s[1].x = y2;
+	str = dump(&p, &err, &rc);
+	tap_contains(rc ? err.msg : "", "plot panel 1, series 2: x[2] = nan: a bar needs a finite x",
+		"a bar at x = NaN refused");
+	free(str);
+	s[1].x = x;
+	t[1].at = INFINITY;
+	str = dump(&p, &err, &rc);
+	tap_contains(rc ? err.msg : "", "plot panel 1: x tic 2 at inf (must be finite)", "a tic at inf refused");
+	free(str);
+	t[1].at = 10;
+	t[0].label = "two\nlines";
+	str = dump(&p, &err, &rc);
+	tap_ok(rc == -1 && (str == NULL || !str[0]), "a category name with a newline: nothing written");
+	tap_contains(err.msg, "control character (0x0a)", "... and why");
+	free(str);
+	t[0].label = "motor";
+	pa[0].stacked = 1;
+	s[0].style = s[1].style = EHA_PLOT_LINES;
+	str = dump(&p, &err, &rc);
+	tap_contains(rc ? err.msg : "", "plot panel 1: stacked, but no series has the style bars",
+		"stacked without bars refused");
+	free(str);
+}
+
 /* a one-panel text plot of a sine, through a real gnuplot */
 static int run_txt(const char *out, const char *title, const char *xlabel, const char *legend, eha_err *err)
 {
 	static double x[50], y[50];
-	eha_plot_series s = { legend, x, y, 50, 0 };
-	eha_plot_panel pa = { "p [MPa]", 1, &s, NULL };
+	eha_plot_series s = { legend, x, y, 50, EHA_PLOT_LINES };
+	eha_plot_panel pa = { .ylabel = "p [MPa]", .nseries = 1, .series = &s };
 	eha_plot p = { title, xlabel, 1, &pa, out, 0, 0, 0 };
 	for (int i = 0; i < 50; i++) {
 		x[i] = i * 0.02;
@@ -224,8 +332,8 @@ static void test_run(void)
 	setenv("EHALAB_GNUPLOT", "/nonexistent/gnuplot", 1);
 	{
 		double x[2] = { 0, 1 };
-		eha_plot_series s = { "a", x, x, 2, 0 };
-		eha_plot_panel pa = { NULL, 1, &s, NULL };
+		eha_plot_series s = { "a", x, x, 2, EHA_PLOT_LINES };
+		eha_plot_panel pa = { .ylabel = NULL, .nseries = 1, .series = &s };
 		eha_plot p = { "t", NULL, 1, &pa, path_in("never.png"), 0, 0, 0 };
 		FILE *f = tmpfile();
 		tap_ok(eha_plot_run(&p, f, &err) == 0 && ftell(f) > 0 && !exists(p.output),
@@ -273,8 +381,8 @@ static void test_run(void)
 
 	/* a real gnuplot error: nothing to plot */
 	{
-		eha_plot_series s = { "empty", NULL, NULL, 0, 0 };
-		eha_plot_panel pa = { NULL, 1, &s, NULL };
+		eha_plot_series s = { "empty", NULL, NULL, 0, EHA_PLOT_LINES };
+		eha_plot_panel pa = { .ylabel = NULL, .nseries = 1, .series = &s };
 		eha_plot p = { "t", NULL, 1, &pa, path_in("empty.txt"), 0, 0, 0 };
 		rc = eha_plot_run(&p, NULL, &err);
 		tap_ok(rc == -1, "empty series: real gnuplot fails");
@@ -309,8 +417,8 @@ static void test_run(void)
 static void test_png_svg(void)
 {
 	static double x[100], y[100];
-	eha_plot_series s = { "Q [L/min]", x, y, 100, 0 };
-	eha_plot_panel pa[2] = { { "Q", 1, &s, NULL }, { "p", 1, &s, NULL } };
+	eha_plot_series s = { "Q [L/min]", x, y, 100, EHA_PLOT_LINES };
+	eha_plot_panel pa[2] = { { .ylabel = "Q", .nseries = 1, .series = &s }, { .ylabel = "p", .nseries = 1, .series = &s } };
 	eha_plot p = { "pump", "t [s]", 2, pa, NULL, 400, 300, 0 };
 	char terms[4096] = "";
 	size_t len;
@@ -345,12 +453,85 @@ static void test_png_svg(void)
 	tap_ok(count_tmp(dir) == 0, "no temp files after PNG/SVG");
 }
 
+/*
+** A bar chart through a real gnuplot: PNG (signature, and the size asked
+** in the IHDR chunk), SVG (one well-formed document with the names in it),
+** and a category name built to run a command, which must stay text.
+*/
+static void test_bars_run(void)
+{
+	static const double y1[] = { 41.5, 22.0, 9.25 }, y2[] = { 12.0, 30.5, -4.0 };
+	char marker[128], hostile[256];
+	eha_plot_series s[] = { { "FPVS losses", NULL, y1, 3, EHA_PLOT_BARS },
+	                        { "VPFS losses", NULL, y2, 3, EHA_PLOT_BARS } };
+	static const double at[] = { 1, 2, 3 };
+	eha_plot_xtic t[3] = { { 1, "motor" }, { 2, "pump & valves <hydraulic>" }, { 3, NULL } };
+	eha_plot_panel pa = { .ylabel = "energy [J]", .nseries = 2, .series = s, .nxtics = 3, .xtics = t, .stacked = 0 };
+	eha_plot p = { "loss shares", NULL, 1, &pa, NULL, 640, 480, 0 };
+	const unsigned char *u;
+	const char *data;
+	size_t len;
+	eha_err err;
+	int rc;
+
+	s[0].x = s[1].x = at;
+	snprintf(marker, sizeof marker, "/tmp/ehalab_bar_pwned_%ld", (long)getpid());
+	unlink(marker);
+	snprintf(hostile, sizeof hostile, "a'; system('touch %s'); '", marker);
+	t[2].label = hostile;
+
+	p.output = path_in("bars.png");
+	rc = eha_plot_run(&p, NULL, &err);
+	data = slurp(p.output, &len);
+	u = (const unsigned char *)data;
+	tap_ok(rc == 0 && len > 1000 && !memcmp(data, "\x89PNG\r\n\x1a\n", 8),
+		"bar PNG: the PNG signature (%s, %zu bytes)", rc ? err.msg : "ok", len);
+	tap_ok(len > 24 && !memcmp(data + 12, "IHDR", 4) &&
+		((u[16] << 24) | (u[17] << 16) | (u[18] << 8) | u[19]) == 640 &&
+		((u[20] << 24) | (u[21] << 16) | (u[22] << 8) | u[23]) == 480, "bar PNG: 640 x 480 as asked");
+
+	p.output = path_in("bars.svg");
+	pa.stacked = 1;
+	rc = eha_plot_run(&p, NULL, &err);
+	data = slurp(p.output, &len);
+	{
+		const char *end = data + len;
+		int open_g = 0, close_g = 0;
+		while (end > data && (end[-1] == '\n' || end[-1] == ' '))
+			end--;
+		for (const char *q = data; (q = strstr(q, "<g")) != NULL; q += 2)
+			open_g += q[2] == ' ' || q[2] == '>';
+		for (const char *q = data; (q = strstr(q, "</g>")) != NULL; q += 4)
+			close_g++;
+		tap_ok(rc == 0 && !strncmp(data, "<?xml", 5) && strstr(data, "<svg") &&
+			end - data > 6 && !strncmp(end - 6, "</svg>", 6) && open_g > 0 && open_g == close_g,
+			"stacked bar SVG: an XML document ending in </svg>, <g> balanced (%d/%d; %s)",
+			open_g, close_g, rc ? err.msg : "ok");
+		tap_ok(strstr(data, "width=\"640\"") && strstr(data, "height=\"480\""), "bar SVG: 640 x 480");
+	}
+	has(data, ">motor<", "SVG has the category 'motor'");
+	has(data, "pump &amp; valves &lt;hydraulic", "SVG has the category with & and < escaped as XML");
+	has(data, "FPVS losses", "SVG has the legend");
+	has(data, "system(", "the hostile category is drawn as text");
+	tap_ok(!exists(marker), "the hostile category ran nothing (%s absent)", marker);
+	tap_ok(strstr(data, "<path") != NULL && count_tmp(dir) == 0, "boxes drawn; no temporary file left");
+
+	/* the text terminal (which cannot slant text: short names): the names under the bars */
+	t[2].label = "valve";
+	p.output = path_in("bars.txt");
+	rc = eha_plot_run(&p, NULL, &err);
+	data = slurp(p.output, &len);
+	tap_ok(rc == 0 && strstr(data, "motor") && strstr(data, "valve") && strstr(data, "loss shares") &&
+		strstr(data, "######"), "bar chart on the dumb terminal: names, title, boxes (%s)",
+		rc ? err.msg : "ok");
+}
+
 /* fake gnuplots: how failures are reported, and that no output is left */
 static void test_fail(void)
 {
 	static double x[200000];
-	eha_plot_series s = { "a", x, x, 200000, 0 };
-	eha_plot_panel pa = { NULL, 1, &s, NULL };
+	eha_plot_series s = { "a", x, x, 200000, EHA_PLOT_LINES };
+	eha_plot_panel pa = { .ylabel = NULL, .nseries = 1, .series = &s };
 	eha_plot p = { "t", NULL, 1, &pa, NULL, 0, 0, 0 };
 	char *stub = path_in("stub.sh");
 	eha_err err;
@@ -476,10 +657,12 @@ int main(void)
 	}
 	test_quote();
 	test_stream();
+	test_bars();
 	test_outfile();
 	test_csv();
 	test_run();
 	test_png_svg();
+	test_bars_run();
 	test_fail();
 	rm_rf(dir);
 	return tap_done();
