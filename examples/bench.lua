@@ -5,9 +5,18 @@
 -- Under `ehalab test` each case runs once, as a smoke test with checks.
 --
 --   ehalab run examples/bench.lua [RUNS]
+--   ehalab run examples/bench.lua sensitivity
 local eha = require "ehalab"
 local test = require "ehalab.test"
 local core = require "ehalab.core"
+
+-- `ehalab run examples/bench.lua sensitivity`: Yang's sensitivity study
+-- alone (Tables 21-22, both actuators, on all cores), timed by scripts/bench
+if (...) == "sensitivity" then
+  local ys = require "yang2024_study"
+  for _, model in ipairs(ys.models) do ys.sensitivity(model) end
+  return
+end
 
 local runs = tonumber((...)) or 20
 if core._testing() then runs = 1 end
@@ -74,10 +83,42 @@ print(string.format("bench: linearisation, EHA-SM at rest: %d states, %d modes",
 print(string.format("  time           min %.1f us, median %.1f us (of %d, CPU time, with the Lua result)", lin_times[1] * 1e6,
   lin_times[(nlin + 1) // 2] * 1e6, nlin))
 
+-- A 1000-run parameter sweep (issue 10): a Latin hypercube over the
+-- EHA-SM's pump displacement and controller gain, each run a short 0.2 s
+-- step of 5 mm (cheap, so that the figure is the sweep's own cost: the
+-- fork, the pipes and the JSON of each run, beside the simulation), at
+-- workers = 1 (in this process) and on all cores (one worker process per
+-- core).  Under `ehalab test`: 20 runs, as a smoke test.
+local nsweep = core._testing() and 20 or 1000
+local sm_spec = sm:spec()
+local function sweep_on(workers)
+  return eha.sweep {
+    design = "lhs", samples = nsweep, seed = 1, workers = workers, progress = false,
+    parameters = { { name = "pump.displacement", range = { 0.8 * sm_spec.pump.displacement, 1.2 * sm_spec.pump.displacement } },
+                   { name = "control.kp", range = { 0.8, 1.2 } } },
+    evaluate = function(x)
+      local r = assert(sm:with(x):step { to = "5 mm", duration = "0.2 s", dt = "1 ms" })
+      return { x_end = r:final("x"), i_peak = r:max("i_motor") }
+    end }
+end
+local sweeps = { sweep_on(1), sweep_on(0) }
+print(string.format("bench: sweep, EHA-SM, %d runs (lhs over pump.displacement and control.kp), a 0.2 s step each",
+  nsweep))
+for _, s in ipairs(sweeps) do
+  print(string.format("  workers %-6d %.3f s, %.1f runs/s, %.1f runs/s per core", s.workers, s.wall_time,
+    s.n / s.wall_time, s.n / s.wall_time / s.workers))
+end
+
 test.procedure("bench cases run and close their ledger", function(t)
   for i, r in ipairs(results) do
     t:max(string.format("BENCH-%d", i), r.name .. ": energy balance residual", math.abs(r.balance), 0.005)
   end
   t:truth("BENCH-BODE", "the sine dwell computed every frequency", bode.failed == nil or #bode.failed == 0)
   t:truth("BENCH-LIN", "the linearisation has its modes", #lin.eigen == #lin.states)
+  local a, b = sweeps[1], sweeps[2]
+  local same = a.failed == 0 and b.failed == 0 and a.id == b.id
+  for i = 1, nsweep do
+    same = same and a.runs[i].outputs.x_end == b.runs[i].outputs.x_end and a.runs[i].outputs.i_peak == b.runs[i].outputs.i_peak
+  end
+  t:truth("BENCH-SWEEP", "the sweep ran every run, the same on all cores as in one process", same)
 end)

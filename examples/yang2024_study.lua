@@ -10,6 +10,8 @@
 --   ehalab run examples/yang2024_study.lua --out DIR [quick]   (quick: fewer samples; ehalab test FILE -- quick)
 --
 -- prints every table and writes DIR/results.json:
+--   load_spectrum_rig.{cva,eha}.{a..e}: the same tests on Yang's loading rig:
+--     input_W, output_W, efficiency_pct, force_error_max_N, force_error_pct
 --   load_spectrum.{cva,eha}.{a..e}: input_W, output_W, efficiency_pct,
 --     efficiency_with_source_pct, losses_W.{term}, stages_W.{stage},
 --     tracking.{amplitude_error_mm, phase_error_rad}
@@ -95,6 +97,46 @@ local function load_spectra(model)
     end
   end
   return out, ls
+end
+
+-- Table 3 on Yang's rig (yang2024_tests.rig: a loading cylinder under PID +
+-- feedforward with Table 5's gains) instead of the prescribed force: what
+-- the prototypes met.  Ten runs, each its own actuator: on all cores through
+-- eha.sweep.
+local function rig_spectra()
+  local runs = {}
+  for _, model in ipairs(models) do
+    for _, c in ipairs(yt.spectrum) do runs[#runs + 1] = { model = model, c = c } end
+  end
+  local index = {}
+  for k = 1, #runs do index[k] = k end
+  local sw = eha.sweep { parameters = { { name = "run", values = index } }, design = "list", progress = false,
+    evaluate = function(v)
+      local run = runs[v.run]
+      local spec = run.model.mod.actuator:spec()
+      spec.rig = yt.rig(run.c.id)
+      local s = eha.actuator(spec):load_spectrum { amplitude = run.c.x0, frequency = run.c.f, load = run.c.F0,
+                                                   samples = RES.samples, workers = 1 }
+      if s.error then error(s.error, 0) end
+      local r, T = s.result, 1 / run.c.f
+      return { input = s.terms[run.model.input], output = s.output, balance = s.balance_relative,
+               force_error = math.max(r:max("F_rig_error", T, 3 * T), -r:min("F_rig_error", T, 3 * T)) }
+    end }
+  local out = {}
+  for k, run in ipairs(runs) do
+    local name, id = run.model.name, run.c.id
+    out[name] = out[name] or {}
+    local o = sw.runs[k]
+    if o.error then
+      out[name][id], out[name][id .. "_reason"] = eha.json_null, o.error
+    else
+      local x = o.outputs
+      out[name][id] = { input_W = x.input, output_W = x.output, efficiency_pct = 100 * x.output / x.input,
+                        force_error_max_N = x.force_error, force_error_pct = 100 * x.force_error / run.c.F0,
+                        energy_balance_relative = x.balance }
+    end
+  end
+  return out
 end
 
 -- Table 4: open-loop steps of the drive's ideal command (D w = A v; the valve's orifice law)
@@ -262,8 +304,9 @@ local evaluate = {
 
 local function sensitivity(model)
   local spec = SENS[model.name]
+  -- every point a steady run: on all cores (eha.sensitivity's workers are eha.sweep's)
   local s = eha.sensitivity { parameters = spec.parameters, samples = RES.sens_samples, conditions = RES.temperatures,
-                              evaluate = evaluate[model.name] }
+                              evaluate = evaluate[model.name], workers = 0 }
   local out = {}
   for p in pairs(spec.parameters) do
     out[p] = { mean = s.total_loss[p].mean, std = s.total_loss[p].std, outputs = {} }
@@ -278,14 +321,19 @@ local function study()
                     calibrated = yeha.calibrated and ycva.calibrated, quick = quick,
                     source = "ehalab predictions; calibrated on condition (a) only (examples/yang2024_calibration.lua)" }
   local raw = {}
+  -- the sensitivity first: its points run in forked workers, which are cheapest to fork while the
+  -- heap is small (the other studies keep their runs' samples for the report)
   for _, model in ipairs(models) do
-    local r = {}
+    raw[model.name] = {}
+    results.sensitivity[model.name], raw[model.name].sens = sensitivity(model)
+  end
+  results.load_spectrum_rig = rig_spectra()
+  for _, model in ipairs(models) do
+    local r = raw[model.name]
     results.load_spectrum[model.name], r.ls = load_spectra(model)
     results.velocity_step[model.name], r.vs = velocity_steps(model)
     results.holding[model.name], r.hold, r.hold_source = holding(model)
     results.mission[model.name], r.mission = mission(model)
-    results.sensitivity[model.name], r.sens = sensitivity(model)
-    raw[model.name] = r
   end
   return results, raw
 end
@@ -317,6 +365,19 @@ local function print_tables(res)
                         model.name:upper(), model.source.name, 100 * eta_source(model)))
     print(eha.text_table { header = { "test", "input", "output", "efficiency", "with source", "amplitude error",
                                      "phase error", "losses (W)" }, rows = rows })
+    print("")
+    rows = {}
+    for _, c in ipairs(yt.spectrum) do
+      local o, ideal = res.load_spectrum_rig[model.name][c.id], res.load_spectrum[model.name][c.id]
+      rows[#rows + 1] = o == eha.json_null and { c.id, "-", "-", "-", "-", res.load_spectrum_rig[model.name][c.id .. "_reason"] }
+        or { c.id, string.format("%.1f W", o.input_W), string.format("%.1f W", o.output_W),
+             string.format("%.1f %%", o.efficiency_pct), string.format("%.0f N (%.2f %%)", o.force_error_max_N, o.force_error_pct),
+             ideal ~= eha.json_null and string.format("%+.1f W", o.output_W - ideal.output_W) or "-" }
+    end
+    print(string.format("%s load spectra on Yang's rig (Tables 5 and 12: PID + feedforward on the loading cylinder):",
+                        model.name:upper()))
+    print(eha.text_table { header = { "test", "input", "output", "efficiency", "largest force error",
+                                     "output against the prescribed force" }, rows = rows })
     print("")
     rows = {}
     local definition
@@ -427,6 +488,16 @@ local function write_report(res, raw)
                             o.tracking.amplitude_error_mm, o.tracking.phase_error_rad, o.note or "" }
       end
     end
+    local rig_rows = {}
+    for _, c in ipairs(yt.spectrum) do
+      local o = res.load_spectrum_rig[model.name][c.id]
+      rig_rows[#rig_rows + 1] = o == eha.json_null and { c.id, res.load_spectrum_rig[model.name][c.id .. "_reason"] }
+        or { c.id, o.input_W, o.output_W, o.efficiency_pct, o.force_error_max_N, o.force_error_pct }
+    end
+    rep:table { id = model.name .. "-load-spectra-rig", caption = N .. " load spectra on Yang's rig (PID + feedforward, Table 5)",
+                header = { "test", "input", "output", "efficiency", "largest force error", "of F0" },
+                units = { nil, "W", "W", "%", "N", "%" }, format = { nil, "%.1f", "%.1f", "%.1f", "%.0f", "%.2f" },
+                rows = rig_rows }
     rep:table { id = model.name .. "-load-spectra", caption = N .. " load spectra, means over two periods after the first",
                 header = { "test", "input", "output", "efficiency", "with source", "amplitude error", "phase error", "note" },
                 units = { nil, "W", "W", "%", "%", "mm", "rad" }, format = { nil, "%.1f", "%.1f", "%.1f", "%.1f", "%.3f", "%.3f" },
@@ -546,7 +617,8 @@ local function write_report(res, raw)
   return rep:write()
 end
 
-local M = { study = study, print_tables = print_tables, write_report = write_report, models = models }
+local M = { study = study, print_tables = print_tables, write_report = write_report, models = models,
+            sensitivity = sensitivity }
 if ... == "yang2024_study" then return M end
 
 test.procedure("Yang 2024: blind predictions with the actuators calibrated on (a)", function(t)
@@ -598,6 +670,19 @@ test.procedure("Yang 2024: blind predictions with the actuators calibrated on (a
       local lo, hi = math.huge, -math.huge
       for _, l in ipairs(losses) do lo, hi = math.min(lo, l), math.max(hi, l) end
       t:max("YS-HOLD-FLAT", "the CVA's holding loss with its EDP: spread (max - min) / max", (hi - lo) / hi, 0.1)
+    end
+    for _, c in ipairs(yt.spectrum) do
+      local o = res.load_spectrum_rig[model.name][c.id]
+      local tag = model.name:upper() .. "-" .. c.id
+      t:truth("YS-RIG-RUN-" .. tag, "load spectrum " .. tag .. " on the rig ran", o ~= eha.json_null,
+              res.load_spectrum_rig[model.name][c.id .. "_reason"])
+      if o ~= eha.json_null then
+        t:max("YS-RIG-BAL-" .. tag, "energy balance on the rig, " .. tag, math.abs(o.energy_balance_relative), 1e-4)
+        -- Table 5's gains hold the force within 1.5 % of its amplitude where the actuator follows ((e): the EHA does not)
+        if c.id ~= "e" then
+          t:max("YS-RIG-FORCE-" .. tag, "the rig's largest force error, % of F0, " .. tag, o.force_error_pct, 1.5)
+        end
+      end
     end
     local m = r.mission
     t:truth("YS-MISSION-" .. model.name:upper(), model.name:upper() .. " mission ran", m.error == nil, m.error)

@@ -28,6 +28,30 @@ M.steps = {
 -- the velocity steps are commanded at this time (the procedures run 0.1 s at v0 first)
 M.step_at = 0.1
 
+-- Yang's loading rig (section 3, Fig 8): a double-rod loading cylinder
+-- with its own servo valve, force closed by PID + velocity feedforward.
+-- Table 12: piston 100 mm, rod 63 mm, stroke 300 mm, valve 45 L/min with a
+-- response time <= 10 ms.  Table 5's loading-platform gains per test, read
+-- in V/kN, V/(kN s), V s/kN and V per mm/s against a 10 V valve (rig.h
+-- shows why these units: kf opens the valve for exactly the flow the
+-- chambers need to follow the rod).  Not given, chosen: the supply
+-- 31.5 MPa, the pressure at which the rig reaches Table 12's 150 kN; each
+-- chamber the half stroke's 0.71 L plus 0.1 L of hose; the spool's first-
+-- order lag 4.3 ms, 90 % of a step in the valve's 10 ms.
+local RIG_GAINS = {
+  a = { kp = 10, ki = 3.5, kd = 0.1, kf = 0.063 }, b = { kp = 10, ki = 4.2, kd = 0.12, kf = 0.082 },
+  c = { kp = 12, ki = 4.4, kd = 0.15, kf = 0.09 }, d = { kp = 12, ki = 4.4, kd = 0.15, kf = 0.09 },
+  e = { kp = 15, ki = 5.2, kd = 0.2, kf = 0.11 },
+}
+function M.rig(id)
+  local eha = require "ehalab"
+  local g = assert(RIG_GAINS[id], "no rig gains for test " .. tostring(id))
+  local area = math.pi / 4 * (0.1 ^ 2 - 0.063 ^ 2)
+  return eha.rig { area = area, volume = area * 0.15 + 1e-4, supply_pressure = "31.5 MPa", rated_flow = "45 L/min",
+                   time_constant = "4.3 ms", kp = g.kp .. " V/kN", ki = g.ki .. " V/(kN*s)", kd = g.kd .. " V*s/kN",
+                   kf = g.kf .. " V*s/mm" }
+end
+
 -- largest |x - x_ref| from t_from on (the last period of a load-spectrum run)
 function M.tracking_error(r, t_from)
   local err = 0

@@ -17,6 +17,7 @@
 
 #include "lua/sandbox.h"
 #include "plot/outfile.h"
+#include "study/sweep.h"
 #include "tui/tui.h"
 
 static volatile sig_atomic_t g_abort;
@@ -26,6 +27,7 @@ static const char usage_text[] =
 	"usage: ehalab [OPTIONS] [tui [FILE.lua]]\n"
 	"       ehalab [OPTIONS] run FILE.lua [ARGS...]\n"
 	"       ehalab [OPTIONS] test FILE.lua... [--junit FILE]\n"
+	"       ehalab merge -o OUT.json PART.json...\n"
 	"       ehalab --help | --version\n"
 	"\n"
 	"ehalab, a terminal workbench for electro-hydrostatic actuators: actuators and\n"
@@ -39,6 +41,8 @@ static const char usage_text[] =
 	"                      procedures it registers run at its end (PASS/FAIL lines);\n"
 	"                      ehalab's options may follow FILE (all after -- are ARGS)\n"
 	"  test FILE...        run the test procedures of each file; TAP on stdout\n"
+	"  merge -o OUT PART...  join the JSON files of a sweep's shards (--shard) into\n"
+	"                      OUT and its CSV (ehalab merge --help)\n"
 	"\n"
 	"options:\n"
 	"  --out DIR           folder for the files scripts write (default: .)\n"
@@ -47,11 +51,28 @@ static const char usage_text[] =
 	"  --time-limit SEC    stop a script after SEC seconds of wall time (default 600, 0: none)\n"
 	"  --memory-limit MB   stop a script that allocates more than MB MiB (default 2048, 0: none)\n"
 	"  --plot-dump         write gnuplot command streams to stdout instead of running gnuplot\n"
+	"  --shard K/N         run and test: every eha.sweep evaluates only the runs i with\n"
+	"                      (i-1) mod N = K-1 (ehalab merge joins the parts)\n"
 	"  -h, --help          this text\n"
 	"  -V, --version       the version\n"
 	"\n"
 	"exit status: 0 all good, 1 a check failed or a simulation did not finish,\n"
 	"2 usage or script error, 130 interrupted.  See ehalab(1) and ehalab-lua(7).\n";
+
+static const char merge_usage[] =
+	"usage: ehalab merge -o OUT.json PART.json...\n"
+	"\n"
+	"Join the parts of one sweep, each written by sweep:write_json under\n"
+	"ehalab --shard K/N (K = 1..N, every K once), into OUT.json and the CSV\n"
+	"beside it (OUT.csv: .json replaced, or .csv appended): byte for byte the\n"
+	"files the sweep writes when it runs in one piece.  The parts must have\n"
+	"the same id (design, parameters, samples, seed) and the same N.\n"
+	"Nothing is written unless every check holds.\n"
+	"\n"
+	"  -o, --output FILE   the merged JSON (required)\n"
+	"  -h, --help          this text\n"
+	"\n"
+	"exit status: 0 merged, 2 a usage error or parts that do not make one sweep.\n";
 
 static void on_sigint(int sig)
 {
@@ -152,6 +173,13 @@ static int parse_option_as(cli *c, int argc, char **argv, int *i, int strict)
 		if (parse_number(a, val, 0, 1e7, &v) < 0)
 			return -1;
 		c->lua.time_limit = v;
+		(*i)++;
+	} else if (strcmp(a, "--shard") == 0) {
+		eha_err err;
+		if (eha_sweep_parse_shard(val, &c->lua.shard_k, &c->lua.shard_n, &err) < 0) {
+			fprintf(stderr, "ehalab: %s\n", err.msg);
+			return -1;
+		}
 		(*i)++;
 	} else if (strcmp(a, "--memory-limit") == 0) {
 		if (parse_number(a, val, 0, 1 << 20, &v) < 0)
@@ -342,6 +370,105 @@ static int cmd_tui(cli *c, const char *script)
 	return tui_main(&o);
 }
 
+/* OUT.json -> OUT.csv; another name gets ".csv" appended */
+static void csv_beside(const char *json, char *out, size_t n)
+{
+	size_t len = strlen(json);
+	if (len > 5 && strcmp(json + len - 5, ".json") == 0)
+		snprintf(out, n, "%.*s.csv", (int)(len - 5), json);
+	else
+		snprintf(out, n, "%s.csv", json);
+}
+
+/*
+** `ehalab merge -o OUT.json PART.json...`: the shards of one sweep into the
+** files the unsharded sweep writes (study/sweep.c checks and joins them).
+** Writes only OUT and the CSV beside it, and only when every part fits.
+*/
+static int cmd_merge(int argc, char **argv)
+{
+	const char *out = NULL;
+	char **files = calloc((size_t)argc + 1, sizeof *files);
+	int nfiles = 0, status = 2;
+	if (files == NULL)
+		return report_error("out of memory"), 2;
+	for (int i = 0; i < argc; i++) {
+		const char *a = argv[i];
+		if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+			fputs(merge_usage, stdout);
+			free(files);
+			return 0;
+		}
+		if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) {
+			if (i + 1 >= argc) {
+				free(files);
+				return usage_error("merge: %s needs the name of the merged JSON file", a);
+			}
+			out = argv[++i];
+		} else if (a[0] == '-' && a[1] != '\0') {
+			free(files);
+			return usage_error("merge: unknown option '%s' (ehalab merge --help)", a);
+		} else
+			files[nfiles++] = argv[i];
+	}
+	if (out == NULL || nfiles == 0) {
+		free(files);
+		return usage_error("%s", "merge needs -o OUT.json and at least one part: ehalab merge -o OUT.json PART.json...");
+	}
+	eha_sweep *parts = calloc((size_t)nfiles, sizeof *parts), merged = { 0 };
+	eha_err err;
+	char csv[PATH_MAX + 8];
+	if (parts == NULL) {
+		free(files);
+		return report_error("out of memory"), 2;
+	}
+	int i;
+	for (i = 0; i < nfiles; i++) {
+		json_error_t jerr;
+		json_t *j = json_load_file(files[i], 0, &jerr);
+		if (j == NULL) {
+			fprintf(stderr, "ehalab: merge: cannot read %s: %s (line %d)\n", files[i], jerr.text, jerr.line);
+			goto done;
+		}
+		int rc = eha_sweep_from_json(&parts[i], j, files[i], &err);
+		json_decref(j);
+		if (rc < 0) {
+			fprintf(stderr, "ehalab: merge: %s\n", err.msg);
+			goto done;
+		}
+	}
+	if (eha_sweep_merge(&merged, parts, nfiles, (const char *const *)files, &err) < 0) {
+		report_error(err.msg);
+		goto done;
+	}
+	csv_beside(out, csv, sizeof csv);
+	/* the folder of -o, as --out DIR is made: only now that every part fits */
+	char dir[PATH_MAX];
+	snprintf(dir, sizeof dir, "%s", out);
+	char *slash = strrchr(dir, '/');
+	if (slash != NULL && slash != dir) {
+		*slash = '\0';
+		if (eha_mkdir_p(dir, &err) < 0) {
+			fprintf(stderr, "ehalab: merge: %s\n", err.msg);
+			goto done;
+		}
+	}
+	if (eha_sweep_write_json(&merged, out, &err) < 0 || eha_sweep_write_csv(&merged, csv, &err) < 0) {
+		fprintf(stderr, "ehalab: merge: %s\n", err.msg);
+		goto done;
+	}
+	printf("merged %d parts of sweep %s: %ld runs, %ld failed -> %s, %s\n", nfiles, merged.id, merged.n,
+	       merged.failed, out, csv);
+	status = 0;
+done:
+	for (int k = 0; k < nfiles; k++)
+		eha_sweep_free(&parts[k]);
+	eha_sweep_free(&merged);
+	free(parts);
+	free(files);
+	return status;
+}
+
 int main(int argc, char **argv)
 {
 	cli c = { 0 };
@@ -389,8 +516,13 @@ int main(int argc, char **argv)
 		}
 		if (script && access(script, R_OK) != 0)
 			return usage_error("tui: cannot read the script '%s'", script);
+		if (c.lua.shard_n > 0)
+			return usage_error("%s", "--shard applies to run and test, not to the workbench");
 		return cmd_tui(&c, script);
 	}
+
+	if (strcmp(cmd, "merge") == 0)
+		return cmd_merge(argc - i, argv + i);
 
 	struct sigaction sa = { 0 };
 	sa.sa_handler = on_sigint;
@@ -442,5 +574,5 @@ int main(int argc, char **argv)
 		int st = cmd_test(&c, nfiles, files);
 		return g_abort ? 130 : st;
 	}
-	return usage_error("unknown command '%s' (commands: tui, run, test)", cmd);
+	return usage_error("unknown command '%s' (commands: tui, run, test, merge)", cmd);
 }

@@ -5,13 +5,10 @@
 . "$(dirname "$0")/lib.sh"
 cp "$TOP"/examples/*.lua "$TOP/tests/lua/sensitivity.lua" "$T/"
 cd "$T" || exit 1
-start=$(date +%s)
 run "$EHALAB" test sensitivity.lua
-elapsed=$(( $(date +%s) - start ))
 printf '%s\n' "$OUT" | grep -E '^(not )?ok ' | sed 's/^\(not \)\{0,1\}ok [0-9]* - /&sensitivity.lua: /' | while read -r line; do echo "# $line"; done
 is "$RC" 0 "sensitivity.lua: every check passes${ERR:+ ($ERR)}"
 n=$(printf '%s\n' "$OUT" | grep -c '^ok ')
-[ "$n" -ge 35 ]; ok $? "sensitivity.lua: at least 35 checks passed ($n)"
+[ "$n" -ge 41 ]; ok $? "sensitivity.lua: at least 41 checks passed ($n)"
 unlike "$OUT" "not ok" "sensitivity.lua: no check fails"
-[ "$elapsed" -lt 10 ]; ok $? "sensitivity.lua: under 10 s (${elapsed} s)"
 done_testing

@@ -9,6 +9,6 @@ run "$EHALAB" test studies.lua
 printf '%s\n' "$OUT" | grep -E '^(not )?ok ' | sed 's/^\(not \)\{0,1\}ok [0-9]* - /&studies.lua: /' | while read -r line; do echo "# $line"; done
 is "$RC" 0 "studies.lua: every check passes${ERR:+ ($ERR)}"
 n=$(printf '%s\n' "$OUT" | grep -c '^ok ')
-[ "$n" -ge 65 ]; ok $? "studies.lua: at least 65 checks passed ($n)"
+[ "$n" -ge 81 ]; ok $? "studies.lua: at least 81 checks passed ($n)"
 unlike "$OUT" "not ok" "studies.lua: no check fails"
 done_testing

@@ -33,7 +33,7 @@ perl -MJSON::PP -e '
 ok $? "results.json has every key of issue 10 item 8, each a number"
 [ -s out/yang2024_study.md ]; ok $? "the report's Markdown is written"
 n=$(ls out/yang2024_study-*.csv 2>/dev/null | wc -l)
-[ "$n" -eq 9 ]; ok $? "a CSV per table: 9 ($n)"
+[ "$n" -eq 11 ]; ok $? "a CSV per table: 11 ($n)"
 for fig in eha-tracking-a cva-tracking-e eha-loss-shares cva-loss-shares holding eha-sensitivity cva-sensitivity \
            eha-mission-losses cva-mission-losses; do
 	sig=$(head -c 8 "out/yang2024_study-$fig.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')

@@ -11,7 +11,7 @@ end
 M.test = require "ehalab.test"
 
 -- mission(act, spec): efficiency and losses over a mission profile (ehalab/study.lua)
-function M.mission(act, spec) return require("ehalab.study").mission(act, spec) end
+M.mission = require("ehalab.study").mission
 
 -- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
 function M.format(value, unit, digits)

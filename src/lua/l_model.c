@@ -654,6 +654,7 @@ static const slot_spec slots[] = {
 	{ "damper", "damper", "damper", 0, "damper", NULL },
 	{ "control", "control", NULL, 1, NULL, NULL },
 	{ "accumulator", "accumulator", "accumulator", 0, "accumulator", NULL },
+	{ "rig", "rig", "rig", 0, "rig", NULL },
 };
 
 /* the constructors a slot takes, from the registry: "eha.motor.lag2{...}, .dc{...} or .pmsm{...}" */
@@ -732,7 +733,7 @@ static int read_slot(lua_State *L, int norm, const char *slot, const eha_compone
 
 static const char *const actuator_fields[] = {
 	"architecture", "fluid", "motor", "pump", "cylinder", "load", "relief", "check", "shuttle", "reservoir",
-	"damper", "control", "accumulator", "motor_speed", NULL
+	"damper", "control", "accumulator", "motor_speed", "rig", NULL
 };
 
 /* refuse a field the architecture does not take, suggesting the nearest */
@@ -798,6 +799,7 @@ static void read_rod(lua_State *L, int norm, lx_actuator *a, eha_rod *rod)
 	read_slot(L, norm, "cylinder", &eha_cylinder_desc, &rod->cyl);
 	read_slot(L, norm, "load", &eha_load_desc, &rod->load);
 	rod->has_damper = read_slot(L, norm, "damper", &eha_damper_desc, &rod->damper);
+	rod->has_rig = read_slot(L, norm, "rig", &eha_rig_desc, &rod->rig);
 	read_friction(L, norm, a, rod);
 }
 
@@ -992,11 +994,12 @@ static const slot_spec cva_slots[] = {
 	{ "reservoir", "reservoir", "reservoir", 1, "reservoir", NULL },
 	{ "damper", "damper", "damper", 0, "damper", NULL },
 	{ "control", "control", NULL, 0, NULL, NULL },
+	{ "rig", "rig", "rig", 0, "rig", NULL },
 };
 
 static const char *const cva_fields[] = {
 	"architecture", "fluid", "supply", "pressure_line", "return_line", "valve", "cylinder", "load", "reservoir",
-	"damper", "control", "port_volume", NULL
+	"damper", "control", "port_volume", "rig", NULL
 };
 
 /*

@@ -114,7 +114,72 @@ static int read_conditions(lua_State *L, int c)
 	return n;
 }
 
-static const char *const opts_known[] = { "parameters", "samples", "evaluate", "conditions", NULL };
+static const char *const opts_known[] = { "parameters", "samples", "evaluate", "conditions", "workers", NULL };
+
+/*
+** With workers: the study's points go to eha.sweep (l_sweep.c) first, a
+** list design over their numbers, each evaluated in a worker process; the
+** study then reads their outputs in its own order instead of calling
+** evaluate, so that the indices are the same bit for bit.  The sweep's
+** evaluate is this closure: upvalue 1 the user's evaluate, 2 the points
+** (k -> { values, condition }), 3 whether there are conditions.
+*/
+static int point_evaluate(lua_State *L)
+{
+	lua_getfield(L, 1, "point");
+	lua_Integer k = lua_tointeger(L, -1);
+	lua_pushvalue(L, lua_upvalueindex(1));
+	lua_rawgeti(L, lua_upvalueindex(2), k);
+	int pt = lua_gettop(L);
+	lua_rawgeti(L, pt, 1);
+	int nargs = 1;
+	if (lua_toboolean(L, lua_upvalueindex(3))) {
+		lua_rawgeti(L, pt, 2);
+		nargs = 2;
+	}
+	lua_remove(L, pt);
+	lua_call(L, nargs, 1);
+	return 1;
+}
+
+/* the sweep of the points at idx (k -> { values, condition }) on workers; its runs table pushed */
+static void sweep_points(lua_State *L, int points, int evaluate, int has_cond, lua_Integer workers)
+{
+	points = lua_absindex(L, points);
+	lua_Integer np = luaL_len(L, points);
+	lua_getfield(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+	lua_getfield(L, -1, "ehalab.core");
+	lua_getfield(L, -1, "sweep");
+	lua_replace(L, -3);
+	lua_pop(L, 1);                                 /* core.sweep */
+	lua_createtable(L, 0, 5);
+	lua_createtable(L, 1, 0);
+	lua_createtable(L, 0, 2);
+	lua_pushliteral(L, "point");
+	lua_setfield(L, -2, "name");
+	lua_createtable(L, (int)np, 0);
+	for (lua_Integer k = 1; k <= np; k++) {
+		lua_pushinteger(L, k);
+		lua_rawseti(L, -2, k);
+	}
+	lua_setfield(L, -2, "values");
+	lua_rawseti(L, -2, 1);
+	lua_setfield(L, -2, "parameters");
+	lua_pushliteral(L, "list");
+	lua_setfield(L, -2, "design");
+	lua_pushinteger(L, workers);
+	lua_setfield(L, -2, "workers");
+	lua_pushboolean(L, 0);
+	lua_setfield(L, -2, "progress");
+	lua_pushvalue(L, evaluate);
+	lua_pushvalue(L, points);
+	lua_pushboolean(L, has_cond);
+	lua_pushcclosure(L, point_evaluate, 3);
+	lua_setfield(L, -2, "evaluate");
+	lua_call(L, 1, 1);
+	lua_getfield(L, -1, "runs");
+	lua_remove(L, -2);
+}
 
 static int l_sensitivity(lua_State *L)
 {
@@ -150,28 +215,74 @@ static int l_sensitivity(lua_State *L)
 		m = read_conditions(L, 6);
 		has_cond = 1;
 	}
+	lua_Integer workers = 1;
+	if (lua_getfield(L, 1, "workers") != LUA_TNIL) {
+		if (!lua_isinteger(L, -1) || lua_tointeger(L, -1) < 0 || lua_tointeger(L, -1) > 1024)
+			return lx_error(L, "sensitivity: workers = %s must be a whole number, 0 (one per core) .. 1024",
+			                luaL_tolstring(L, -1, NULL));
+		workers = lua_tointeger(L, -1);
+	}
+	lua_pop(L, 1);
+	/* with workers, every point evaluated first on them: runs[k] at 7 */
+	if (workers != 1) {
+		lua_createtable(L, m * np * n, 0);
+		int pts = lua_gettop(L), count = 0;
+		for (int c = 0; c < m; c++)
+			for (int i = 0; i < np; i++)
+				for (int k = 0; k < n; k++) {
+					lua_createtable(L, 2, 0);
+					lua_createtable(L, 0, np);
+					double xk = eha_sens_value(par[i].lo, par[i].hi, k, n);
+					for (int j = 0; j < np; j++) {
+						lua_pushnumber(L, j == i ? xk : 0.5 * (par[j].lo + par[j].hi));
+						lua_setfield(L, -2, par[j].name);
+					}
+					lua_rawseti(L, -2, 1);
+					if (has_cond) {
+						lua_rawgeti(L, 6, c + 1);
+						lua_rawseti(L, -2, 2);
+					}
+					lua_rawseti(L, pts, ++count);
+				}
+		sweep_points(L, pts, 5, has_cond, workers);
+		lua_remove(L, pts);
+	} else
+		lua_pushnil(L);                                           /* 7 */
+	const int swept = workers != 1;
+	int point = 0;
 
-	/* the outputs: names (sorted) from the first evaluation, kept in a table at 7 */
-	lua_newtable(L);                                              /* 7: names, 1..nout */
-	lua_pushnil(L);                                               /* 8: y, once the outputs are known */
+	/* the outputs: names (sorted) from the first evaluation, kept in a table at 8 */
+	lua_newtable(L);                                              /* 8: names, 1..nout */
+	lua_pushnil(L);                                               /* 9: y, once the outputs are known */
 	int nout = 0;
 	double *y = NULL;                                             /* [c][i][o][k] */
 	for (int c = 0; c < m; c++) {
 		for (int i = 0; i < np; i++) {
 			for (int k = 0; k < n; k++) {
-				lua_pushvalue(L, 5);
-				lua_createtable(L, 0, np);
 				double xk = eha_sens_value(par[i].lo, par[i].hi, k, n);
-				for (int j = 0; j < np; j++) {
-					lua_pushnumber(L, j == i ? xk : 0.5 * (par[j].lo + par[j].hi));
-					lua_setfield(L, -2, par[j].name);
+				point++;
+				if (swept) {
+					/* the worker's answer: its outputs, or what evaluate raised there */
+					lua_rawgeti(L, 7, point);
+					if (lua_getfield(L, -1, "error") != LUA_TNIL)
+						return lua_error(L);
+					lua_pop(L, 1);
+					lua_getfield(L, -1, "outputs");
+					lua_remove(L, -2);
+				} else {
+					lua_pushvalue(L, 5);
+					lua_createtable(L, 0, np);
+					for (int j = 0; j < np; j++) {
+						lua_pushnumber(L, j == i ? xk : 0.5 * (par[j].lo + par[j].hi));
+						lua_setfield(L, -2, par[j].name);
+					}
+					int nargs = 1;
+					if (has_cond) {
+						lua_rawgeti(L, 6, c + 1);
+						nargs = 2;
+					}
+					lua_call(L, nargs, 1);
 				}
-				int nargs = 1;
-				if (has_cond) {
-					lua_rawgeti(L, 6, c + 1);
-					nargs = 2;
-				}
-				lua_call(L, nargs, 1);
 				int r = lua_gettop(L);
 				char at[320];
 				if (has_cond)
@@ -203,15 +314,15 @@ static int l_sensitivity(lua_State *L)
 					qsort(names, (size_t)count, sizeof *names, compare_names);
 					for (q = 0; q < count; q++) {
 						lua_pushstring(L, names[q]);
-						lua_rawseti(L, 7, q + 1);
+						lua_rawseti(L, 8, q + 1);
 					}
 					lua_pop(L, 1);
 					nout = count;
 					y = lua_newuserdatauv(L, sizeof(double) * (size_t)m * (size_t)np * (size_t)nout * (size_t)n, 0);
-					lua_replace(L, 8);
+					lua_replace(L, 9);
 				}
 				for (int o = 0; o < nout; o++) {
-					lua_rawgeti(L, 7, o + 1);
+					lua_rawgeti(L, 8, o + 1);
 					const char *name = lua_tostring(L, -1);
 					int t = lua_rawget(L, r);
 					if (t == LUA_TNIL)
@@ -233,7 +344,7 @@ static int l_sensitivity(lua_State *L)
 						lua_pop(L, 1);
 						int known = 0;
 						for (int o = 0; o < nout && !known; o++) {
-							lua_rawgeti(L, 7, o + 1);
+							lua_rawgeti(L, 8, o + 1);
 							known = lua_rawequal(L, -1, -2);
 							lua_pop(L, 1);
 						}
@@ -242,16 +353,16 @@ static int l_sensitivity(lua_State *L)
 							                "(the first point did not)", lua_tostring(L, -1), at);
 					}
 				}
-				lua_settop(L, 8);
+				lua_settop(L, 9);
 			}
 		}
 	}
 
 	/* the indices */
-	double *s = lua_newuserdatauv(L, sizeof(double) * (size_t)m, 0);   /* 9 */
-	lua_createtable(L, 0, nout);                                        /* 10: the result */
+	double *s = lua_newuserdatauv(L, sizeof(double) * (size_t)m, 0);   /* 10 */
+	lua_createtable(L, 0, nout);                                        /* 11: the result */
 	for (int o = 0; o < nout; o++) {
-		lua_rawgeti(L, 7, o + 1);
+		lua_rawgeti(L, 8, o + 1);
 		const char *oname = lua_tostring(L, -1);
 		lua_createtable(L, 0, np);
 		for (int i = 0; i < np; i++) {
@@ -281,7 +392,7 @@ static int l_sensitivity(lua_State *L)
 			lua_setfield(L, -2, "per_condition");
 			lua_setfield(L, -2, par[i].name);
 		}
-		lua_setfield(L, 10, oname);
+		lua_setfield(L, 11, oname);
 		lua_pop(L, 1);
 	}
 	return 1;

@@ -45,6 +45,7 @@ typedef struct eha_lua_opts {
 	int (*progress)(void *user, const struct eha_result *r);
 	void *ui_user;
 	double progress_every;
+	int shard_k, shard_n;      /* --shard K/N: eha.sweep evaluates only its share (0, 0: all) */
 } eha_lua_opts;
 
 typedef struct eha_lua_ctx {
@@ -127,6 +128,7 @@ void lx_open_output(lua_State *L);       /* core.write_text, write_json, json_en
 void lx_open_input(lua_State *L);        /* core.read_csv */
 void lx_open_fit(lua_State *L);          /* core.fit and the Fit metatable */
 void lx_open_sensitivity(lua_State *L);  /* core.sensitivity */
+void lx_open_sweep(lua_State *L);        /* core.sweep and the Sweep metatable */
 
 /* push the columns of a CSV file read as eha.read_csv does (the script's
    folder, then the current folder; sandboxed: no absolute path, no "..");

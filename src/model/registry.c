@@ -20,6 +20,7 @@
 #include "model/motor_pmsm.h"
 #include "model/pump.h"
 #include "model/pump_gear.h"
+#include "model/rig.h"
 #include "model/servovalve.h"
 #include "model/supply.h"
 #include "model/valve.h"
@@ -55,6 +56,7 @@ const eha_component_desc *const eha_registry[] = {
 	&eha_pi_desc,
 	&eha_pid_desc,
 	&eha_ctrl_lua_desc,
+	&eha_rig_desc,
 };
 
 const int eha_registry_count = (int)(sizeof eha_registry / sizeof eha_registry[0]);

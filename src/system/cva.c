@@ -42,7 +42,7 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, NFULL };
+enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, RIG, NFULL = RIG + EHA_RIG_NSTATES };
 
 static const eha_channel states[NFULL] = {
 	[X] = { "x", "m", "rod position" },
@@ -56,11 +56,13 @@ static const eha_channel states[NFULL] = {
 	[XVD] = { "x_spool_rate", "m/s", "spool velocity (second-order spool)" },
 	[Z] = { "z", "m", "LuGre bristle deflection" },
 	[XI] = { "error_integral", "m s", "integral of the position error" },
+	[RIG] = EHA_ROD_RIG_STATES,        /* RIG .. RIG + EHA_RIG_NSTATES - 1 */
 };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_UVALVE, O_XSPOOL,
        O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, O_GASA, O_GASB, O_GASP, O_GAST, O_GASS, NOUT };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, O_GASA, O_GASB, O_GASP, O_GAST, O_GASS, O_RIG,
+       NOUT = O_RIG + EHA_ROD_RIG_NCHANNELS };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = EHA_ROD_CH_XREF,
@@ -95,6 +97,7 @@ static const eha_channel outputs[NOUT] = {
 	[O_GASP] = { "gas_P", "1", "free gas and vapour per liquid volume at valve port P" },
 	[O_GAST] = { "gas_T", "1", "free gas and vapour per liquid volume at valve port T" },
 	[O_GASS] = { "gas_S", "1", "free gas and vapour per liquid volume of the supply volume" },
+	[O_RIG] = EHA_ROD_RIG_CHANNELS,    /* O_RIG .. */
 };
 
 enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEAK, P_CLEAK, P_CEXT,
@@ -218,6 +221,8 @@ static void cva_tolerances(const eha_system *s, double *nominal)
 	full[XVD] = 100.0 * xs;         /* 1/s times the stroke */
 	full[Z] = 1e-4;                 /* m: bristles deflect ~1e-4 m */
 	full[XI] = 1e-3 * stroke;       /* m s */
+	if (a->rod.has_rig)
+		eha_rig_nominal(&a->rod.rig, &full[RIG]);
 	compress(a, full, nominal);
 }
 
@@ -340,6 +345,8 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	full[PP] = pp;
 	full[PT] = pt;
 	full[PS] = ps;
+	if (a->rod.has_rig)            /* the rig at rest holding its command, the load the chambers carry */
+		eha_rig_rest(&a->rod.rig, f_ext, &full[RIG]);
 	eha_rod_reset(&a->rod);
 	s->u_hold = 0.0;
 	compress(a, full, y);
@@ -398,7 +405,10 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		return 1;
 
 	/* forces (N) */
-	double f_ext = eha_system_load(s, t, x, v);
+	double f_ext = eha_rod_external(&a->rod, s, t, x, v, &Y[RIG]);
+	eha_rig_out ro = { 0 };
+	if (a->rod.has_rig)
+		eha_rod_rig_rates(&a->rod, s, beta, t, x, v, &Y[RIG], &D_[RIG], &ro);
 	if (s->fn_failed)
 		return -1;
 	eha_rod_forces rf;
@@ -480,6 +490,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_GASP] = gas[2];
 		full[O_GAST] = gas[3];
 		full[O_GASS] = has_supply_state(a) ? gas[4] : 0.0;
+		eha_rod_rig_outputs(&ro, &full[O_RIG]);
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
 	}
@@ -489,7 +500,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 static double drive_at_rest(eha_cva *a, double t, const double *Y)
 {
 	double x = Y[X];
-	return eha_rod_drive_at_rest(&a->rod, x, Y[PA], Y[PB], eha_system_load(&a->base, t, x, 0.0));
+	return eha_rod_drive_at_rest(&a->rod, x, Y[PA], Y[PB], eha_rod_external(&a->rod, &a->base, t, x, 0.0, &Y[RIG]));
 }
 
 static int cva_roots(eha_system *s, double t, const double *y, double *g)
@@ -530,11 +541,12 @@ static const void *cva_component(const eha_system *s, const char *slot, const eh
 		{ "viscosity", &eha_viscosity_desc, &a->viscosity },
 		{ "pressure_line", &eha_line_desc, &a->pressure_line },
 		{ "return_line", &eha_line_desc, &a->return_line },
+		{ "rig", a->rod.has_rig ? &eha_rig_desc : NULL, &a->rod.rig },
 	};
 	for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
 		if (strcmp(parts[i].slot, slot) == 0) {
 			*kind = parts[i].kind;
-			return parts[i].obj;
+			return parts[i].kind ? parts[i].obj : NULL;    /* an optional part it has not */
 		}
 	*kind = NULL;
 	return NULL;
@@ -680,6 +692,8 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	keep_s[XVD] = order >= 2;
 	keep_s[Z] = a->rod.friction_ops->has_state;
 	keep_s[XI] = a->ctrl.ki > 0.0;
+	for (int k = 0; k < EHA_RIG_NSTATES; k++)
+		keep_s[RIG + k] = a->rod.has_rig;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
@@ -692,6 +706,8 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	keep_o[O_Z] = keep_s[Z];
 	keep_o[O_XI] = keep_s[XI];
 	keep_o[O_GASS] = has_supply_state(a);
+	for (int k = 0; k < EHA_ROD_RIG_NCHANNELS; k++)
+		keep_o[O_RIG + k] = a->rod.has_rig;
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)

@@ -32,7 +32,7 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, NFULL };
+enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, RIG, NFULL = RIG + EHA_RIG_NSTATES };
 
 static const eha_channel states[NFULL] = {
 	[X] = { "x", "m", "rod position" },
@@ -49,11 +49,12 @@ static const eha_channel states[NFULL] = {
 	[EPSR] = { "displacement_rate", "1/s", "rate state of the servopump's displacement lag" },
 	[XI] = { "error_integral", "m s", "integral of the position error" },
 	[DVACC] = { "dV_accumulator", "m^3", "liquid the boost accumulator took in since the start" },
+	[RIG] = EHA_ROD_RIG_STATES,        /* RIG .. RIG + EHA_RIG_NSTATES - 1 */
 };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, NOUT };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, O_RIG, NOUT = O_RIG + EHA_ROD_RIG_NCHANNELS };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = EHA_ROD_CH_XREF,
@@ -87,6 +88,7 @@ static const eha_channel outputs[NOUT] = {
 	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of side B" },
 	[O_PACC] = { "p_accumulator", "Pa", "pressure of the boost accumulator (gauge)" },
 	[O_VACC] = { "V_accumulator", "m^3", "liquid stored in the boost accumulator" },
+	[O_RIG] = EHA_ROD_RIG_CHANNELS,    /* O_RIG .. */
 };
 
 enum { P_ELEC, P_SHAFT, P_RES, P_LOAD, P_STAGE, P_SWITCH, P_COND, P_COPPER, P_IRON, P_SLIP, P_STATOR, P_MFRIC, P_PFRIC, P_PLEAK, P_DRAIN,
@@ -291,6 +293,8 @@ static void hyd_tolerances(const eha_system *s, double *nominal)
 	   volume precision of the pressures' nominal size */
 	full[DVACC] = (2.0 * (a->rod.cyl.dead_volume + a->rod.cyl.line_volume) + a->rod.cyl.area * stroke) *
 	              full[PA] / a->fluid.bulk_modulus;
+	if (a->rod.has_rig)
+		eha_rig_nominal(&a->rod.rig, &full[RIG]);
 	compress(a, full, nominal);
 }
 
@@ -601,6 +605,8 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	}
 	full[X] = x0;
 	full[DVACC] = 0.0;
+	if (a->rod.has_rig)            /* the rig at rest holding its command, the load the state above carries */
+		eha_rig_rest(&a->rod.rig, eha_system_load(s, 0.0, x0, full[V]), &full[RIG]);
 	s->u_hold = 0.0;
 	compress(a, full, y);
 	if (eha_system_sample(s, 0.0, y, 1) < 0)
@@ -675,7 +681,10 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		return 1;   /* a trial step far through an end stop: let CVODE retry smaller */
 
 	/* forces (N) */
-	double f_ext = eha_system_load(s, t, x, v);
+	double f_ext = eha_rod_external(&a->rod, s, t, x, v, &Y[RIG]);
+	eha_rig_out ro = { 0 };
+	if (a->rod.has_rig)
+		eha_rod_rig_rates(&a->rod, s, beta, t, x, v, &Y[RIG], &D_[RIG], &ro);
 	if (s->fn_failed)
 		return -1;
 	eha_rod_forces rf;
@@ -762,6 +771,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_GASB] = gas_b;
 		full[O_PACC] = pr;
 		full[O_VACC] = acc_liquid(a, Y[DVACC]);
+		eha_rod_rig_outputs(&ro, &full[O_RIG]);
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
 	}
@@ -772,7 +782,7 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 static void driving(eha_hydrostatic *a, double t, const double *Y, double *f_rest, double *t_rest)
 {
 	double x = Y[X], pa = Y[PA], pb = Y[PB];
-	*f_rest = eha_rod_drive_at_rest(&a->rod, x, pa, pb, eha_system_load(&a->base, t, x, 0.0));
+	*f_rest = eha_rod_drive_at_rest(&a->rod, x, pa, pb, eha_rod_external(&a->rod, &a->base, t, x, 0.0, &Y[RIG]));
 	*t_rest = 0.0;
 	if (a->shaft_hybrid) {
 		pump_state ps;
@@ -871,6 +881,10 @@ static const void *hyd_component(const eha_system *s, const char *slot, const eh
 	if (strcmp(slot, "accumulator") == 0 && a->has_accumulator) {
 		*kind = &eha_accumulator_desc;
 		return &a->acc;
+	}
+	if (strcmp(slot, "rig") == 0 && a->rod.has_rig) {
+		*kind = &eha_rig_desc;
+		return &a->rod.rig;
 	}
 	*kind = NULL;
 	return NULL;
@@ -1026,6 +1040,8 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	keep_s[EPS] = keep_s[EPSR] = servo;
 	keep_s[XI] = a->ctrl.ki > 0.0;
 	keep_s[DVACC] = a->has_accumulator;
+	for (int k = 0; k < EHA_RIG_NSTATES; k++)
+		keep_s[RIG + k] = a->rod.has_rig;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
@@ -1042,6 +1058,8 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	keep_o[O_Z] = keep_s[Z];
 	keep_o[O_XI] = keep_s[XI];
 	keep_o[O_PACC] = keep_o[O_VACC] = a->has_accumulator;
+	for (int k = 0; k < EHA_ROD_RIG_NCHANNELS; k++)
+		keep_o[O_RIG + k] = a->rod.has_rig;
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)

@@ -4,6 +4,7 @@
 #include "system/rod.h"
 
 #include "model/registry.h"
+#include "system/system.h"
 
 #include <math.h>
 
@@ -168,4 +169,27 @@ void eha_rod_power_rows(const eha_rod_power *p, const eha_rod_rows *rows, double
 	full[rows->kinetic] = p->kinetic;
 	full[rows->bristle] = p->bristle;
 	full[rows->end_stop_spring] = p->end_stop_spring;
+}
+
+/* ------------------------------------------------------------ the rig */
+
+double eha_rod_external(const eha_rod *r, eha_system *s, double t, double x, double v, const double *rs)
+{
+	return r->has_rig ? eha_rig_force(&r->rig, rs) : eha_system_load(s, t, x, v);
+}
+
+void eha_rod_rig_rates(const eha_rod *r, eha_system *s, double beta, double t, double x, double v, const double *rs,
+                       double *drs, eha_rig_out *out)
+{
+	double f_ref = eha_system_load(s, t, x, v);
+	/* the command's rate for the derivative: a signal's own; a function of the run has none (0) */
+	double rate = s->has_load && s->load_fn == NULL ? eha_signal_rate(&s->load, t) : 0.0;
+	eha_rig_eval(&r->rig, beta, rs, x, v, f_ref, rate, drs, out);
+}
+
+void eha_rod_rig_outputs(const eha_rig_out *o, double *out)
+{
+	out[0] = o->force + o->error;
+	out[1] = o->error;
+	out[2] = o->command;
 }

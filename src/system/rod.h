@@ -20,6 +20,7 @@
 #include "model/friction.h"
 #include "model/friction_ops.h"
 #include "model/load.h"
+#include "model/rig.h"
 
 typedef struct eha_rod {
 	eha_cylinder cyl;
@@ -35,6 +36,8 @@ typedef struct eha_rod {
 	eha_damper damper;
 	int has_damper;
 	eha_load load;
+	eha_rig rig;       /* a loading rig applies the load (rig.h) */
+	int has_rig;
 	int stop;          /* end stop: -1 at x_min, +1 at x_max, 0 free */
 	int mode;          /* dry friction: 0 stuck, +1/-1 sliding direction */
 	int hybrid;        /* stick/slip modes exist (dry friction with F_s > 0) */
@@ -67,6 +70,20 @@ typedef struct eha_rod_power {
 #define EHA_ROD_CH_DP { "dp", "Pa", "load pressure p_A - p_B" }
 #define EHA_ROD_CH_Z { "z", "m", "LuGre bristle deflection" }
 #define EHA_ROD_CH_XI { "error_integral", "m s", "integral of the position error" }
+/* a loading rig's states (rig.h order) and channels, consecutive in every
+   system's lists; the rig's force itself is F_external */
+#define EHA_ROD_RIG_STATES \
+	{ "p_rig1", "Pa", "loading rig: chamber 1 pressure (pushes against extension)" }, \
+	{ "p_rig2", "Pa", "loading rig: chamber 2 pressure" }, \
+	{ "x_rig_valve", "1", "loading rig: valve spool, fraction of its full opening" }, \
+	{ "rig_error_integral", "N s", "loading rig: integral of the force error" }
+#define EHA_ROD_RIG_CHANNELS \
+	{ "F_rig_ref", "N", "loading rig: force command (the test's load)" }, \
+	{ "F_rig_error", "N", "loading rig: force command less the force it applies" }, \
+	{ "u_rig", "V", "loading rig: valve command before its limit" }
+enum { EHA_ROD_RIG_NCHANNELS = 3 };
+/* the rig's channels (EHA_ROD_RIG_CHANNELS order) into out[0..2] */
+void eha_rod_rig_outputs(const eha_rig_out *o, double *out);
 /* the force channels, consecutive in every system's outputs */
 #define EHA_ROD_CH_FORCES \
 	{ "F_friction", "N", "cylinder friction force" }, \
@@ -109,6 +126,17 @@ void eha_rod_reset(eha_rod *r);
 void eha_rod_eval(const eha_rod *r, double x, double v, double z, double pa, double pb, double f_ext,
                   eha_rod_forces *f);
 void eha_rod_power_terms(const eha_rod *r, double v, double z, const eha_rod_forces *f, eha_rod_power *p);
+
+/*
+** The loading rig (rig.h), when the rod has one: the test's load at
+** (t, x, v) is its force command, and the force on the rod is the rig's at
+** its states rs.  eha_rod_external gives the external force either way (rs
+** unused without a rig); eha_rod_rig_rates the rig's state rates.
+*/
+struct eha_system;
+double eha_rod_external(const eha_rod *r, struct eha_system *s, double t, double x, double v, const double *rs);
+void eha_rod_rig_rates(const eha_rod *r, struct eha_system *s, double beta, double t, double x, double v,
+                       const double *rs, double *drs, eha_rig_out *out);
 
 /* the driving force with the rod at rest (velocity-dependent forces zero) */
 double eha_rod_drive_at_rest(const eha_rod *r, double x, double pa, double pb, double f_ext);

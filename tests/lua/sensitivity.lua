@@ -137,3 +137,25 @@ test.procedure("sensitivity: Frischemeier's EHA-SM, settling time to the control
   t:max("SENS-SM-VISC", "|index| of the settling time to the viscous friction (< 0.01)",
         math.abs(r.settling_time["cylinder.friction.viscous"].mean), 0.01)
 end)
+
+test.procedure("sensitivity: on worker processes", function(t)
+  local spec = function(w)
+    return { parameters = { a = { 0, 1 }, b = { "1 mm", "3 mm" } }, samples = 5, conditions = { 1, 2, 3 }, workers = w,
+             evaluate = function(x, c) return { y = math.exp(c * x.a) + x.b * 1e3, z = x.a * x.b + c } end }
+  end
+  local one, two = eha.sensitivity(spec(1)), eha.sensitivity(spec(2))
+  local same = true
+  for _, o in ipairs { "y", "z" } do
+    for _, p in ipairs { "a", "b" } do
+      same = same and one[o][p].mean == two[o][p].mean and one[o][p].std == two[o][p].std
+      for c = 1, 3 do same = same and one[o][p].per_condition[c] == two[o][p].per_condition[c] end
+    end
+  end
+  t:truth("SENS-WORKERS", "two workers give the indices of one, bit for bit", same)
+  local ok, msg = pcall(eha.sensitivity, { parameters = { a = { 0, 1 } }, samples = 3, workers = 2,
+                                          evaluate = function(x) if x.a > 0.6 then error("bad point") end return { y = 1 + x.a } end })
+  t:truth("SENS-WORKERS-ERR", "an error of evaluate in a worker reaches the script: " .. tostring(msg),
+          not ok and tostring(msg):find("bad point", 1, true) ~= nil)
+  local ok2, msg2 = pcall(eha.sensitivity, { parameters = { a = { 0, 1 } }, workers = -1, evaluate = function() return { y = 1 } end })
+  t:truth("SENS-WORKERS-BAD", "workers = -1 is refused: " .. tostring(msg2), not ok2 and tostring(msg2):find("workers = -1", 1, true) ~= nil)
+end)

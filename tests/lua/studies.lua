@@ -170,6 +170,47 @@ test.procedure("mission: the share-weighted means of its segments", function(t)
   t:truth("ST-MIS-HOLD", "the hold segment is a holding run", m.segments[3].holding and m.segments[3].output == c.output)
 end)
 
+-- the linear actuator on a loading rig (eha.rig): the rig's force loop
+-- against its own physics
+local function on_rig(kp, kf)
+  local spec = lin_act:spec()
+  spec.rig = eha.rig { area = "20 cm2", volume = "0.5 L", supply_pressure = "21 MPa", rated_flow = "20 L/min",
+                       time_constant = "3 ms", kp = kp .. " V/kN", ki = "5 V/(kN*s)", kf = kf .. " V*s/mm" }
+  return eha.actuator(spec)
+end
+
+test.procedure("loading rig: force loop, feedforward, holding", function(t)
+  local c = { amplitude = "5 mm", frequency = "1 Hz", load = "5 kN", settle = 2 }
+  local ideal = lin_act:load_spectrum(c)
+  -- kf = A_L u_max / q_rated = 20 cm2 x 10 V / 20 L/min = 0.06 V per mm/s: the flow the chambers need to follow the rod
+  local err = {}
+  for _, g in ipairs { { 10, 0 }, { 10, 0.06 }, { 50, 0 }, { 50, 0.06 } } do
+    local s = on_rig(g[1], g[2]):load_spectrum(c)
+    t:truth("ST-RIG-RUN-" .. g[1] .. "-" .. g[2], "load spectrum on the rig ran", s.error == nil, s.error)
+    if s.error then return end
+    local r = s.result
+    err[g[1] .. "/" .. g[2]] = math.max(r:max("F_rig_error", 2, 4), -r:min("F_rig_error", 2, 4))
+    t:max("ST-RIG-BAL-" .. g[1] .. "-" .. g[2], "energy balance with the rig's states in the ODE", math.abs(s.balance_relative), 1e-6)
+    if g[1] == 50 and g[2] == 0.06 then
+      t:near("ST-RIG-OUT", "the stiff rig's output against the prescribed force's (W)", s.output, ideal.output, 0.01 * ideal.output)
+    end
+  end
+  t:truth("ST-RIG-FF", string.format("the flow feedforward lowers the force error: %.0f -> %.0f N (kp 10), %.0f -> %.0f N (kp 50)",
+          err["10/0"], err["10/0.06"], err["50/0"], err["50/0.06"]), err["10/0.06"] < err["10/0"] and err["50/0.06"] < err["50/0"])
+  t:max("ST-RIG-KP", "five times the gain: the force error ratio", err["50/0.06"] / err["10/0.06"], 0.3)
+  -- at rest the integral removes the force error
+  local h = on_rig(10, 0.06):holding { forces = { "5 kN", "-8 kN" }, hold = "2 s" }
+  for i, F in ipairs { 5e3, -8e3 } do
+    local x = h[i]
+    t:near("ST-RIG-HOLD-" .. i, "the rig holds its force command at rest (N)", x.result:mean("F_external", 2, 2.5), F, 1e-3 * math.abs(F))
+    t:near("ST-RIG-HOLD-LOSS-" .. i, "holding on the rig: the loss of the leakage law (W)", x.loss, (C_l + C_ip) * (F / A) ^ 2,
+           5e-3 * (C_l + C_ip) * (F / A) ^ 2)
+  end
+  local ok, msg = pcall(eha.rig, { area = 1e-3, volume = 1e-3, supply_pressure = "1 MPa", tank_pressure = "2 MPa",
+                                   rated_flow = 1e-4, time_constant = 1e-3, kp = 1e-3 })
+  t:truth("ST-RIG-BAD", "a supply below the tank is refused: " .. tostring(msg), not ok and tostring(msg):find("supply_pressure", 1, true) ~= nil)
+end)
+
 -- the message of a call that must fail
 local function refused(f)
   local ok, msg = pcall(f)
