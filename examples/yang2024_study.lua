@@ -434,24 +434,6 @@ end
 
 -- ------------------------------------------------------------ the report
 
--- every k-th sample of a result's channels, at most n points (a figure needs no more)
-local function thin(r, names, n)
-  local step = math.max(1, r.n // n)
-  local out = {}
-  for _, name in ipairs(names) do
-    local all, keep = r:series(name), {}
-    for k = 1, r.n, step do keep[#keep + 1] = all[k] end
-    out[name] = keep
-  end
-  return out
-end
-
-local function scaled(list, f)
-  local out = {}
-  for i, v in ipairs(list) do out[i] = v * f end
-  return out
-end
-
 -- the loss groups of Figs 23-24 and 26-27, by ledger term
 local GROUPS = {
   eha = { { "motor", { "motor_copper", "motor_iron" } }, { "driver", { "driver_switching", "driver_conduction" } },
@@ -505,13 +487,12 @@ local function write_report(res, raw)
     -- Figs 9-12: the rod against the command, and the load, over the whole run
     for i, s in ipairs(r.ls) do
       if s.result and not s.error then
-        local d = thin(s.result, { "t", "x", "x_ref", "F_external" }, 600)
+        local d = report.series(s.result, { "t", "x_ref", "x", "F_external" }, { 1, 1e3, 1e3, 1e-3 })
         rep:figure { id = model.name .. "-tracking-" .. yt.spectrum[i].id,
                      caption = string.format("%s load spectrum (%s): position and load force", N, yt.spectrum[i].id),
                      plot = { xlabel = "t [s]", panels = {
-                       { ylabel = "x [mm]", series = { { label = "command", x = d.t, y = scaled(d.x_ref, 1e3) },
-                                                       { label = "rod", x = d.t, y = scaled(d.x, 1e3) } } },
-                       { ylabel = "F [kN]", series = { { label = "load", x = d.t, y = scaled(d.F_external, 1e-3) } } } } } }
+                       { ylabel = "x [mm]", series = { { label = "command", x = d[1], y = d[2] }, { label = "rod", x = d[1], y = d[3] } } },
+                       { ylabel = "F [kN]", series = { { label = "load", x = d[1], y = d[4] } } } } } }
       end
     end
     -- Figs 23-24: the loss shares per test

@@ -406,4 +406,176 @@ function Report:write()
 end
 
 M.Report = Report
+-- --------------------------------------------- the studies' tables and figures
+
+--[[
+The standard report of each study of ehalab-lua(7) STUDIES, for any
+actuator: a table (and its CSV) and the figures a reader compares.  Each
+takes the study's result as it is returned (one condition or the list) and
+{ id = <prefix of the table and figure ids>, title = <caption prefix> }.
+A condition that failed is a row with its reason.
+]]
+
+local FIGURE_POINTS = 600       -- points of a time series in a figure: enough to draw, not to read
+
+local function as_list(x) return x.n and x or { x, n = 1 } end
+local function prefix(opts, default)
+  opts = opts or {}
+  return opts.id or default, opts.title and (opts.title .. ": ") or ""
+end
+
+-- report.series(r, names, scale): every k-th sample of a result's channels, at most FIGURE_POINTS
+-- (600: enough to draw), each times its scale (1 when absent), as lists for eha.plot
+local function series_of(r, names, scale)
+  local step = math.max(1, r.n // FIGURE_POINTS)
+  local out = {}
+  for i, name in ipairs(names) do
+    local all, keep = r:series(name), {}
+    for k = 1, r.n, step do keep[#keep + 1] = all[k] * (scale and scale[i] or 1) end
+    out[i] = keep
+  end
+  return out
+end
+
+M.series = series_of
+
+local STAGES = { "drive", "motor", "pump", "lines", "cylinder", "other" }
+
+-- rep:load_spectra(ls, opts): act:load_spectrum's conditions
+function Report:load_spectra(ls, opts)
+  local id, title = prefix(opts, "load-spectra")
+  local rows, stage_y = {}, {}
+  for _, st in ipairs(STAGES) do stage_y[st] = {} end
+  local names, figures = {}, {}
+  for i, s in ipairs(as_list(ls)) do
+    names[i] = tostring(s.id or i)
+    if s.error then
+      rows[i] = { names[i], s.amplitude * 1e3, s.frequency, s.load_amplitude * 1e-3, s.error }
+      for _, st in ipairs(STAGES) do stage_y[st][i] = 0 / 0 end
+    else
+      rows[i] = { names[i], s.amplitude * 1e3, s.frequency, s.load_amplitude * 1e-3, s.input, s.output,
+                  100 * s.efficiency, 100 * s.efficiency_with_source, s.tracking.amplitude_error * 1e3, s.tracking.phase_error }
+      for _, st in ipairs(STAGES) do stage_y[st][i] = s.stages[st] end
+      local d = series_of(s.result, { "t", "x_ref", "x", "F_external" }, { 1, 1e3, 1e3, 1e-3 })
+      figures[#figures + 1] = { id = id .. "-tracking-" .. names[i], caption = title .. "load spectrum " .. names[i] ..
+                    ": the rod against the command, and the load", plot = { xlabel = "t [s]", panels = {
+                      { ylabel = "x [mm]", series = { { label = "command", x = d[1], y = d[2] }, { label = "rod", x = d[1], y = d[3] } } },
+                      { ylabel = "F [kN]", series = { { label = "load", x = d[1], y = d[4] } } } } } }
+    end
+  end
+  self:table { id = id, caption = title .. "load spectra, means over whole periods after the settling",
+               header = { "test", "amplitude", "frequency", "load", "input", "output", "efficiency", "with source",
+                          "amplitude error", "phase error" },
+               units = { nil, "mm", "Hz", "kN", "W", "W", "%", "%", "mm", "rad" },
+               format = { nil, "%.3g", "%.3g", "%.3g", "%.1f", "%.1f", "%.1f", "%.1f", "%.3f", "%.3f" }, rows = rows }
+  for _, f in ipairs(figures) do self:figure(f) end
+  local series = {}
+  for _, st in ipairs(STAGES) do series[#series + 1] = { label = st, y = stage_y[st], style = "bars" } end
+  self:figure { id = id .. "-losses", caption = title .. "the losses by stage per test",
+                plot = { panels = { { ylabel = "mean loss [W]", categories = names, stacked = true, series = series } } } }
+  return self
+end
+
+-- rep:velocity_steps(vs, opts): act:velocity_step's steps
+function Report:velocity_steps(vs, opts)
+  local id, title = prefix(opts, "velocity-steps")
+  local rows, series, definition = {}, {}, nil
+  for i, s in ipairs(as_list(vs)) do
+    local name = tostring(s.id or i)
+    definition = definition or s.definition
+    if s.error then
+      rows[i] = { name, s.from * 1e3, s.to * 1e3, s.load * 1e-3, s.error }
+    else
+      rows[i] = { name, s.from * 1e3, s.to * 1e3, s.load * 1e-3, s.response_time and s.response_time * 1e3 or "never",
+                  s.terminal * 1e3, s.power_end }
+      local d = series_of(s.result, { "t", "v" }, { 1, 1e3 })
+      series[#series + 1] = { label = name, x = d[1], y = d[2] }
+    end
+  end
+  self:table { id = id, caption = title .. "open-loop velocity steps; response time: " .. tostring(definition),
+               header = { "step", "from", "to", "load", "response time", "terminal velocity", "power at the end" },
+               units = { nil, "mm/s", "mm/s", "kN", "ms", "mm/s", "W" },
+               format = { nil, "%.3g", "%.3g", "%.3g", "%.1f", "%.2f", "%.0f" }, rows = rows }
+  if #series > 0 then
+    self:figure { id = id, caption = title .. "the rod's velocity after the command step",
+                  plot = { xlabel = "t [s]", panels = { { ylabel = "v [mm/s]", series = series } } } }
+  end
+  return self
+end
+
+-- rep:holding(h, opts): act:holding's forces
+function Report:holding(h, opts)
+  local id, title = prefix(opts, "holding")
+  local rows, F, sim, eq, yang = {}, {}, {}, {}, {}
+  for i, x in ipairs(as_list(h)) do
+    F[i] = x.force * 1e-3
+    sim[i] = x.loss or 0 / 0
+    eq[i] = x.equilibrium and x.equilibrium.loss or 0 / 0
+    yang[i] = x.yang and x.yang.loss or 0 / 0
+    rows[i] = { F[i], x.error or x.loss, x.equilibrium_error or eq[i], yang[i], x.offset and x.offset * 1e3 or nil }
+  end
+  self:table { id = id, caption = title .. "the power lost holding a force at rest",
+               header = { "force", "loss (simulated)", "equilibrium", "Yang eqs 36-37", "offset" },
+               units = { "kN", "W", "W", "W", "mm" }, format = { "%.3g", "%.2f", "%.2f", "%.2f", "%.4f" }, rows = rows }
+  self:figure { id = id, caption = title .. "holding loss against the force", plot = { xlabel = "force [kN]", panels = {
+    { ylabel = "power loss [W]", series = { { label = "simulated", x = F, y = sim, style = "points" },
+                                            { label = "equilibrium", x = F, y = eq },
+                                            { label = "Yang eqs 36-37", x = F, y = yang } } } } } }
+  return self
+end
+
+-- rep:mission(m, opts): eha.mission's segments and its loss breakdown
+function Report:mission(m, opts)
+  local id, title = prefix(opts, "mission")
+  local rows = {}
+  for i, sg in ipairs(m.segments) do
+    rows[i] = { tostring(sg.id), sg.name, 100 * sg.share, sg.load, sg.speed, sg.error or sg.input, sg.output, sg.loss }
+  end
+  rows[#rows + 1] = { "mission", nil, 100, nil, nil, m.input, m.output, m.loss }
+  self:table { id = id, caption = string.format("%smission: efficiency %.2f %%, %.2f %% with the source", title,
+                                                100 * m.efficiency, 100 * m.efficiency_with_source),
+               header = { "segment", "name", "share", "load", "speed", "input", "output", "loss" },
+               units = { nil, nil, "%", nil, nil, "W", "W", "W" }, format = { nil, nil, "%.1f", nil, nil, "%.1f", "%.1f", "%.1f" },
+               rows = rows }
+  local terms, shares = {}, {}
+  for name in pairs(m.shares) do terms[#terms + 1] = name end
+  table.sort(terms, function(a, b) return m.shares[a] > m.shares[b] end)
+  for i, name in ipairs(terms) do shares[i] = 100 * m.shares[name] end
+  if #terms > 0 then
+    self:figure { id = id .. "-losses", caption = title .. "each loss term's share of the mission's loss",
+                  plot = { panels = { { ylabel = "share of the loss [%]", categories = terms,
+                                        series = { { label = "mission", y = shares, style = "bars" } } } } } }
+  end
+  return self
+end
+
+-- rep:sensitivity(s, opts): eha.sensitivity's indices, a table and a bar panel per output
+function Report:sensitivity(s, opts)
+  local id, title = prefix(opts, "sensitivity")
+  local outputs = {}
+  for o in pairs(s) do outputs[#outputs + 1] = o end
+  table.sort(outputs)
+  local params = {}
+  for p in pairs(s[outputs[1]] or {}) do params[#params + 1] = p end
+  table.sort(params)
+  local header, rows, panels = { "parameter" }, {}, {}
+  for _, o in ipairs(outputs) do header[#header + 1] = o .. " mean"; header[#header + 1] = o .. " std" end
+  for i, p in ipairs(params) do
+    local row = { p }
+    for _, o in ipairs(outputs) do row[#row + 1] = s[o][p].mean; row[#row + 1] = s[o][p].std end
+    rows[i] = row
+  end
+  for k, o in ipairs(outputs) do
+    if k > 6 then break end       -- a figure has at most 6 panels: the table has every output
+    local mean, std = {}, {}
+    for i, p in ipairs(params) do mean[i], std[i] = s[o][p].mean, s[o][p].std end
+    panels[#panels + 1] = { ylabel = o, categories = params,
+                            series = { { label = "mean", y = mean, style = "bars" }, { label = "std", y = std, style = "bars" } } }
+  end
+  self:table { id = id, caption = title .. "sensitivity indices (mean and standard deviation over the conditions)",
+               header = header, format = "%.4g", rows = rows }
+  self:figure { id = id, caption = title .. "sensitivity indices", plot = { panels = panels } }
+  return self
+end
+
 return M

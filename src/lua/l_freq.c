@@ -179,18 +179,7 @@ static double read_amplitude(lua_State *L, int t, const lx_actuator *a, eha_freq
 /* a whole number option in [lo, hi] */
 static int read_count(lua_State *L, int t, const char *field, int def, int lo, int hi, const char *unit)
 {
-	lua_getfield(L, t, field);
-	int v = def;
-	if (!lua_isnil(L, -1)) {
-		int isint;
-		lua_Integer i = lua_tointegerx(L, -1, &isint);
-		if (!isint || i < lo || i > hi)
-			lx_error(L, "bode: '%s' = %s must be a whole number of %s, %d .. %d", field, luaL_tolstring(L, -1, NULL),
-			         unit, lo, hi);
-		v = (int)i;
-	}
-	lua_pop(L, 1);
-	return v;
+	return lx_opt_count(L, t, field, def, lo, hi, "bode", unit);
 }
 
 /* ------------------------------------------------------ the copies */

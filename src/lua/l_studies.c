@@ -39,18 +39,7 @@ static const char *const stage_key[EHA_NSTAGES] = {
 /* a whole number option in [lo, hi] */
 static int read_count(lua_State *L, int t, const char *field, int def, int lo, int hi, const char *what)
 {
-	lua_getfield(L, t, field);
-	int v = def;
-	if (!lua_isnil(L, -1)) {
-		int isint;
-		lua_Integer i = lua_tointegerx(L, -1, &isint);
-		if (!isint || i < lo || i > hi)
-			lx_error(L, "%s: '%s' = %s must be a whole number, %d .. %d", what, field, luaL_tolstring(L, -1, NULL), lo,
-			         hi);
-		v = (int)i;
-	}
-	lua_pop(L, 1);
-	return v;
+	return lx_opt_count(L, t, field, def, lo, hi, what, NULL);
 }
 
 /* the conditions list at t[field] (absent: one condition, the options themselves); its length */
@@ -86,6 +75,26 @@ static void push_condition(lua_State *L, int t, const char *field, int i)
 	}
 	lua_geti(L, -1, i);
 	lua_remove(L, -2);
+}
+
+/*
+** Condition i (1-based) of the options' list field `list` pushed (the
+** options themselves without a list), its name for messages into w
+** ("load_spectrum: conditions[2]"), its keys checked against known.
+** Returns its stack slot.
+*/
+static int open_condition(lua_State *L, const char *list, int listed, int i, const char *const *known, const char *what,
+                          char *w, size_t n)
+{
+	if (listed)
+		snprintf(w, n, "%s: %s[%d]", what, list, i);
+	else
+		snprintf(w, n, "%s", what);
+	push_condition(L, 2, list, i);
+	int c = lua_gettop(L);
+	if (!lua_rawequal(L, c, 2))
+		lx_check_keys(L, c, w, known, 0);
+	return c;
 }
 
 /* field of the condition at c, else of the options at t, as a quantity */
@@ -365,14 +374,7 @@ static int act_load_spectrum(lua_State *L)
 	memset(jobs, 0, sizeof *jobs * (size_t)n);
 	for (int i = 0; i < n; i++) {
 		char w[64];
-		if (listed)
-			snprintf(w, sizeof w, "%s: conditions[%d]", what, i + 1);
-		else
-			snprintf(w, sizeof w, "%s", what);
-		push_condition(L, 2, "conditions", i + 1);
-		int c = lua_gettop(L);
-		if (!lua_rawequal(L, c, 2))
-			lx_check_keys(L, c, w, condition_known, 0);
+		int c = open_condition(L, "conditions", listed, i + 1, condition_known, what, w, sizeof w);
 		eha_spectrum_opts *o = &opts[i];
 		*o = base;
 		cond_get(L, c, 2, "amplitude");
@@ -555,14 +557,7 @@ static int act_velocity_step(lua_State *L)
 	memset(jobs, 0, sizeof *jobs * (size_t)n);
 	for (int i = 0; i < n; i++) {
 		char w[64];
-		if (listed)
-			snprintf(w, sizeof w, "%s: steps[%d]", what, i + 1);
-		else
-			snprintf(w, sizeof w, "%s", what);
-		push_condition(L, 2, "steps", i + 1);
-		int c = lua_gettop(L);
-		if (!lua_rawequal(L, c, 2))
-			lx_check_keys(L, c, w, step_known, 0);
+		int c = open_condition(L, "steps", listed, i + 1, step_known, what, w, sizeof w);
 		eha_vstep_opts *o = &opts[i];
 		*o = base;
 		cond_get(L, c, 2, "from");

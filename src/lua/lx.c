@@ -110,6 +110,22 @@ double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, 
 	return v;
 }
 
+int lx_opt_count(lua_State *L, int t, const char *field, int def, int lo, int hi, const char *what, const char *unit)
+{
+	lua_getfield(L, t, field);
+	int v = def;
+	if (!lua_isnil(L, -1)) {
+		int isint;
+		lua_Integer i = lua_tointegerx(L, -1, &isint);
+		if (!isint || i < lo || i > hi)
+			lx_error(L, "%s: '%s' = %s must be a whole number%s%s, %d .. %d", what, field, luaL_tolstring(L, -1, NULL),
+			         unit ? " of " : "", unit ? unit : "", lo, hi);
+		v = (int)i;
+	}
+	lua_pop(L, 1);
+	return v;
+}
+
 /* nearest of the descriptor's names and the extra names */
 static const char *suggest(const eha_component_desc *d, const char *const *extra, const char *name)
 {

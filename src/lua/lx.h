@@ -83,6 +83,8 @@ void lx_kill(lua_State *L, const char *reason);
 /* value at idx (number in SI, or a string with units) converted to the dimension;
    `what` names it in the message ("cylinder: parameter 'area'") */
 int lx_quantity(lua_State *L, int idx, const eha_dim *dim, int angular, const char *what, double *out, eha_err *err);
+/* optional whole-number field of the table at t in [lo, hi] (a count of `unit`, or NULL), def when absent */
+int lx_opt_count(lua_State *L, int t, const char *field, int def, int lo, int hi, const char *what, const char *unit);
 /* optional field of the table at t: a quantity, or def when absent */
 double lx_opt_field(lua_State *L, int t, const char *field, const eha_dim *dim, double def, const char *what);
 /* a number (SI) or a string with units of any dimension at idx, finite: SI into *v;

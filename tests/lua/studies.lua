@@ -211,6 +211,28 @@ test.procedure("loading rig: force loop, feedforward, holding", function(t)
   t:truth("ST-RIG-BAD", "a supply below the tank is refused: " .. tostring(msg), not ok and tostring(msg):find("supply_pressure", 1, true) ~= nil)
 end)
 
+test.procedure("studies: each writes its report", function(t)
+  local report = require "ehalab.report"
+  local rep = report.new { name = "studies", title = "The linear actuator's studies" }
+  local ls = lin_act:load_spectrum { conditions = { { id = "slow", amplitude = "5 mm", frequency = "0.5 Hz", load = "2 kN" },
+                                                   { id = "fast", amplitude = "2 mm", frequency = "2 Hz", load = "1 kN" } } }
+  local vs = lin_act:velocity_step { steps = { { id = "up", from = 0, to = "20 mm/s", load = "4 kN" } }, duration = "0.4 s" }
+  local h = lin_act:holding { forces = { 0, "5 kN", "10 kN" } }
+  local m = eha.mission(lin_act, { segments = { { id = "S1", share = 0.5, load = "low", speed = "slow" },
+                                               { id = "S2", share = 0.5, load = "low", speed = "hold" } },
+                                  levels = { load = { low = "2 kN" }, speed = { slow = { amplitude = "2 mm", frequency = "0.5 Hz" }, hold = "hold" } } })
+  local s = eha.sensitivity { parameters = { ["cylinder.leakage"] = { 1e-14, 1e-13 } }, samples = 3,
+                              evaluate = function(x) return { loss = lin_act:with(x):holding { force = "5 kN", simulate = false }.equilibrium.loss } end }
+  rep:load_spectra(ls):velocity_steps(vs):holding(h):mission(m):sensitivity(s)
+  local md, failures = rep:write()
+  t:truth("ST-REP-WRITE", "the report is written (" .. tostring(md) .. ")", md ~= nil and #failures == 0,
+          failures and failures[1] and failures[1].reason)
+  local csv = eha.read_csv("studies-holding.csv")
+  local col = csv["loss (simulated) (W)"]
+  t:truth("ST-REP-CSV", "the holding CSV gives back the simulated losses exactly", col ~= nil and col[3] == h[3].loss)
+  -- the other files' lines are checked by tests/studies.t (eha.read_csv reads numeric columns only)
+end)
+
 -- the message of a call that must fail
 local function refused(f)
   local ok, msg = pcall(f)
