@@ -57,7 +57,7 @@ $(BUILD)/obj/src/tui/%.o: UNIT_CFLAGS = $(CURSES_CFLAGS)
 # so a machine that cannot build the screens fails at the first build
 LDLIBS_ALL = $(LUA_LIBS) -Wl,--no-as-needed $(CURSES_LIBS) -Wl,--as-needed $(SUNDIALS_LIBS) $(NLOPT_LIBS) $(LAPACKE_LIBS) $(JSON_LIBS) -lm
 
-LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/study/*.c \
+LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/study/*.c src/design/*.c \
                                src/plot/*.c src/lua/*.c src/tui/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))

@@ -12,6 +12,8 @@ M.test = require "ehalab.test"
 
 -- mission(act, spec): efficiency and losses over a mission profile (ehalab/study.lua)
 M.mission = require("ehalab.study").mission
+-- design{...}: requirements to rated components and an actuator (ehalab/design.lua)
+M.design = require("ehalab.design").design
 
 -- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
 function M.format(value, unit, digits)

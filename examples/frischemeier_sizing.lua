@@ -1,0 +1,126 @@
+-- Frischemeier's rating method end to end: the paper's example requirement
+-- (section 5.5: stall 102 kN, 3.9 kW at 80 mm/s, a parallel damping
+-- cylinder F = k_by v^2) sized as an EHA-SM and as an EHA-SP by eha.design
+-- (section 3), each design turned into a simulatable actuator with
+-- design:actuator{...}, then tested: steps of 5, 10 and 25 % of half the
+-- stop-to-stop stroke (section 2, after the ARP it cites) and the Bode at
+-- 2 % of x_max against the -12 dB/decade bound from 4 Hz (Fig 8), with and
+-- without the damping cylinder.
+--
+--   ehalab run examples/frischemeier_sizing.lua --out DIR   the design sheets, the verdicts, DIR/frischemeier_sizing.md
+--   ehalab test examples/frischemeier_sizing.lua            the same checks as TAP
+--
+-- The rating inputs are those of examples/frischemeier_eha_sm.lua and
+-- frischemeier_eha_sp.lua, which rate the same requirement by hand; the
+-- checks compare the two.
+local eha = require "ehalab"
+local test = require "ehalab.test"
+
+-- Frischemeier 5.5; p_max 20.7 MPa (3000 psi), the central hydraulics' pressure the EHA replaces
+local requirements = { stall = "102 kN", op1 = { power = "3.9 kW", velocity = "80 mm/s" }, p_max = "20.7 MPa",
+                       stroke = "0.1 m" }
+-- eq 10's leakage: 2 % of the displaced flow, 5 % of the OP1 flow at p_max (a small axial piston pump)
+local pump = { leak_speed = 0.02, leak_pressure_share = 0.05 }
+
+local designs = {
+  {
+    id = "SM", name = "EHA-SM",
+    design = eha.design {
+      architecture = "fpvs", requirements = requirements,
+      pump = { leak_speed = pump.leak_speed, leak_pressure_share = pump.leak_pressure_share, eta_hm = 1 },
+      -- 10 000 rpm, OP1 at 90 % of it, the 270 V HVDC bus with the back-EMF at 85 % of it
+      motor = { speed_max = "10000 rpm", op1_speed = 0.9, bus_voltage = "270 V", emf_share = 0.85 },
+    },
+    -- what the rating does not set: the EHA-SM example's choices
+    motor = { resistance = "0.08 Ohm", inductance = "0.4 mH", inertia = "3e-4 kg*m^2", viscous = "1e-5 N*m*s",
+              friction = "0.02 N*m", breakaway = "0.04 N*m", t_pwm = "0.1 ms", eta_pwm = 0.97, i_max = "60 A" },
+    pump = { inertia = "5e-5 kg*m^2", viscous = "2e-5 N*m*s", friction = "0.05 N*m" },
+    control = function(d) return eha.control.p { kp = 1, speed_gain = 15 * d.area / d.displacement } end,
+  },
+  {
+    id = "SP", name = "EHA-SP",
+    design = eha.design {
+      architecture = "vpfs", requirements = requirements,
+      pump = { leak_speed = pump.leak_speed, leak_pressure_share = pump.leak_pressure_share, eta_hm = 0.92 },
+      -- 400 Hz, 2 pole pairs, s_k = 0.25; S_AC = 1.1 for the motor curve's uncertainty; 10 % more displacement
+      motor = { supply_frequency = "400 Hz", pole_pairs = 2, breakdown_slip = 0.25, safety = 1.1, margin = 1.1 },
+    },
+    motor = { inertia = "6e-4 kg*m^2", stator_efficiency = 0.90 },
+    pump = { inertia = "1e-4 kg*m^2", viscous = "3e-5 N*m*s", friction = "0.15 N*m", wn = "157 rad/s", zeta = 0.7,
+             stroke_time = "50 ms" },
+    control = function(d) return eha.control.p { kp = 1, displacement_gain = 15 * d.area / d.inputs.n_syn } end,
+  },
+}
+
+-- the parts every design shares (the hand-rated examples' choices, doc/papers.md)
+local function build(c, damped)
+  local d = c.design
+  return d:actuator {
+    fluid = eha.fluid { bulk_modulus = "1.2e9 Pa" },
+    cylinder = { dead_volume = "2e-5 m3", line_volume = "5e-5 m3",
+                 friction = eha.friction.coulomb { coulomb = "1 kN", breakaway = "1.5 kN", viscous = "5000 N*s/m" } },
+    load = { mass = "1000 kg" },
+    motor = c.motor, pump = c.pump,
+    relief = eha.valve.relief { p_open = "22 MPa", q_nom = "30 L/min" },
+    check = eha.valve.check { k = 7.5e-7, p_crack = "0.2 bar" },
+    reservoir = eha.reservoir { pressure = "5 bar" },
+    -- the damping cylinder takes 10 % of the OP1 load at 80 mm/s
+    damper = damped and eha.damper { coefficient = 0.1 * 48.75e3 / 0.08 ^ 2 } or nil,
+    control = c.control(d),
+  }
+end
+
+local half = 0.05                                 -- m: half of the 0.1 m stop-to-stop stroke
+local steps = { 0.05, 0.10, 0.25 }                -- shares of half the stroke (section 2)
+local bound = { corner = "4 Hz", slope = -12, level = 1 }   -- Fig 8 (see frischemeier_bode.lua for the level)
+
+test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
+  local sm, sp = require "frischemeier_eha_sm", require "frischemeier_eha_sp"
+  local report = require "ehalab.report"
+  local rep = report.new { name = "frischemeier_sizing", title = "Frischemeier's example sized as EHA-SM and EHA-SP" }
+  -- the rating against the hand ratings of the two examples
+  local dsm, dsp = designs[1].design, designs[2].design
+  t:near("FS-AREA", "A = F0 / p_max (m^2)", dsm.area, 102e3 / 20.7e6, 1e-15)
+  t:near("FS-SM-D", "EHA-SM displacement: the example's eq 1 (m^3/rad)", dsm.displacement,
+         sm.actuator:spec().pump.displacement, 1e-12 * dsm.displacement)
+  t:near("FS-SP-D", "EHA-SP displacement: the example's eq 1 x 1.1 (m^3/rad)", dsp.displacement,
+         sp.actuator:spec().pump.displacement, 1e-12 * dsp.displacement)
+  -- the example takes eta_vol = A v / (A v + K_Lp p + K_Lin A v); eq 1 with eq 10 gives
+  -- (1 - K_Lin) A v / (A v + K_Lp p): the K_Lin share differs by K_Lin^2 = 0.04 %
+  t:near("FS-SP-MK", "EHA-SP break-down torque against the example's (N m)", dsp.rating.M_k,
+         sp.actuator:spec().motor.breakdown_torque, 1e-3 * dsp.rating.M_k)
+  t:near("FS-SM-I0", "EHA-SM current holding the stall load (A), the example's 41 A", dsm.rating.I0, 41.3, 0.5)
+  for _, c in ipairs(designs) do
+    print(string.format("%s design sheet:", c.name))
+    print(c.design:text())
+    print("")
+    c.design:report(rep, { id = c.id:lower() .. "-design", title = c.name })
+    for _, damped in ipairs { false, true } do
+      local act = build(c, damped)
+      local tag = c.id .. (damped and "-DAMPED" or "")
+      local name = c.name .. (damped and ", damping cylinder" or "")
+      -- steps of 5, 10, 25 % of half the stroke, unloaded: each settles and ends at its command
+      for _, share in ipairs(steps) do
+        local to = share * half
+        local r, msg = act:step { to = to, duration = "2 s" }
+        t:truth(string.format("FS-STEP-%s-%g", tag, 100 * share), string.format("%s: %g %% step ran", name, 100 * share),
+                r ~= nil, msg)
+        if r then
+          t:max(string.format("FS-SS-%s-%g", tag, 100 * share), string.format("%s: %g %% step's steady-state error (mm)", name,
+                100 * share), math.abs(r.metrics.steady_state_error) * 1e3, 0.05 * to * 1e3 + 0.05)
+          print(string.format("%s: step %.1f mm: rise %.3f s, settling %.3f s, overshoot %.2f %%", name, to * 1e3,
+                r.metrics.rise_time, r.metrics.settling_time or 0 / 0, r.metrics.overshoot))
+        end
+      end
+      -- the Bode at 2 % of x_max against Fig 8's bound
+      local b = assert(act:bode { frequencies = { from = "0.1 Hz", to = "30 Hz", n = 13 }, amplitude = 0.02 * half })
+      local ok_bound = t:bode_upper("FS-BODE-" .. tag, name .. ": gain within -12 dB/decade from 4 Hz", b, bound)
+      print(string.format("%s: Bode bandwidth %.2f Hz, the bound %s", name, b.bandwidth or 0 / 0,
+                          ok_bound and "holds" or "is exceeded"))
+    end
+  end
+  local md = rep:write()
+  t:truth("FS-REPORT", "the design report is written (" .. tostring(md) .. ")", md ~= nil)
+end)
+
+return designs

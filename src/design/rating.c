@@ -1,0 +1,226 @@
+/*
+** rating.c -- the stationary rating of an EHA (rating.h, Frischemeier 3).
+*/
+#include <math.h>
+#include <string.h>
+
+#include "design/rating.h"
+
+double eha_kloss(double s, double s_k)
+{
+	return 2.0 * s * s_k / (s * s + s_k * s_k);
+}
+
+double eha_kloss_slip(double m, double s_k)
+{
+	/* M/M_k = m on the stable branch: s = s_k m / (1 + sqrt(1 - m^2)), no cancellation at small m */
+	if (m <= 0.0)
+		return 0.0;
+	if (m >= 1.0)
+		return s_k;
+	return s_k * m / (1.0 + sqrt(1.0 - m * m));
+}
+
+int eha_rating_check(const eha_rating_req *r, const eha_rating_pump *p, eha_err *err)
+{
+	if (!(r->F0 > 0.0) || !isfinite(r->F0))
+		return eha_err_set(err, "design: the stall load F0 = %g N must be > 0 and finite", r->F0);
+	if (!(r->F1 >= 0.0) || !(r->F2 >= 0.0) || !isfinite(r->F1) || !isfinite(r->F2))
+		return eha_err_set(err, "design: the loads must be >= 0 and finite: F1 = %g N, F2 = %g N (a load that aids "
+		                   "the motion is not a sizing point)", r->F1, r->F2);
+	if (!(r->v1 > 0.0) || !isfinite(r->v1))
+		return eha_err_set(err, "design: the OP1 speed v1 = %g m/s must be > 0 and finite", r->v1);
+	if (!(r->v2 >= r->v1) || !isfinite(r->v2))
+		return eha_err_set(err, "design: the OP2 speed v2 = %g mm/s is below the OP1 speed v1 = %g mm/s: OP2 is the "
+		                   "largest speed (accepted: v2 >= v1)", r->v2 * 1e3, r->v1 * 1e3);
+	if (!(r->p_max > 0.0) || !isfinite(r->p_max))
+		return eha_err_set(err, "design: p_max = %g Pa must be > 0 and finite", r->p_max);
+	if (!(r->k_by >= 0.0) || !isfinite(r->k_by))
+		return eha_err_set(err, "design: the damper's k_by = %g N s^2/m^2 must be >= 0", r->k_by);
+	if (!(p->K_Lin >= 0.0 && p->K_Lin < 1.0))
+		return eha_err_set(err, "design: pump leak_speed = %g is out of range (accepted: [0, 1))", p->K_Lin);
+	if (!(p->K_Lp >= 0.0) || !isfinite(p->K_Lp))
+		return eha_err_set(err, "design: pump leak_pressure = %g m^3/(s Pa) must be >= 0", p->K_Lp);
+	if (!(p->eta_hm > 0.0 && p->eta_hm <= 1.0))
+		return eha_err_set(err, "design: pump eta_hm = %g is out of range (accepted: (0, 1])", p->eta_hm);
+	return 0;
+}
+
+/* the loads with the damper, the pressures, the area; -1 when a load needs more than p_max */
+static int common(const eha_rating_req *r, eha_rating *o, eha_err *err)
+{
+	o->F1 = r->F1 + r->k_by * r->v1 * r->v1;
+	o->F2 = r->F2 + r->k_by * r->v2 * r->v2;
+	o->area = r->F0 / r->p_max;
+	o->pL0 = r->p_max;
+	o->pL1 = o->F1 / o->area;
+	o->pL2 = o->F2 / o->area;
+	o->q_max = o->area * r->v2;
+	for (int k = 1; k <= 2; k++) {
+		double F = k == 1 ? o->F1 : o->F2, pL = k == 1 ? o->pL1 : o->pL2;
+		if (pL > r->p_max)
+			return eha_err_set(err, "design: OP%d's load %g kN (with the damper) needs %g MPa, above p_max = %g MPa: "
+			                   "the stall load %g kN sizes the cylinder for less (OP%d exceeds it by %g kN)",
+			                   k, F * 1e-3, pL * 1e-6, r->p_max * 1e-6, r->F0 * 1e-3, k, (F - r->F0) * 1e-3);
+	}
+	return 0;
+}
+
+/* eq 1 with the linear leakage: the displacement that delivers A v at p_L at the speed n */
+static double displacement(const eha_rating_pump *p, double A, double v, double pL, double n)
+{
+	return (A * v + p->K_Lp * pL) / (n * (1.0 - p->K_Lin));
+}
+
+/* the pump speed that delivers A v at p_L with the displacement D */
+static double speed(const eha_rating_pump *p, double A, double v, double pL, double D)
+{
+	return (A * v + p->K_Lp * pL) / (D * (1.0 - p->K_Lin));
+}
+
+/* the volumetric efficiency: the rod's flow over the displaced one */
+static double eta_vol(double A, double v, double D, double n)
+{
+	return A * v / (D * n);
+}
+
+int eha_rate_sp(const eha_rating_req *r, const eha_rating_pump *p, const eha_rating_sp *m, eha_rating *o,
+                eha_err *err)
+{
+	memset(o, 0, sizeof *o);
+	o->kind = EHA_RATING_SP;
+	if (eha_rating_check(r, p, err) < 0)
+		return -1;
+	if (!(m->n_syn > 0.0) || !(m->s_k > 0.0 && m->s_k < 1.0) || !(m->S_AC >= 1.0) || !(m->margin >= 1.0))
+		return eha_err_set(err, "design: the induction motor needs n_syn > 0, 0 < breakdown_slip < 1, safety >= 1 "
+		                   "and margin >= 1 (got %g rad/s, %g, %g, %g)", m->n_syn, m->s_k, m->S_AC, m->margin);
+	if (common(r, o, err) < 0)
+		return -1;
+	const double A = o->area;
+	/* 3.1: the design load M_90 = 0.9 M_k at n_90 */
+	o->s_90 = eha_kloss_slip(0.9, m->s_k);
+	o->n_90 = (1.0 - o->s_90) * m->n_syn;
+	/* eq 1 and eq 3 at OP1, n_1 = n_90 */
+	o->n1 = o->n_90;
+	o->D1 = displacement(p, A, r->v1, o->pL1, o->n1);
+	o->M1 = o->D1 * o->pL1 / p->eta_hm;
+	o->M_k1 = m->S_AC * o->M1 / 0.9;
+	/* eq 4: OP2's speed and torque, from n_90 on */
+	double n2 = o->n_90, M_k = o->M_k1, dn = INFINITY;
+	int it;
+	for (it = 1; it <= EHA_RATING_MAX_ITER; it++) {
+		double D2 = displacement(p, A, r->v2, o->pL2, n2);
+		double D = fmax(o->D1, D2);
+		double M2 = D2 * o->pL2 / p->eta_hm;          /* the servopump at D2 of D */
+		M_k = fmax(o->M_k1, m->S_AC * M2 / 0.9);
+		double n2_new = (1.0 - eha_kloss_slip(M2 / M_k, m->s_k)) * m->n_syn;
+		dn = fabs(n2_new - n2);
+		n2 = n2_new;
+		o->D2 = D2;
+		o->M2 = M2;
+		o->D = D;
+		if (dn <= 1e-12 * m->n_syn)
+			break;
+	}
+	o->iterations = it > EHA_RATING_MAX_ITER ? EHA_RATING_MAX_ITER : it;
+	o->residual = dn;
+	if (dn > 1e-9 * m->n_syn)
+		return eha_err_set(err, "design: OP2's speed did not converge in %d iterations of eq 4 (the last change "
+		                   "%g rad/s)", EHA_RATING_MAX_ITER, dn);
+	o->n2 = n2;
+	o->D2 = displacement(p, A, r->v2, o->pL2, n2);
+	o->M_k2 = m->S_AC * o->M2 / 0.9;
+	o->M_k = fmax(o->M_k1, o->M_k2);
+	o->sizing_point = o->D2 > o->D1 ? 2 : 1;
+	o->D = m->margin * fmax(o->D1, o->D2);
+	o->eps2 = o->D2 / o->D;
+	o->eta_vol1 = eta_vol(A, r->v1, o->D1, o->n1);
+	o->eta_vol2 = eta_vol(A, r->v2, o->D2, o->n2);
+	o->P1 = o->M1 * o->n1;
+	o->P2 = o->M2 * o->n2;
+	/* holding the stall load: the servopump swivels back to its leakage, no motor torque */
+	o->n0 = m->n_syn;
+	o->M0 = 0.0;
+	return 0;
+}
+
+/* a normalised curve's value at x (1 without a curve) */
+static double curve_at(const eha_table1 *c, double x)
+{
+	return c->n > 0 ? eha_table1_eval(c, x) : 1.0;
+}
+
+static int check_curve(const eha_table1 *c, const char *name, eha_err *err)
+{
+	if (c->n == 0)
+		return 0;
+	if (c->n < 2)
+		return eha_err_set(err, "design: the %s torque curve needs at least 2 points", name);
+	for (int i = 0; i < c->n; i++) {
+		if (!isfinite(c->x[i]) || !isfinite(c->y[i]) || c->x[i] < 0.0 || c->y[i] < 0.0)
+			return eha_err_set(err, "design: the %s torque curve's point %d (n/n_max = %g, M = %g) must be finite and "
+			                   ">= 0", name, i + 1, c->x[i], c->y[i]);
+		if (i > 0 && !(c->x[i] > c->x[i - 1]))
+			return eha_err_set(err, "design: the %s torque curve's n/n_max must increase: point %d (%g) follows %g", name,
+			                   i + 1, c->x[i], c->x[i - 1]);
+		if (i > 0 && c->y[i] > c->y[i - 1])
+			return eha_err_set(err, "design: the %s torque curve must not rise with the speed: point %d has %g after %g "
+			                   "(a motor's torque limit falls as the back-EMF grows)", name, i + 1, c->y[i], c->y[i - 1]);
+	}
+	return 0;
+}
+
+int eha_rate_sm(const eha_rating_req *r, const eha_rating_pump *p, const eha_rating_sm *m, eha_rating *o,
+                eha_err *err)
+{
+	memset(o, 0, sizeof *o);
+	o->kind = EHA_RATING_SM;
+	if (eha_rating_check(r, p, err) < 0)
+		return -1;
+	if (!(m->n_max > 0.0) || !(m->op1_share > 0.0 && m->op1_share <= 1.0) || !(m->S_DC >= 1.0))
+		return eha_err_set(err, "design: the DC motor needs speed_max > 0, 0 < op1_speed <= 1 and safety >= 1 (got "
+		                   "%g rad/s, %g, %g)", m->n_max, m->op1_share, m->S_DC);
+	if (m->u_bus > 0.0 && !(m->emf_share > 0.0 && m->emf_share < 1.0))
+		return eha_err_set(err, "design: emf_share = %g is out of range (accepted: (0, 1))", m->emf_share);
+	if (check_curve(&m->cont, "continuous", err) < 0 || check_curve(&m->peak, "peak", err) < 0)
+		return -1;
+	if (common(r, o, err) < 0)
+		return -1;
+	const double A = o->area;
+	/* eq 1 at OP1 (n_1 = op1_share n_max) and at OP2 (at most n_max): the larger */
+	o->D1 = displacement(p, A, r->v1, o->pL1, m->op1_share * m->n_max);
+	o->D2 = displacement(p, A, r->v2, o->pL2, m->n_max);
+	o->sizing_point = o->D2 > o->D1 ? 2 : 1;
+	o->D = fmax(o->D1, o->D2);
+	/* the speeds with that displacement, eq 2's torques */
+	o->n1 = speed(p, A, r->v1, o->pL1, o->D);
+	o->n2 = speed(p, A, r->v2, o->pL2, o->D);
+	o->eta_vol1 = eta_vol(A, r->v1, o->D, o->n1);
+	o->eta_vol2 = eta_vol(A, r->v2, o->D, o->n2);
+	o->M1 = o->D * o->pL1 / p->eta_hm;
+	o->M2 = o->D * o->pL2 / p->eta_hm;
+	o->P1 = o->M1 * o->n1;
+	o->P2 = o->M2 * o->n2;
+	/* (0): the stall load held at the speed that feeds the pressure leakage */
+	o->n0 = speed(p, A, 0.0, r->p_max, o->D);
+	o->M0 = o->D * r->p_max / p->eta_hm;
+	/* the ratings over the normalised curves */
+	double c1 = curve_at(&m->cont, o->n1 / m->n_max), c2 = curve_at(&m->cont, o->n2 / m->n_max);
+	double c0 = curve_at(&m->peak, o->n0 / m->n_max);
+	if (!(c1 > 0.0) || !(c2 > 0.0))
+		return eha_err_set(err, "design: the continuous torque curve gives no torque at OP%d (n/n_max = %g): the motor "
+		                   "never reaches it", c1 > 0.0 ? 2 : 1, (c1 > 0.0 ? o->n2 : o->n1) / m->n_max);
+	if (!(c0 > 0.0))
+		return eha_err_set(err, "design: the peak torque curve gives no torque at the stall speed n_0/n_max = %g",
+		                   o->n0 / m->n_max);
+	o->M_cont = m->S_DC * fmax(o->M1 / c1, o->M2 / c2);
+	o->M_peak = m->S_DC * o->M0 / c0;
+	o->P_cont = o->M_cont * m->n_max;
+	if (m->u_bus > 0.0) {
+		o->K_M = m->emf_share * m->u_bus / m->n_max;
+		o->I1 = o->M1 / o->K_M;
+		o->I2 = o->M2 / o->K_M;
+		o->I0 = o->M0 / o->K_M;
+	}
+	return 0;
+}

@@ -1,0 +1,131 @@
+-- eha.design (issue 11, first step): the rating method against hand
+-- calculations, Kloss at known slips, the iterations' convergence, the
+-- requirements that cannot be met and bad input.  Run by tests/design.t.
+local eha = require "ehalab"
+local core = require "ehalab.core"
+local test = require "ehalab.test"
+
+local PI = math.pi
+local req = { stall = "100 kN", op1 = { force = "40 kN", velocity = "60 mm/s" }, op2 = { force = "20 kN", velocity = "90 mm/s" },
+              p_max = "20 MPa", stroke = "0.12 m" }
+local pump = { leak_speed = 0.03, leak_pressure = "1e-12 m^3/(s*Pa)", eta_hm = 0.9 }
+
+test.procedure("design: Kloss at known slips", function(t)
+  local s_k = 0.25
+  t:near("DES-KLOSS-SK", "M/M_k = 1 at the break-down slip", core._kloss(s_k, s_k), 1, 1e-15)
+  t:near("DES-KLOSS-HALF", "M/M_k at s = s_k/2: 2 (1/2) / (1/4 + 1) = 0.8", core._kloss(s_k / 2, s_k), 0.8, 1e-15)
+  t:near("DES-KLOSS-90", "the slip of M_90: s_k 0.9 / (1 + sqrt(0.19)) = 0.156718", core._kloss_slip(0.9, s_k),
+         s_k * 0.9 / (1 + math.sqrt(0.19)), 1e-15)
+  for _, m in ipairs { 0.1, 0.5, 0.9, 1 } do
+    t:near("DES-KLOSS-INV-" .. m, "Kloss of the slip root gives back M/M_k = " .. m, core._kloss(core._kloss_slip(m, s_k), s_k), m, 1e-12)
+  end
+end)
+
+test.procedure("design: EHA-SM against the hand calculation", function(t)
+  local d = eha.design { architecture = "fpvs", requirements = req, pump = pump,
+                         motor = { speed_max = "8000 rpm", op1_speed = 0.8, safety = 1.2, bus_voltage = "270 V", emf_share = 0.8 } }
+  local A, K_Lin, K_Lp, eta = 100e3 / 20e6, 0.03, 1e-12, 0.9
+  local n_max = 8000 * 2 * PI / 60
+  local p1, p2 = 40e3 / A, 20e3 / A
+  local D1 = (A * 0.06 + K_Lp * p1) / (0.8 * n_max * (1 - K_Lin))
+  local D2 = (A * 0.09 + K_Lp * p2) / (n_max * (1 - K_Lin))
+  local D = math.max(D1, D2)
+  t:near("DES-SM-A", "A = F0 / p_max (m^2)", d.area, A, 1e-15)
+  t:near("DES-SM-D", "V_g = max of eq 1 at OP1 and OP2 (m^3/rad)", d.displacement, D, 1e-12 * D)
+  t:truth("DES-SM-POINT", "OP2 (90 mm/s at full speed) sizes the pump", d.rating.sizing_point == 2 and D2 > D1)
+  local n1 = (A * 0.06 + K_Lp * p1) / (D * (1 - K_Lin))
+  t:near("DES-SM-N1", "the speed at OP1 with that displacement (rad/s)", d.op[1].speed, n1, 1e-9 * n1)
+  t:near("DES-SM-M1", "eq 2 at OP1: V_g p_L1 / eta_hm (N m)", d.op[1].torque, D * p1 / eta, 1e-12)
+  t:near("DES-SM-M0", "(0): V_g p_max / eta_hm (N m)", d.op[0].torque, D * 20e6 / eta, 1e-10)
+  t:near("DES-SM-N0", "(0): the creeping speed K_Lp p_max / (V_g (1 - K_Lin)) (rad/s)", d.op[0].speed,
+         K_Lp * 20e6 / (D * (1 - K_Lin)), 1e-9)
+  t:near("DES-SM-RATING", "the continuous rating S_DC max(M1, M2) without curves (N m)", d.rating.M_cont,
+         1.2 * math.max(D * p1, D * p2) / eta, 1e-10)
+  local K_M = 0.8 * 270 / n_max
+  t:near("DES-SM-KM", "K_M = emf_share U / n_max (N m/A)", d.rating.K_M, K_M, 1e-12)
+  t:near("DES-SM-I0", "the stall current M0 / K_M (A)", d.rating.I0, D * 20e6 / eta / K_M, 1e-9)
+  -- a continuous curve: 1 up to half speed, falling to 0.6 at n_max
+  local dc = eha.design { architecture = "fpvs", requirements = req, pump = pump,
+                          motor = { speed_max = "8000 rpm", op1_speed = 0.8, continuous = { speed = { 0, 0.5, 1 }, torque = { 1, 1, 0.6 } } } }
+  local x1, x2 = dc.op[1].speed / n_max, dc.op[2].speed / n_max
+  local mc = function(x) return x <= 0.5 and 1 or 1 - 0.8 * (x - 0.5) end
+  t:near("DES-SM-CURVE", "with the curve: max(M1 / m_c(n1), M2 / m_c(n2)) (N m)", dc.rating.M_cont,
+         math.max(dc.op[1].torque / mc(x1), dc.op[2].torque / mc(x2)), 1e-10)
+end)
+
+test.procedure("design: EHA-SP, eq 3 and the eq 4 iteration", function(t)
+  local d = eha.design { architecture = "vpfs", requirements = req, pump = pump,
+                         motor = { sync_speed = "12000 rpm", breakdown_slip = 0.2, safety = 1.25, margin = 1 } }
+  local r = d.rating
+  local n_syn, s_k = 12000 * 2 * PI / 60, 0.2
+  local A, K_Lin, K_Lp, eta = 100e3 / 20e6, 0.03, 1e-12, 0.9
+  local s90 = s_k * 0.9 / (1 + math.sqrt(0.19))
+  t:near("DES-SP-N90", "n_90 = (1 - s_90) n_syn (rad/s)", r.n_90, (1 - s90) * n_syn, 1e-9)
+  local p1 = 40e3 / A
+  local D1 = (A * 0.06 + K_Lp * p1) / (r.n_90 * (1 - K_Lin))
+  t:near("DES-SP-MK1", "eq 3: S_AC M1 / 0.9 (N m)", r.M_k1, 1.25 * D1 * p1 / eta / 0.9, 1e-10)
+  t:max("DES-SP-CONV", "eq 4 converged: its last change (rad/s)", r.residual, 1e-9 * n_syn)
+  t:max("DES-SP-ITER", "eq 4's iterations", r.iterations, 50)
+  -- at the converged OP2 speed the motor's Kloss torque is the pump's
+  local m2 = core._kloss(1 - d.op[2].speed / n_syn, s_k) * r.M_k
+  t:near("DES-SP-OP2", "OP2: the Kloss torque at n_2 equals the pump's M2 (N m)", m2, d.op[2].torque, 1e-8 * d.op[2].torque)
+  t:near("DES-SP-MK", "M_kipp is the larger of eq 3 and eq 4 (N m)", r.M_k, math.max(r.M_k1, r.M_k2), 0)
+  t:near("DES-SP-HOLD", "holding the stall load needs no motor torque", d.op[0].torque, 0, 0)
+  local act = d:actuator { load = { mass = "500 kg" }, cylinder = { dead_volume = "2e-5 m3", line_volume = "5e-5 m3" }, reservoir = eha.reservoir { pressure = "5 bar" },
+                           check = eha.valve.check { k = 7.5e-7, p_crack = "0.2 bar" },
+                           pump = { wn = "157 rad/s", zeta = 0.7, stroke_time = "50 ms" },
+                           motor = { stator_efficiency = 0.9, inertia = "6e-4 kg*m^2" },
+                           control = eha.control.p { kp = 1, displacement_gain = 10 * d.area / n_syn } }
+  local s = act:spec()
+  t:near("DES-SP-ACT-MK", "the actuator's motor carries the rating (N m)", s.motor.breakdown_torque, r.M_k, 0)
+  t:near("DES-SP-ACT-D", "the actuator's pump carries the displacement (m^3/rad)", s.pump.displacement, d.displacement, 0)
+  t:near("DES-SP-ACT-A", "the actuator's cylinder carries the area (m^2)", s.cylinder.area, d.area, 0)
+  local ok, step = pcall(act.step, act, { to = "3 mm", duration = "1 s" })
+  t:truth("DES-SP-ACT-RUN", "the designed actuator runs a step", ok and step ~= nil, not ok and step or nil)
+  local ok2, msg = pcall(function() local a = d:actuator { load = { mass = "500 kg" } }; return a end)
+  t:truth("DES-SP-ACT-BAD", "a missing part is refused at the script's line: " .. tostring(msg),
+          not ok2 and tostring(msg):find("design.lua:%d+: design:actuator: ") ~= nil and not tostring(msg):find("ehalab/design"))
+end)
+
+-- the message of a design that must fail
+local function refused(spec)
+  local ok, msg = pcall(function() local d = eha.design(spec); return d end)   -- not a tail call: the line is this file's
+  return not ok and tostring(msg) or "(accepted)"
+end
+
+test.procedure("design: what cannot be met, and bad input", function(t)
+  local sm_motor = { speed_max = "8000 rpm" }
+  local cases = {
+    { "DES-BAD-PMAX", "a load above what p_max gives the stall area", "OP1's load 120 kN (with the damper) needs 24 MPa, above p_max = 20 MPa",
+      { architecture = "fpvs", requirements = { stall = "100 kN", op1 = { force = "120 kN", velocity = "60 mm/s" }, p_max = "20 MPa" },
+        pump = pump, motor = sm_motor } },
+    { "DES-BAD-ORDER", "OP points in the wrong order", "OP2 speed v2 = 40 mm/s is below the OP1 speed v1 = 60 mm/s",
+      { architecture = "fpvs", requirements = { stall = "100 kN", op1 = { force = "40 kN", velocity = "60 mm/s" },
+        op2 = { force = "10 kN", velocity = "40 mm/s" }, p_max = "20 MPa" }, pump = pump, motor = sm_motor } },
+    { "DES-BAD-NEG", "a negative load", "the loads must be >= 0",
+      { architecture = "fpvs", requirements = { stall = "100 kN", op1 = { force = "-5 kN", velocity = "60 mm/s" }, p_max = "20 MPa" },
+        pump = pump, motor = sm_motor } },
+    { "DES-BAD-CURVE", "a curve that rises with the speed", "must not rise with the speed",
+      { architecture = "fpvs", requirements = req, pump = pump,
+        motor = { speed_max = "8000 rpm", continuous = { speed = { 0, 0.5, 1 }, torque = { 1, 0.8, 0.9 } } } } },
+    { "DES-BAD-REACH", "a curve that never reaches OP2", "never reaches it",
+      { architecture = "fpvs", requirements = req, pump = pump,
+        motor = { speed_max = "8000 rpm", continuous = { speed = { 0, 0.7, 0.75 }, torque = { 1, 1, 0 } } } } },
+    { "DES-BAD-ARCH", "an unknown architecture", "'architecture' must be",
+      { architecture = "cva", requirements = req } },
+    { "DES-BAD-MOTOR", "an induction motor without its speed", "needs sync_speed, or supply_frequency and pole_pairs",
+      { architecture = "vpfs", requirements = req, pump = pump, motor = { breakdown_slip = 0.2 } } },
+    { "DES-BAD-OP1", "OP1 with both its force and its power", "needs its force or its power, one of them",
+      { architecture = "fpvs", requirements = { stall = "1 kN", op1 = { force = "1 kN", power = "1 kW", velocity = 1 }, p_max = 1e7 },
+        motor = sm_motor } },
+    { "DES-BAD-UNIT", "a stall load in the wrong unit", "requirements.stall",
+      { architecture = "fpvs", requirements = { stall = "3 m", op1 = { force = "1 kN", velocity = 1 }, p_max = 1e7 }, motor = sm_motor } },
+    { "DES-BAD-KEY", "an unknown requirement", "unknown field 'stal'",
+      { architecture = "fpvs", requirements = { stal = "1 kN" }, motor = sm_motor } },
+  }
+  for _, c in ipairs(cases) do
+    local msg = refused(c[4])
+    t:truth(c[1], c[2] .. " is refused: " .. msg, msg:find(c[3], 1, true) ~= nil and msg:find("design.lua:%d+:") ~= nil,
+            "expected '" .. c[3] .. "' and this file's line")
+  end
+end)
