@@ -65,7 +65,7 @@ function M.design(spec)
          .. "induction motor), got %s", tostring(arch))
   end
   local rq = req_table(spec.requirements, "requirements", L)
-  known(rq, { "stall", "op1", "op2", "p_max", "damper", "stroke" }, "requirements", L)
+  known(rq, { "stall", "op1", "op2", "p_max", "damper", "stroke", "settling" }, "requirements", L)
   local F0 = si(rq.stall, "N", "requirements.stall", L)
   if F0 == nil then fail(L, "design: requirements.stall (OP0, the stall load, e.g. \"102 kN\") is required") end
   local op1 = req_table(rq.op1, "requirements.op1", L)
@@ -80,6 +80,22 @@ function M.design(spec)
   known(op2, { "force", "velocity" }, "requirements.op2", L)
   local v2 = si(op2.velocity, "m/s", "requirements.op2.velocity", L) or v1
   local F2 = si(op2.force, "N", "requirements.op2.force", L) or (op2.velocity == nil and F1 or 0)
+  -- the EHA study's method (De Negri 2008): a position loop of first order that settles a step x_s to the
+  -- band eps in t_s has K_v = ln(1/eps) / t_s and starts at its largest speed K_v x_s: a speed to reach
+  local settle
+  if rq.settling ~= nil then
+    local st = req_table(rq.settling, "requirements.settling", L)
+    known(st, { "step", "time", "band" }, "requirements.settling", L)
+    local x_s, t_s = si(st.step, "m", "requirements.settling.step", L), si(st.time, "s", "requirements.settling.time", L)
+    local eps = si(st.band or 0.02, "%", "requirements.settling.band", L)
+    if not (x_s and x_s > 0 and t_s and t_s > 0) then
+      fail(L, "design: requirements.settling needs step > 0 and time > 0 (the largest step and its settling time)")
+    end
+    if not (eps > 0 and eps < 1) then fail(L, "design: requirements.settling.band = %g is out of range (accepted: (0, 1))", eps) end
+    local K_v = math.log(1 / eps) / t_s
+    settle = { step = x_s, time = t_s, band = eps, K_v = K_v, velocity = K_v * x_s }
+    if settle.velocity > v2 then v2, F2 = settle.velocity, (op2.force ~= nil and F2 or 0) end
+  end
   local p_max = si(rq.p_max, "Pa", "requirements.p_max", L)
   if p_max == nil then fail(L, "design: requirements.p_max (the largest pump pressure, e.g. \"20.7 MPa\") is required") end
   local k_by = si(rq.damper or 0, "N*s^2/m^2", "requirements.damper", L)
@@ -112,7 +128,12 @@ function M.design(spec)
     known(mo, { "speed_max", "op1_speed", "safety", "bus_voltage", "emf_share", "continuous", "peak" }, "motor", L)
     rate.n_max = si(mo.speed_max, "rad/s", "motor.speed_max", L)
     if rate.n_max == nil then fail(L, "design: motor.speed_max (the DC motor's largest speed, e.g. \"10000 rpm\") is required") end
-    rate.op1_share, rate.S_DC = mo.op1_speed or 0.9, mo.safety or 1
+    if mo.op1_speed == "optimal" then rate.op1_share = 0          -- the share of least motor power (3.2)
+    elseif mo.op1_speed ~= nil and type(mo.op1_speed) ~= "number" then
+      fail(L, "design: motor.op1_speed must be n_1/n_max in (0, 1] or \"optimal\" (the least motor power), got %s",
+           tostring(mo.op1_speed))
+    else rate.op1_share = mo.op1_speed or 0.9 end
+    rate.S_DC = mo.safety or 1
     rate.u_bus = si(mo.bus_voltage or 0, "V", "motor.bus_voltage", L)
     rate.emf_share = mo.emf_share or 0.85
     rate.cont = read_curve(mo.continuous, "motor.continuous", L)
@@ -120,7 +141,8 @@ function M.design(spec)
   end
   local o, why = core._rate(rate)
   if not o then fail(L, "%s", why) end
-  local d = setmetatable({ architecture = arch, inputs = rate, stroke = stroke, motor_spec = mo, rating = o }, Design)
+  local d = setmetatable({ architecture = arch, inputs = rate, stroke = stroke, motor_spec = mo, rating = o,
+                           settling = settle }, Design)
   d.area, d.flow_max, d.displacement = o.area, o.q_max, o.D
   d.op = {
     [0] = { force = F0, velocity = 0, pressure = o.pL0, speed = o.n0, torque = o.M0 },
@@ -140,8 +162,15 @@ function Design:_sheet()
   add("stall load F0 (OP0)", r.F0 * 1e-3, "kN", "requirement")
   add("OP1 load F1 (with the damper)", o.F1 * 1e-3, "kN", r.k_by > 0 and "F1 + k_by v1^2 (Fig 3 a)" or "requirement")
   add("OP1 speed v1", r.v1 * 1e3, "mm/s", "requirement")
+  local st = self.settling
+  if st then
+    add("settling: largest step", st.step * 1e3, "mm", "requirement")
+    add("settling: time to the band", st.time, "s", string.format("requirement, band %g %% of the step", 100 * st.band))
+    add("settling: loop gain K_v", st.K_v, "1/s", "K_v = ln(1/band) / t_s (first-order loop, EHA study after De Negri)")
+    add("settling: largest speed", st.velocity * 1e3, "mm/s", "K_v x_step" .. (st.velocity >= r.v2 and ": OP2's speed" or ""))
+  end
   add("OP2 load F2 (with the damper)", o.F2 * 1e-3, "kN", r.k_by > 0 and "F2 + k_by v2^2" or "requirement")
-  add("OP2 speed v2", r.v2 * 1e3, "mm/s", "requirement")
+  add("OP2 speed v2", r.v2 * 1e3, "mm/s", st and st.velocity >= r.v2 and "the settling requirement's" or "requirement")
   add("largest pressure p_max", r.p_max * 1e-6, "MPa", "requirement")
   add("piston area A", o.area * 1e4, "cm^2", "A = F0 / p_max (section 3)")
   add("largest flow Q_max", o.q_max * 6e4, "L/min", "Q_max = A v_max")
@@ -153,6 +182,10 @@ function Design:_sheet()
       string.format("max of OP1, OP2 (OP%d sizes it)%s", o.sizing_point,
                     self.architecture == "vpfs" and r.margin > 1 and string.format(", x %.3g margin", r.margin) or ""))
   add("volumetric efficiency at OP1", 100 * o.eta_vol1, "%", "eta_vol = A v1 / (V_g n1)")
+  if self.architecture == "fpvs" then
+    add("OP1 speed share n1/n_max", o.op1_share, "", r.op1_share > 0 and "chosen" or
+        string.format("the least continuous motor power, searched (%d ratings, 3.2)", o.evaluations))
+  end
   add("motor speed at OP1", rpm(o.n1), "rpm", self.architecture == "vpfs" and "n1 = n_90 (3.1)" or "eq 1 solved for n1")
   add("motor speed at OP2", rpm(o.n2), "rpm", self.architecture == "vpfs" and "eq 4, iterated" or "eq 1 solved for n2")
   add("torque at OP1", o.M1, "N m", "eq 2: M = V_g p_L / eta_hm")
@@ -189,6 +222,24 @@ function Design:text()
     or require("ehalab").text_table { header = { "quantity", "value", "unit", "from" }, rows = rows }
 end
 
+-- the design as a plain table (for JSON): the requirements and inputs as rated, every sized value, the sheet
+function Design:table()
+  local rows = {}
+  for i, r in ipairs(self.sheet) do rows[i] = { quantity = r[1], value = r[2], unit = r[3], from = r[4] } end
+  local inputs = {}
+  for k, v in pairs(self.inputs) do if type(v) ~= "table" then inputs[k] = v end end
+  local op = {}
+  for k = 0, 2 do op[k + 1] = self.op[k] end
+  return { architecture = self.architecture, inputs = inputs, rating = self.rating, settling = self.settling,
+           operating_points = op, sheet = rows,
+           source = "ehalab eha.design: Frischemeier section 3 (doc/papers.md)" }
+end
+
+-- d:write_json(path): the design's table as JSON under --out (eha.write_json)
+function Design:write_json(path)
+  return require("ehalab").write_json(path, self:table())
+end
+
 -- the sheet and the operating points in a report (ehalab.report)
 function Design:report(rep, opts)
   opts = opts or {}
@@ -202,6 +253,23 @@ function Design:report(rep, opts)
   rep:figure { id = id .. "-envelope", caption = title .. "the operating points OP0, OP1, OP2 on the force-velocity plane",
                plot = { xlabel = "velocity [mm/s]", panels = { { ylabel = "force [kN]",
                  series = { { label = "OP0, OP1, OP2", x = v, y = F, style = "points" } } } } } }
+  -- the motor's torque-speed curve with the operating points on it
+  local o, r = self.rating, self.inputs
+  local cx, cy, px, py = {}, {}, {}, {}
+  for k = 0, 2 do px[#px + 1], py[#py + 1] = rpm(self.op[k].speed), self.op[k].torque end
+  if self.architecture == "vpfs" then
+    for i = 0, 100 do       -- Kloss from standstill to synchronous speed
+      local n = r.n_syn * i / 100
+      cx[#cx + 1], cy[#cy + 1] = rpm(n), o.M_k * core._kloss(1 - n / r.n_syn, r.s_k)
+    end
+  else
+    local curve = r.cont or { x = { 0, 1 }, y = { 1, 1 } }
+    for i, x in ipairs(curve.x) do cx[i], cy[i] = rpm(x * r.n_max), curve.y[i] * o.M_cont end
+  end
+  rep:figure { id = id .. "-motor", caption = title .. "the operating points on the motor's torque-speed curve",
+               plot = { xlabel = "motor speed [rpm]", panels = { { ylabel = "torque [N m]", series = {
+                 { label = self.architecture == "vpfs" and "Kloss, M_kipp" or "continuous rating", x = cx, y = cy },
+                 { label = "OP0, OP1, OP2", x = px, y = py, style = "points" } } } } } }
   return rep
 end
 

@@ -170,16 +170,68 @@ static int check_curve(const eha_table1 *c, const char *name, eha_err *err)
 	return 0;
 }
 
+/* the SM rating at one OP1 speed share (the body of eha_rate_sm) */
+static int rate_sm_at(const eha_rating_req *r, const eha_rating_pump *p, const eha_rating_sm *m, double share,
+                      eha_rating *o, eha_err *err);
+
+/*
+** op1_share <= 0: the share of least continuous power M_cont n_max (3.2:
+** "combinations of [M1(n1), M2(n2)] with minimum DC motor power").  The
+** torques scale with 1/n_1 through eq 1, the curve lowers them towards
+** n_max: P_cont(share) is searched on a grid of 200 shares, then refined by
+** golden section in the grid cell around the least.
+*/
 int eha_rate_sm(const eha_rating_req *r, const eha_rating_pump *p, const eha_rating_sm *m, eha_rating *o,
                 eha_err *err)
+{
+	if (m->op1_share > 0.0)
+		return rate_sm_at(r, p, m, m->op1_share, o, err);
+	const int N = 200;
+	double best = INFINITY, best_share = NAN;
+	eha_rating t;
+	eha_err e2;
+	int evaluations = 0;
+	for (int k = 1; k <= N; k++) {
+		double share = (double)k / N;
+		evaluations++;
+		if (rate_sm_at(r, p, m, share, &t, &e2) == 0 && t.P_cont < best) {
+			best = t.P_cont;
+			best_share = share;
+		}
+	}
+	if (isnan(best_share))
+		return rate_sm_at(r, p, m, 1.0, o, err);      /* no share works: say why at full speed */
+	double a = fmax(best_share - 1.0 / N, 1e-6), b = fmin(best_share + 1.0 / N, 1.0);
+	const double g = 0.5 * (sqrt(5.0) - 1.0);
+	while (b - a > 1e-10) {
+		double c = b - g * (b - a), d = a + g * (b - a), pc = INFINITY, pd = INFINITY;
+		evaluations += 2;
+		if (rate_sm_at(r, p, m, c, &t, &e2) == 0)
+			pc = t.P_cont;
+		if (rate_sm_at(r, p, m, d, &t, &e2) == 0)
+			pd = t.P_cont;
+		if (pc <= pd)
+			b = d;
+		else
+			a = c;
+	}
+	double share = 0.5 * (a + b);
+	if (rate_sm_at(r, p, m, share, o, err) < 0 || o->P_cont > best)
+		return rate_sm_at(r, p, m, best_share, o, err);
+	o->iterations = evaluations;
+	return 0;
+}
+
+static int rate_sm_at(const eha_rating_req *r, const eha_rating_pump *p, const eha_rating_sm *m, double share,
+                      eha_rating *o, eha_err *err)
 {
 	memset(o, 0, sizeof *o);
 	o->kind = EHA_RATING_SM;
 	if (eha_rating_check(r, p, err) < 0)
 		return -1;
-	if (!(m->n_max > 0.0) || !(m->op1_share > 0.0 && m->op1_share <= 1.0) || !(m->S_DC >= 1.0))
+	if (!(m->n_max > 0.0) || !(share > 0.0 && share <= 1.0) || !(m->S_DC >= 1.0))
 		return eha_err_set(err, "design: the DC motor needs speed_max > 0, 0 < op1_speed <= 1 and safety >= 1 (got "
-		                   "%g rad/s, %g, %g)", m->n_max, m->op1_share, m->S_DC);
+		                   "%g rad/s, %g, %g)", m->n_max, share, m->S_DC);
 	if (m->u_bus > 0.0 && !(m->emf_share > 0.0 && m->emf_share < 1.0))
 		return eha_err_set(err, "design: emf_share = %g is out of range (accepted: (0, 1))", m->emf_share);
 	if (check_curve(&m->cont, "continuous", err) < 0 || check_curve(&m->peak, "peak", err) < 0)
@@ -188,7 +240,8 @@ int eha_rate_sm(const eha_rating_req *r, const eha_rating_pump *p, const eha_rat
 		return -1;
 	const double A = o->area;
 	/* eq 1 at OP1 (n_1 = op1_share n_max) and at OP2 (at most n_max): the larger */
-	o->D1 = displacement(p, A, r->v1, o->pL1, m->op1_share * m->n_max);
+	o->op1_share = share;
+	o->D1 = displacement(p, A, r->v1, o->pL1, share * m->n_max);
 	o->D2 = displacement(p, A, r->v2, o->pL2, m->n_max);
 	o->sizing_point = o->D2 > o->D1 ? 2 : 1;
 	o->D = fmax(o->D1, o->D2);

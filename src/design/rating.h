@@ -41,7 +41,11 @@
 ** rating S_DC M_0 over the peak curve m_p(n_0/n_max) (normalised curves,
 ** 1 at standstill; both 1 without curves).  The motor constant that puts
 ** the back-EMF at n_max at `emf_share` of the bus: K_M = emf_share U / n_max;
-** the currents I = M / K_M.
+** the currents I = M / K_M.  With op1_share <= 0 the share of least
+** continuous power M_cont n_max is searched (3.2's "combinations ... with
+** minimum DC motor power"); with one eta_hm and the linear leakage the
+** paper's corrected-efficiency iteration has nothing to correct: eq 1 and
+** eq 2 are solved exactly at every share.
 */
 #ifndef EHA_RATING_H
 #define EHA_RATING_H
@@ -76,7 +80,7 @@ typedef struct eha_rating_sp {
 
 typedef struct eha_rating_sm {
 	double n_max;          /* the motor's largest speed, rad/s */
-	double op1_share;      /* n_1 / n_max, (0, 1] */
+	double op1_share;      /* n_1 / n_max, (0, 1]; <= 0: the share of least continuous power */
 	double S_DC;           /* safety factor >= 1 */
 	double u_bus;          /* V (0: no motor constant) */
 	double emf_share;      /* back-EMF at n_max over the bus, (0, 1) */
@@ -101,6 +105,7 @@ typedef struct eha_rating {
 	double residual;       /* |n_2 change| at the end of eq 4, rad/s */
 	double eps2;           /* the displacement share at OP2 */
 	/* SM */
+	double op1_share;      /* n_1 / n_max as rated (searched when op1_share <= 0: its evaluations in iterations) */
 	double M_cont, M_peak; /* ratings, N m */
 	double P_cont;         /* M_cont n_max, W */
 	double K_M;            /* N m/A (0: no bus given) */

@@ -120,6 +120,8 @@ static int l_rate(lua_State *L)
 		SET("residual", o.residual);
 		SET("eps2", o.eps2);
 	} else {
+		SET("op1_share", o.op1_share);
+		SET("evaluations", o.iterations);
 		SET("M_cont", o.M_cont);
 		SET("M_peak", o.M_peak);
 		SET("P_cont", o.P_cont);

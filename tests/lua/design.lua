@@ -53,6 +53,35 @@ test.procedure("design: EHA-SM against the hand calculation", function(t)
          math.max(dc.op[1].torque / mc(x1), dc.op[2].torque / mc(x2)), 1e-10)
 end)
 
+test.procedure("design: the DC motor's least power, the settling requirement, JSON", function(t)
+  local curve = { speed = { 0, 0.4, 1 }, torque = { 1, 1, 0.3 } }
+  local function rated(share)
+    return eha.design { architecture = "fpvs", requirements = req, pump = pump,
+                        motor = { speed_max = "8000 rpm", op1_speed = share, continuous = curve } }
+  end
+  local best = rated("optimal")
+  local lower = true
+  for k = 1, 20 do
+    local share = k / 20
+    local ok, d = pcall(rated, share)
+    if ok then lower = lower and best.rating.P_cont <= d.rating.P_cont * (1 + 1e-12) end
+  end
+  t:truth("DES-SM-OPT", string.format("the searched share %.4f needs no more power (%.0f W) than any of 20 shares",
+          best.rating.op1_share, best.rating.P_cont), lower and best.rating.op1_share > 0 and best.rating.op1_share <= 1)
+  -- the EHA study's flow method: K_v = ln(1/band)/t_s, v = K_v x_step, Q = A v
+  local d = eha.design { architecture = "fpvs", pump = pump, motor = { speed_max = "188 rad/s" },
+                         requirements = { stall = "49.8 kN", op1 = { force = "20 kN", velocity = "50 mm/s" }, p_max = "21 MPa",
+                                          settling = { step = "50 mm", time = "1 s", band = 0.02 } } }
+  local K_v = math.log(50) / 1
+  t:near("DES-SETTLE-KV", "K_v = ln(1/0.02) / 1 s (1/s)", d.settling.K_v, K_v, 1e-12)
+  t:near("DES-SETTLE-Q", "Q_max = A K_v x_step (m^3/s)", d.flow_max, 49.8e3 / 21e6 * K_v * 0.05, 1e-15)
+  t:near("DES-SETTLE-OP2", "the settling speed becomes OP2's (m/s)", d.op[2].velocity, K_v * 0.05, 1e-12)
+  local path = d:write_json("design.json")
+  t:truth("DES-JSON", "the design's JSON is written (" .. tostring(path) .. ")", path ~= nil)
+  local tab = d:table()
+  t:truth("DES-TABLE", "the table carries the sheet and the rating", #tab.sheet == #d.sheet and tab.rating.D == d.displacement)
+end)
+
 test.procedure("design: EHA-SP, eq 3 and the eq 4 iteration", function(t)
   local d = eha.design { architecture = "vpfs", requirements = req, pump = pump,
                          motor = { sync_speed = "12000 rpm", breakdown_slip = 0.2, safety = 1.25, margin = 1 } }
