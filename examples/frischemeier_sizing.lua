@@ -73,6 +73,12 @@ end
 local half = 0.05                                 -- m: half of the 0.1 m stop-to-stop stroke
 local steps = { 0.05, 0.10, 0.25 }                -- shares of half the stroke (section 2)
 local bound = { corner = "4 Hz", slope = -12, level = 1 }   -- Fig 8 (see frischemeier_bode.lua for the level)
+-- Fig 4 a's band (the paper draws it, gives no numbers): a position loop of K_v = 15 1/s rises 10-90 % in
+-- ln 9 / K_v = 0.15 s and settles to 5 % in ln 20 / K_v = 0.2 s; the limits leave the motor lag and the
+-- load 50 % on top, 2 % overshoot.  A P loop holds a load with an error, the leakage flow over K_v A
+-- (0.06-0.09 mm at 24 kN here): a 5 % band, and 0.1 mm, the position sensor class of such actuators
+local band_limits = { rise_time = "0.22 s", overshoot = 2, settling_time = "0.45 s", steady_state_error = "0.1 mm",
+                      band = 0.05 }
 
 test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
   local sm, sp = require "frischemeier_eha_sm", require "frischemeier_eha_sp"
@@ -99,19 +105,26 @@ test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
       local act = build(c, damped)
       local tag = c.id .. (damped and "-DAMPED" or "")
       local name = c.name .. (damped and ", damping cylinder" or "")
-      -- steps of 5, 10, 25 % of half the stroke, unloaded: each settles and ends at its command
-      for _, share in ipairs(steps) do
-        local to = share * half
-        local r, msg = act:step { to = to, duration = "2 s" }
-        t:truth(string.format("FS-STEP-%s-%g", tag, 100 * share), string.format("%s: %g %% step ran", name, 100 * share),
-                r ~= nil, msg)
-        if r then
-          t:max(string.format("FS-SS-%s-%g", tag, 100 * share), string.format("%s: %g %% step's steady-state error (mm)", name,
-                100 * share), math.abs(r.metrics.steady_state_error) * 1e3, 0.05 * to * 1e3 + 0.05)
-          print(string.format("%s: step %.1f mm: rise %.3f s, settling %.3f s, overshoot %.2f %%", name, to * 1e3,
-                r.metrics.rise_time, r.metrics.settling_time or 0 / 0, r.metrics.overshoot))
+      -- steps of 5, 10, 25 % of half the stroke, unloaded and against half the OP1 load (section 2)
+      local runs = t:step_bands(act, { id = "FS-" .. tag, shares = steps, load = "24 kN", limits = band_limits,
+                                       duration = "1.5 s" })
+      for _, run in ipairs(runs) do
+        local m = run.result.metrics
+        print(string.format("%s: step %.1f mm%s: rise %.3f s, settling %.3f s, overshoot %.2f %%, error %.4f mm", name,
+              run.to * 1e3, run.loaded and " loaded" or "", m.rise_time, m.settling_time or 0 / 0, m.overshoot,
+              m.steady_state_error * 1e3))
+      end
+      -- Fig 4 a: the normalised responses inside the band
+      local band = test.step_band(band_limits, 1.5)
+      local series = { { label = "band, upper", x = band.t, y = band.hi }, { label = "band, lower", x = band.t, y = band.lo } }
+      for _, run in ipairs(runs) do
+        if not run.loaded then
+          local d = report.series(run.result, { "t", "x" }, { 1, 1 / run.to })
+          series[#series + 1] = { label = string.format("%g %% step", 100 * run.share), x = d[1], y = d[2] }
         end
       end
+      rep:figure { id = tag:lower() .. "-steps", caption = name .. ": steps of 5, 10, 25 % of half the stroke in the band",
+                   plot = { xlabel = "t [s]", panels = { { ylabel = "x / step", series = series } } } }
       -- the Bode at 2 % of x_max against Fig 8's bound
       local b = assert(act:bode { frequencies = { from = "0.1 Hz", to = "30 Hz", n = 13 }, amplitude = 0.02 * half })
       local ok_bound = t:bode_upper("FS-BODE-" .. tag, name .. ": gain within -12 dB/decade from 4 Hz", b, bound)

@@ -210,6 +210,97 @@ function M.amplitude_class(fraction)
   return "large"
 end
 
+-- --------------------------------------------------- step requirement bands
+--
+-- Frischemeier section 2, Fig 4 a: a band for the command step response --
+-- rise time, overshoot, settling time and steady-state error -- tested with
+-- steps of 5, 10 and 25 % of half the stop-to-stop stroke, unloaded and
+-- under a stated load ([2], the ARP he cites).
+
+local band_known = { rise_time = true, overshoot = true, settling_time = true, steady_state_error = true, band = true }
+
+-- the limits of a band, SI: overshoot in %, the steady-state error a length or a share of the step ("2 %")
+local function read_band(limits, id)
+  if type(limits) ~= "table" then error(id .. ": step_bands needs limits = { rise_time =, overshoot =, settling_time =, "
+                                        .. "steady_state_error =, band = }", 4) end
+  for k in pairs(limits) do
+    if not band_known[k] then error(string.format("%s: step_bands: unknown limit '%s' (known: rise_time, overshoot, "
+                                                  .. "settling_time, steady_state_error, band)", id, tostring(k)), 4) end
+  end
+  local b = {}
+  if limits.rise_time ~= nil then b.rise_time = limit_of(limits.rise_time, id) end
+  if limits.settling_time ~= nil then b.settling_time = limit_of(limits.settling_time, id) end
+  if limits.overshoot ~= nil then b.overshoot = limit_of(limits.overshoot, id) end
+  local e = limits.steady_state_error
+  if type(e) == "string" and e:find("%%") then b.sse_share = limit_of(e, id)
+  elseif e ~= nil then b.sse = limit_of(e, id) end
+  b.band = limits.band and limit_of(limits.band, id) or 0.02
+  return b
+end
+
+--[[
+test.step_band(limits, t_end): the band of Fig 4 a as two curves of the
+response normalised to its step (y / step), for drawing: the upper edge
+1 + overshoot/100 until the settling time, 1 + the smaller of band and
+overshoot/100 after; the lower edge
+0 until the rise time, 0.9 (the rise's 90 % level) until the settling time,
+1 - band after.  Returns { t = {...}, lo = {...}, hi = {...} }.
+]]
+function M.step_band(limits, t_end)
+  local b = read_band(limits, "step_band")
+  local tr, ts = b.rise_time or 0, b.settling_time or t_end
+  local hi_before = 1 + (b.overshoot or 100 * b.band) / 100
+  local t = { 0, tr, tr, ts, ts, t_end }
+  local lo = { 0, 0, 0.9, 0.9, 1 - b.band, 1 - b.band }
+  -- after the settling time the response stays within the band, and never above the overshoot limit
+  local hi_after = 1 + math.min(b.band, (b.overshoot or 100 * b.band) / 100)
+  local hi = { hi_before, hi_before, hi_before, hi_before, hi_after, hi_after }
+  if b.rise_time == nil then lo[3], lo[4] = 0, 0 end
+  return { t = t, lo = lo, hi = hi }
+end
+
+--[[
+t:step_bands(act, { id = "SB", shares = { 0.05, 0.10, 0.25 }, stroke = <the cylinder's>, load = F,
+                    duration = "2 s", limits = { rise_time =, overshoot =, settling_time =,
+                    steady_state_error =, band = 0.02 } })
+Steps of each share of half the stroke from mid-stroke, unloaded and, with
+`load`, under it; every limit checked with the id ID-<share %>-U|L-RISE,
+-OS, -SETTLE, -SSE.  The metrics are act:step's (rise 10-90 %, overshoot in
+% of the step, settling into the band around the command, steady-state
+error the command less the final position).  Returns the runs:
+{ { share, loaded, to, result }, ... }.
+]]
+function Proc:step_bands(act, spec)
+  local id = type(spec) == "table" and spec.id or "SB"
+  if type(spec) ~= "table" then error("step_bands(act, { limits = {...}, ... })", 2) end
+  local b = read_band(spec.limits, id)
+  local stroke = spec.stroke and limit_of(spec.stroke, id) or act:spec().cylinder.stroke
+  local shares = spec.shares or { 0.05, 0.10, 0.25 }
+  local cases = { { loaded = false, load = nil } }
+  if spec.load ~= nil then cases[2] = { loaded = true, load = spec.load } end
+  local runs = {}
+  for _, share in ipairs(shares) do
+    for _, c in ipairs(cases) do
+      local to = share * stroke / 2
+      local tag = string.format("%s-%g-%s", id, 100 * share, c.loaded and "L" or "U")
+      local label = string.format("%g %% step (%.4g mm)%s", 100 * share, to * 1e3, c.loaded and ", loaded" or ", unloaded")
+      local r, msg = act:step { to = to, load = c.load, duration = spec.duration or "2 s", settling = b.band }
+      if not r then
+        record(self, tag .. "-RUN", label .. " ran", false, tostring(msg), "a complete run")
+      else
+        local m = r.metrics
+        if b.rise_time then self:max(tag .. "-RISE", "rise time, " .. label, m.rise_time, b.rise_time) end
+        if b.overshoot then self:max(tag .. "-OS", "overshoot in %, " .. label, m.overshoot, b.overshoot) end
+        if b.settling_time then self:max(tag .. "-SETTLE", "settling time, " .. label, m.settling_time, b.settling_time) end
+        local sse = b.sse or (b.sse_share and b.sse_share * to)
+        if sse then self:max(tag .. "-SSE", "steady-state error, " .. label, math.abs(m.steady_state_error), sse) end
+        runs[#runs + 1] = { share = share, loaded = c.loaded, to = to, result = r }
+      end
+    end
+  end
+  return runs
+end
+
 -- t:note(...): a line in the report (a TAP comment under `ehalab test`)
 function Proc:note(...)
   print(...)

@@ -158,3 +158,20 @@ test.procedure("design: what cannot be met, and bad input", function(t)
             "expected '" .. c[3] .. "' and this file's line")
   end
 end)
+
+test.procedure("design: step requirement bands (Frischemeier Fig 4 a)", function(t)
+  local b = test.step_band({ rise_time = "0.2 s", overshoot = 5, settling_time = "0.5 s", band = 0.02 }, 2)
+  t:truth("DES-BAND-EDGES", "the band's edges: 0 then 0.9 from the rise time, 0.98 after settling; 1.05 then 1.02",
+          b.t[2] == 0.2 and b.lo[2] == 0 and b.lo[3] == 0.9 and b.t[4] == 0.5 and b.lo[5] == 0.98 and b.hi[1] == 1.05
+          and b.hi[5] == 1.02 and b.t[6] == 2)
+  local b2 = test.step_band({ overshoot = 1, band = 0.05 }, 1)
+  t:truth("DES-BAND-OS", "after settling the upper edge is the smaller of band and overshoot (1.01)", b2.hi[6] == 1.01)
+  local sm = require "frischemeier_eha_sm"
+  local runs = t:step_bands(sm.actuator, { id = "DES-SB", load = "20 kN", duration = "1 s",
+                                           limits = { rise_time = "0.3 s", overshoot = 5, settling_time = "0.6 s",
+                                                      steady_state_error = "0.2 mm", band = 0.05 } })
+  t:truth("DES-SB-RUNS", "three shares, unloaded and loaded: six runs", #runs == 6)
+  t:near("DES-SB-TO", "the 10 % step of the 0.1 m stroke is 5 mm (m)", runs[3].to, 0.005, 1e-15)
+  local ok, msg = pcall(function() local r = t:step_bands(sm.actuator, { limits = { rise = 1 } }); return r end)
+  t:truth("DES-SB-BAD", "an unknown limit is refused: " .. tostring(msg), not ok and tostring(msg):find("unknown limit 'rise'", 1, true) ~= nil)
+end)
