@@ -178,12 +178,51 @@ static void draw_panel(tui *t, int y0, int x, int w, int ymax)
 			tui_text(t, y++, x, TUI_ROLE_DIM, buf);
 		}
 	}
+	/* the step band's other limits (Frischemeier Fig 4 a) */
+	if (isfinite(s->req.rise_max) && y < ymax) {
+		snprintf(buf, sizeof buf, " rise <= %.3f s", s->req.rise_max);
+		tui_text(t, y++, x, TUI_ROLE_NONE, buf);
+	}
+	if (isfinite(s->req.overshoot_max) && y < ymax) {
+		snprintf(buf, sizeof buf, " overshoot <= %.3g %%", s->req.overshoot_max);
+		tui_text(t, y++, x, TUI_ROLE_NONE, buf);
+	}
 	if (p && y + 2 < ymax)
 		y = panel_metrics(t, y + 1, x, w, ymax, p, 1, 0, "Previous run");
 	if (!r && y + 2 < ymax) {
 		y++;
 		tui_text(t, y++, x, TUI_ROLE_DIM, " press r to run the step");
 	}
+}
+
+/*
+** The edges of the step band (Frischemeier Fig 4 a) in the plot's units,
+** from the start x0 to the target, when the requirement has a rise or an
+** overshoot limit: the lower edge 0 until the rise time, 0.9 of the step
+** until the settling time, 1 - band after; the upper edge 1 + overshoot
+** until the settling time, 1 + the smaller of band and overshoot after
+** (test.step_band draws the same).  0 without such limits.
+*/
+static int step_band_edges(const tui_session *s, double target, double x0, double t_end, double *t, double *lo,
+                           double *hi)
+{
+	const tui_requirements *q = &s->req;
+	if (isnan(q->rise_max) && isnan(q->overshoot_max))
+		return 0;
+	double band = q->band > 0 ? q->band : 0.02, os = isnan(q->overshoot_max) ? 100.0 * band : q->overshoot_max;
+	double tr = isnan(q->rise_max) ? 0.0 : fmin(q->rise_max, t_end);
+	double ts = isnan(q->settling_max) ? t_end : fmin(q->settling_max, t_end);
+	const double nt[6] = { 0.0, tr, tr, ts, ts, t_end };
+	const double nlo[6] = { 0.0, 0.0, isnan(q->rise_max) ? 0.0 : 0.9, isnan(q->rise_max) ? 0.0 : 0.9,
+	                        isnan(q->settling_max) ? 0.9 : 1.0 - band, isnan(q->settling_max) ? 0.9 : 1.0 - band };
+	const double up = 1.0 + os / 100.0, after = isnan(q->settling_max) ? up : 1.0 + fmin(band, os / 100.0);
+	const double nhi[6] = { up, up, up, up, after, after };
+	for (int k = 0; k < 6; k++) {
+		t[k] = nt[k];
+		lo[k] = x0 + nlo[k] * (target - x0);
+		hi[k] = x0 + nhi[k] * (target - x0);
+	}
+	return 1;
 }
 
 static void draw(tui *t, int rows, int cols)
@@ -252,6 +291,13 @@ static void draw(tui *t, int rows, int cols)
 			eha_chart_fit(&pl, NULL, bhi, 1);
 		}
 	}
+	/* Frischemeier's step band (Fig 4 a) with rise and overshoot limits: its edges as lines */
+	double et[6], elo[6], ehi[6];
+	int edges = step_band_edges(s, hv ? v.to : to, hv && v.n > 0 ? v.x[0] : 0.0, t_end, et, elo, ehi);
+	if (edges) {
+		eha_chart_fit(&pl, NULL, elo, 6);
+		eha_chart_fit(&pl, NULL, ehi, 6);
+	}
 	if (eha_chart_layout(&pl, &err) != 0) {
 		eha_canvas_free(cv);
 		tui_text(t, 2, 0, TUI_ROLE_ERROR, err.msg);
@@ -259,6 +305,10 @@ static void draw(tui *t, int rows, int cols)
 	}
 	if (band)
 		eha_chart_band(&pl, bt, blo, bhi, 2, "requirement");
+	if (edges) {
+		eha_chart_line(&pl, et, elo, 6, "band edges", 3);
+		eha_chart_line(&pl, et, ehi, 6, NULL, 3);
+	}
 	if (hp)
 		eha_chart_line(&pl, pv.t, pv.x, pv.n, "previous", 2);
 	if (hv) {
@@ -281,7 +331,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		return eha_err_set(err, "no run to plot yet (r runs the step test)");
 	int hp = p && view_of(p, &pv) == 0 && pv.n >= 2;
 	int n = v.n, np = hp ? pv.n : 0;
-	double *buf = malloc(sizeof(double) * (size_t)(2 * n + np + 8));
+	double *buf = malloc(sizeof(double) * (size_t)(2 * n + np + 8 + 18));
 	if (buf == NULL)
 		return eha_err_set(err, "out of memory for the plot");
 	double *xmm = buf, *xrmm = buf + n, *pmm = buf + 2 * n, *band = buf + 2 * n + np;
@@ -291,7 +341,7 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 	}
 	for (int k = 0; k < np; k++)
 		pmm[k] = 1e3 * pv.x[k];
-	eha_plot_series ser[5];
+	eha_plot_series ser[7];
 	int ns = 0;
 	ser[ns++] = (eha_plot_series){ "command", v.t, xrmm, n, EHA_PLOT_LINES };
 	ser[ns++] = (eha_plot_series){ "position", v.t, xmm, n, EHA_PLOT_LINES };
@@ -311,6 +361,15 @@ static int export_plot(tui *t, const char *path, eha_err *err)
 		ser[ns++] = (eha_plot_series){ "requirement band", bt, lo, 2, EHA_PLOT_LINES };
 		ser[ns++] = (eha_plot_series){ NULL, bt, hi, 2, EHA_PLOT_LINES };
 	}
+	double *et = band + 8, *elo = band + 14, *ehi = band + 20;
+	if (step_band_edges(s, v.to, v.x[0], t_end, et, elo, ehi)) {
+		for (int k = 0; k < 6; k++) {
+			elo[k] *= 1e3;
+			ehi[k] *= 1e3;
+		}
+		ser[ns++] = (eha_plot_series){ "band edges", et, elo, 6, EHA_PLOT_LINES };
+		ser[ns++] = (eha_plot_series){ NULL, et, ehi, 6, EHA_PLOT_LINES };
+	}
 	eha_plot_panel panel = { .ylabel = "x [mm]", .nseries = ns, .series = ser };
 	char title[160];
 	snprintf(title, sizeof title, "Step response: %s", s->nact > 0 ? s->act[s->cur].name : "actuator");
@@ -325,7 +384,8 @@ static const char help[] =
 	"position   the rod position x [mm] of the latest run\n"
 	"command    the position command x_ref [mm]\n"
 	"previous   the position of the run before (after an edit: compare)\n"
-	"band       the settling requirement: +-band of the step after the settling time\n"
+	"band       the settling requirement: +-band of the step after the settling time;\n"
+	"           with rise and overshoot limits, the edges of Frischemeier's step band\n"
 	"metrics    MATLAB stepinfo: rise 10-90 %, overshoot % of the step,\n"
 	"           settling into 2 % of the step, steady-state error = command - final\n"
 	"...        not known yet (the run is still playing)\n";

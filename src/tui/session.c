@@ -248,6 +248,8 @@ static void req_defaults(tui_requirements *r)
 	r->step_duration = 1.0;
 	r->settling_max = NAN;
 	r->band = 0.02;
+	r->rise_max = NAN;
+	r->overshoot_max = NAN;
 }
 
 /* test.procedure wrapped: the name is noted (upvalue 2, a list), then the original (upvalue 1) */
@@ -337,6 +339,10 @@ static void read_requirements(lua_State *L, int t, const char *where, tui_requir
 		r->step_duration = req_field(L, st, "duration", &EHA_DIM_TIME, r->step_duration, w);
 		r->settling_max = req_field(L, st, "settling", &EHA_DIM_TIME, NAN, w);
 		r->band = req_field(L, st, "band", &EHA_DIM_NONE, r->band, w);
+		r->rise_max = req_field(L, st, "rise", &EHA_DIM_TIME, NAN, w);
+		r->overshoot_max = req_field(L, st, "overshoot", &EHA_DIM_NONE, NAN, w);
+		if (!isnan(r->overshoot_max) && !(r->overshoot_max >= 0.0))
+			luaL_error(L, "%s.overshoot must be >= 0 (in %% of the step)", w);
 		if (!(r->step_duration > 0.0))
 			luaL_error(L, "%s.duration must be > 0 s", w);
 		if (!(r->band > 0.0 && r->band < 1.0))

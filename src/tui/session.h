@@ -47,6 +47,8 @@ typedef struct tui_requirements {
 	double step_duration;   /* s (default 1 s) */
 	double settling_max;    /* s, NAN: no requirement */
 	double band;            /* settling band fraction (default 0.02) */
+	double rise_max;        /* s, NAN: none (Frischemeier Fig 4 a: the band's lower edge reaches 0.9 there) */
+	double overshoot_max;   /* % of the step, NAN: none (the band's upper edge) */
 	int step_to_given;      /* step_to came from the script (else the default, per actuator) */
 } tui_requirements;
 
