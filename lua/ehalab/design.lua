@@ -153,6 +153,66 @@ function M.design(spec)
   return d
 end
 
+--[[
+eha.surface_requirements{ deflection = { ... }, hinge_moment = { ... }, rate =, lever_arm =,
+                          kinematics = "crank" | "linear", friction =, damper =, inertia =, acceleration = }
+The actuator's requirements from the control surface's load profile
+through the linkage (Frischemeier section 2, Fig 3 a: x = f(delta), the
+lever arm): at each deflection delta_i (rad, or "deg" strings) the hinge
+moment M_i (N m, opposing the deflection) and the surface rate (rad/s),
+the crank x = r sin(delta) with the effective arm r cos(delta) (or a linear
+linkage x = r delta, arm r); the actuator force F = (M + J alpha) / arm +
+friction, its speed v = arm rate; a parallel damper adds k_by v^2.
+OP0 is the largest force, OP1 the point of largest power F v, OP2 the
+largest speed with its force; the stroke is x(delta_max) - x(delta_min).
+Returns the requirements table eha.design takes, and `points`.
+]]
+function M.surface_requirements(spec)
+  local L = 2
+  req_table(spec, "the surface", L)
+  known(spec, { "deflection", "hinge_moment", "rate", "lever_arm", "kinematics", "friction", "damper", "inertia",
+                "acceleration" }, "surface_requirements", L)
+  local defl, mom = spec.deflection, spec.hinge_moment
+  if type(defl) ~= "table" or type(mom) ~= "table" or #defl < 2 or #defl ~= #mom then
+    fail(L, "design: surface_requirements needs deflection and hinge_moment lists of one length, at least 2")
+  end
+  local r = si(spec.lever_arm, "m", "surface_requirements.lever_arm", L)
+  if not (r and r > 0) then fail(L, "design: surface_requirements.lever_arm must be > 0 (the crank radius)") end
+  local kin = spec.kinematics or "crank"
+  if kin ~= "crank" and kin ~= "linear" then
+    fail(L, "design: surface_requirements.kinematics must be \"crank\" (x = r sin delta) or \"linear\" (x = r delta)")
+  end
+  local rates = type(spec.rate) == "table" and spec.rate or nil
+  local rate = rates == nil and si(spec.rate, "rad/s", "surface_requirements.rate", L) or nil
+  if rates == nil and not (rate and rate > 0) then
+    fail(L, "design: surface_requirements.rate (the surface rate, e.g. \"40 deg/s\", or a list per deflection) must be > 0")
+  end
+  local friction = si(spec.friction or 0, "N", "surface_requirements.friction", L)
+  local k_by = si(spec.damper or 0, "N*s^2/m^2", "surface_requirements.damper", L)
+  local J = si(spec.inertia or 0, "kg*m^2", "surface_requirements.inertia", L)
+  local alpha = si(spec.acceleration or 0, "rad/s^2", "surface_requirements.acceleration", L)
+  local points, x_lo, x_hi = {}, math.huge, -math.huge
+  local op0, op1, op2
+  for i = 1, #defl do
+    local d = si(defl[i], "rad", "surface_requirements.deflection[" .. i .. "]", L)
+    local m = si(mom[i], "N*m", "surface_requirements.hinge_moment[" .. i .. "]", L)
+    local w = rates and si(rates[i], "rad/s", "surface_requirements.rate[" .. i .. "]", L) or rate
+    local x, arm = r * d, r
+    if kin == "crank" then x, arm = r * math.sin(d), r * math.cos(d) end
+    if not (arm > 0) then fail(L, "design: at deflection %g deg the crank's arm r cos(delta) is %g m: beyond 90 deg", d * 180 / PI, arm) end
+    local v = arm * w
+    local F = (math.abs(m) + J * alpha) / arm + friction + k_by * v * v
+    local p = { deflection = d, x = x, arm = arm, force = F, velocity = v, power = F * v }
+    points[i] = p
+    x_lo, x_hi = math.min(x_lo, x), math.max(x_hi, x)
+    if not op0 or F > op0.force then op0 = p end
+    if not op1 or p.power > op1.power then op1 = p end
+    if not op2 or v > op2.velocity or (v == op2.velocity and F > op2.force) then op2 = p end
+  end
+  return { stall = op0.force, op1 = { force = op1.force, velocity = op1.velocity },
+           op2 = { force = op2.force, velocity = op2.velocity }, stroke = x_hi - x_lo }, points
+end
+
 local function rpm(w) return w * 60 / (2 * PI) end
 
 -- the design sheet: { quantity, value, unit, equation } rows, requirement first

@@ -175,3 +175,21 @@ test.procedure("design: step requirement bands (Frischemeier Fig 4 a)", function
   local ok, msg = pcall(function() local r = t:step_bands(sm.actuator, { limits = { rise = 1 } }); return r end)
   t:truth("DES-SB-BAD", "an unknown limit is refused: " .. tostring(msg), not ok and tostring(msg):find("unknown limit 'rise'", 1, true) ~= nil)
 end)
+
+test.procedure("design: requirements from a surface's load profile through the linkage", function(t)
+  local rq, pts = eha.surface_requirements { deflection = { "-20 deg", "0 deg", "20 deg" },
+    hinge_moment = { "8 kN*m", "2 kN*m", "8 kN*m" }, rate = "40 deg/s", lever_arm = "0.15 m", friction = "500 N",
+    damper = 1e5 }
+  local d20, w = 20 * PI / 180, 40 * PI / 180
+  local arm = 0.15 * math.cos(d20)
+  local v20 = arm * w
+  local F20 = 8000 / arm + 500 + 1e5 * v20 ^ 2
+  t:near("DES-SURF-F0", "OP0: the hinge moment over r cos(delta) at 20 deg, with friction and damper (N)", rq.stall, F20, 1e-9 * F20)
+  t:near("DES-SURF-V2", "OP2: the largest speed r rate at 0 deg (m/s)", rq.op2.velocity, 0.15 * w, 1e-12)
+  t:near("DES-SURF-F2", "OP2's force: 2 kN m / 0.15 m + friction + damper (N)", rq.op2.force, 2000 / 0.15 + 500 + 1e5 * (0.15 * w) ^ 2, 1e-9)
+  t:near("DES-SURF-P1", "OP1: the largest power, here at 20 deg (W)", rq.op1.force * rq.op1.velocity, F20 * v20, 1e-9 * F20 * v20)
+  t:near("DES-SURF-STROKE", "the stroke 2 r sin 20 deg (m)", rq.stroke, 2 * 0.15 * math.sin(d20), 1e-15)
+  t:truth("DES-SURF-POINTS", "every point is reported", #pts == 3 and pts[2].x == 0)
+  local ok, msg = pcall(function() local r = eha.surface_requirements { deflection = { 0, 1 }, hinge_moment = { 1 }, rate = 1, lever_arm = 1 }; return r end)
+  t:truth("DES-SURF-BAD", "lists of different lengths are refused: " .. tostring(msg), not ok and tostring(msg):find("one length", 1, true) ~= nil)
+end)
