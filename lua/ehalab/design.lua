@@ -142,7 +142,7 @@ function M.design(spec)
   local o, why = core._rate(rate)
   if not o then fail(L, "%s", why) end
   local d = setmetatable({ architecture = arch, inputs = rate, stroke = stroke, motor_spec = mo, rating = o,
-                           settling = settle }, Design)
+                           settling = settle, spec = spec }, Design)
   d.area, d.flow_max, d.displacement = o.area, o.q_max, o.D
   d.op = {
     [0] = { force = F0, velocity = 0, pressure = o.pL0, speed = o.n0, torque = o.M0 },
@@ -274,6 +274,32 @@ function Design:_sheet()
   return rows
 end
 
+--[[
+d:with{ requirements = {...}, pump = {...}, motor = {...} }: the design
+again with these fields changed (each table merged into the original's, one
+level deep: op1 = { velocity = ... } keeps op1's force); d:with{...}:actuator()
+builds its actuator from the parts the first one was built from.
+]]
+function Design:with(changes)
+  if type(changes) ~= "table" then fail(1, "design:with: expects a table of changes, got a %s", type(changes)) end
+  local function merge(base, over)
+    local out = {}
+    for k, v in pairs(base or {}) do out[k] = v end
+    for k, v in pairs(over or {}) do
+      if type(v) == "table" and type(out[k]) == "table" and v.kind == nil then out[k] = merge(out[k], v)
+      else out[k] = v end
+    end
+    return out
+  end
+  local ok, d = pcall(M.design, merge(self.spec, changes))
+  if not ok then error(tostring(d):gsub("^[^\n]-ehalab/design%.lua:%d+: ", ""), 2) end
+  local parts = self.actuator_parts
+  d.actuator_parts = parts
+  local base = d.actuator
+  d.actuator = function(dd, extra) return base(dd, extra or parts) end
+  return d
+end
+
 -- the sheet as an aligned text table
 function Design:text()
   local rows = {}
@@ -363,6 +389,7 @@ pump and cylinder as plain tables (the stroke defaults to the requirement's).
 ]]
 function Design:actuator(extra)
   extra = extra or {}
+  self.actuator_parts = extra      -- what d:with's design builds its actuator from again
   local eha = require "ehalab"
   local spec = {}
   for k, v in pairs(extra) do spec[k] = v end

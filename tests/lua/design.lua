@@ -193,3 +193,20 @@ test.procedure("design: requirements from a surface's load profile through the l
   local ok, msg = pcall(function() local r = eha.surface_requirements { deflection = { 0, 1 }, hinge_moment = { 1 }, rate = 1, lever_arm = 1 }; return r end)
   t:truth("DES-SURF-BAD", "lists of different lengths are refused: " .. tostring(msg), not ok and tostring(msg):find("one length", 1, true) ~= nil)
 end)
+
+test.procedure("design: d:with re-sizes, and builds its actuator from the same parts", function(t)
+  local d = eha.design { architecture = "fpvs", requirements = req, pump = pump, motor = { speed_max = "8000 rpm" } }
+  local d2 = d:with { requirements = { p_max = "25 MPa" } }
+  t:near("DES-WITH-A", "a higher p_max: A = F0 / 25 MPa (m^2)", d2.area, 100e3 / 25e6, 1e-15)
+  t:near("DES-WITH-KEEP", "the rest as it was: OP1's speed (m/s)", d2.op[1].velocity, 0.06, 1e-15)
+  local d3 = d:with { requirements = { op1 = { velocity = "70 mm/s" } } }
+  t:near("DES-WITH-MERGE", "op1 = { velocity } keeps op1's force (N)", d3.op[1].force, 40e3, 1e-9)
+  local parts = { load = { mass = "500 kg" }, cylinder = { dead_volume = "2e-5 m3", line_volume = "5e-5 m3" },
+                  motor = { resistance = "0.1 Ohm", inductance = "0.5 mH", inertia = "3e-4 kg*m^2", k_m = 0.25, u_max = "270 V", t_pwm = "0.1 ms",
+                            i_max = "80 A" },
+                  reservoir = eha.reservoir { pressure = "5 bar" }, check = eha.valve.check { k = 7.5e-7, p_crack = "0.2 bar" },
+                  control = eha.control.p { kp = 1, speed_gain = 2e5 } }
+  d:actuator(parts)
+  local a2 = d:with({ requirements = { p_max = "25 MPa" } }):actuator()
+  t:near("DES-WITH-ACT", "its actuator: the new area, from the first one's parts (m^2)", a2:spec().cylinder.area, 100e3 / 25e6, 1e-15)
+end)
