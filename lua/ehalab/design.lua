@@ -102,7 +102,24 @@ function M.design(spec)
   local stroke = si(rq.stroke, "m", "requirements.stroke", L)
 
   local pu = req_table(spec.pump or {}, "pump", L)
-  known(pu, { "leak_speed", "leak_pressure", "leak_pressure_share", "eta_hm" }, "pump", L)
+  known(pu, { "leak_speed", "leak_pressure", "leak_pressure_share", "eta_hm", "eta_vol_map", "eta_hm_map" }, "pump", L)
+  -- a map { speed = { n/n_ref }, pressure = { p/p_max }, value = { { row per speed }, ... } } as x, y, z
+  local function read_map(m, what)
+    if m == nil then return nil end
+    req_table(m, what, L + 1)
+    known(m, { "speed", "pressure", "value" }, what, L + 1)
+    if type(m.speed) ~= "table" or type(m.pressure) ~= "table" or type(m.value) ~= "table" or #m.value ~= #m.speed then
+      fail(L + 1, "design: %s must be { speed = { n/n_ref, ... }, pressure = { p/p_max, ... }, value = { { a row per speed }, ... } }", what)
+    end
+    local z = {}
+    for i, row in ipairs(m.value) do
+      if type(row) ~= "table" or #row ~= #m.pressure then
+        fail(L + 1, "design: %s: row %d needs %d values, one per pressure", what, i, #m.pressure)
+      end
+      for j = 1, #row do z[#z + 1] = row[j] end
+    end
+    return { x = m.speed, y = m.pressure, z = z }
+  end
   local A = F0 / p_max
   local K_Lp = si(pu.leak_pressure, "m^3/(s*Pa)", "pump.leak_pressure", L)
   if K_Lp == nil and pu.leak_pressure_share ~= nil then
@@ -110,7 +127,8 @@ function M.design(spec)
   end
   local rate = { kind = arch == "fpvs" and "sm" or "sp", F0 = F0, F1 = F1, v1 = v1, F2 = F2, v2 = v2, p_max = p_max,
                  k_by = k_by, K_Lin = si(pu.leak_speed or 0, "%", "pump.leak_speed", L), K_Lp = K_Lp or 0,
-                 eta_hm = si(pu.eta_hm or 1, "%", "pump.eta_hm", L) }
+                 eta_hm = si(pu.eta_hm or 1, "%", "pump.eta_hm", L),
+                 vol_map = read_map(pu.eta_vol_map, "pump.eta_vol_map"), hm_map = read_map(pu.eta_hm_map, "pump.eta_hm_map") }
   local mo = req_table(spec.motor or {}, "motor", L)
   if arch == "vpfs" then
     known(mo, { "supply_frequency", "pole_pairs", "sync_speed", "breakdown_slip", "safety", "margin" }, "motor", L)

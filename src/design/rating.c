@@ -43,6 +43,18 @@ int eha_rating_check(const eha_rating_req *r, const eha_rating_pump *p, eha_err 
 		return eha_err_set(err, "design: pump leak_pressure = %g m^3/(s Pa) must be >= 0", p->K_Lp);
 	if (!(p->eta_hm > 0.0 && p->eta_hm <= 1.0))
 		return eha_err_set(err, "design: pump eta_hm = %g is out of range (accepted: (0, 1])", p->eta_hm);
+	if (p->vol_map.nx > 0 && eha_table2_check("design: pump eta_vol map", &p->vol_map, err) < 0)
+		return -1;
+	if (p->hm_map.nx > 0 && eha_table2_check("design: pump eta_hm map", &p->hm_map, err) < 0)
+		return -1;
+	for (int k = 0; k < p->vol_map.nx * p->vol_map.ny; k++)
+		if (!(p->vol_map.z[k] <= 1.0))
+			return eha_err_set(err, "design: pump eta_vol map value %d = %g is out of range (accepted: <= 1; <= 0 "
+			                   "where the leakage takes all the flow)", k + 1, p->vol_map.z[k]);
+	for (int k = 0; k < p->hm_map.nx * p->hm_map.ny; k++)
+		if (!(p->hm_map.z[k] > 0.0 && p->hm_map.z[k] <= 1.0))
+			return eha_err_set(err, "design: pump eta_hm map value %d = %g is out of range (accepted: (0, 1])", k + 1,
+			                   p->hm_map.z[k]);
 	return 0;
 }
 
@@ -66,16 +78,68 @@ static int common(const eha_rating_req *r, eha_rating *o, eha_err *err)
 	return 0;
 }
 
-/* eq 1 with the linear leakage: the displacement that delivers A v at p_L at the speed n */
+/* the pump's efficiencies at (n, p_L) from its maps (rating.h) */
+static double map_vol(const eha_rating_pump *p, double n, double pL)
+{
+	return eha_table2_eval(&p->vol_map, n / p->n_ref, pL / p->p_ref);
+}
+
+/* the hydro-mechanical efficiency at (n, p_L): the map's, or the constant */
+static double hm(const eha_rating_pump *p, double n, double pL)
+{
+	return p->hm_map.nx > 0 ? eha_table2_eval(&p->hm_map, n / p->n_ref, pL / p->p_ref) : p->eta_hm;
+}
+
+/* eq 1: the displacement that delivers A v at p_L at the speed n (the leakage law or the map) */
 static double displacement(const eha_rating_pump *p, double A, double v, double pL, double n)
 {
+	if (p->vol_map.nx > 0)
+		return A * v / (n * map_vol(p, n, pL));
 	return (A * v + p->K_Lp * pL) / (n * (1.0 - p->K_Lin));
 }
 
-/* the pump speed that delivers A v at p_L with the displacement D */
-static double speed(const eha_rating_pump *p, double A, double v, double pL, double D)
+/* the pump speed that delivers A v at p_L with the displacement D; *iter counts the map's fixed point */
+static double speed_it(const eha_rating_pump *p, double A, double v, double pL, double D, int *iter)
 {
-	return (A * v + p->K_Lp * pL) / (D * (1.0 - p->K_Lin));
+	if (p->vol_map.nx == 0)
+		return (A * v + p->K_Lp * pL) / (D * (1.0 - p->K_Lin));
+	if (v == 0.0) {
+		/* the creeping speed: where the map's eta_vol at p_L reaches 0, by bisection on [0, n_ref] */
+		double lo = 0.0, hi = p->n_ref;
+		if (map_vol(p, 0.0, pL) >= 0.0)
+			return 0.0;
+		for (int k = 0; k < 200 && hi - lo > 1e-12 * p->n_ref; k++) {
+			double mid = 0.5 * (lo + hi);
+			if (map_vol(p, mid, pL) < 0.0)
+				lo = mid;
+			else
+				hi = mid;
+			if (iter)
+				(*iter)++;
+		}
+		return 0.5 * (lo + hi);
+	}
+	double n = A * v / D;        /* no leakage: the first guess */
+	for (int k = 0; k < EHA_RATING_MAX_ITER; k++) {
+		double n_new = A * v / (D * map_vol(p, n, pL));
+		if (iter)
+			(*iter)++;
+		if (fabs(n_new - n) <= 1e-12 * p->n_ref) {
+			n = n_new;
+			break;
+		}
+		n = n_new;
+	}
+	return n;
+}
+
+/* a displacement eq 1 gave: finite and > 0, else the map's efficiency at that point took all the flow */
+static int check_D(double D, int point, double n, double pL, eha_err *err)
+{
+	if (D > 0.0 && isfinite(D))
+		return 0;
+	return eha_err_set(err, "design: at OP%d (%g rpm, %g MPa) the pump's eta_vol leaves no flow for the rod: eq 1 "
+	                   "has no displacement", point, n * 60.0 / (2.0 * 3.14159265358979323846), pL * 1e-6);
 }
 
 /* the volumetric efficiency: the rod's flow over the displaced one */
@@ -96,6 +160,10 @@ int eha_rate_sp(const eha_rating_req *r, const eha_rating_pump *p, const eha_rat
 		                   "and margin >= 1 (got %g rad/s, %g, %g, %g)", m->n_syn, m->s_k, m->S_AC, m->margin);
 	if (common(r, o, err) < 0)
 		return -1;
+	eha_rating_pump pm = *p;     /* the maps over n / n_syn */
+	pm.n_ref = m->n_syn;
+	pm.p_ref = r->p_max;
+	p = &pm;
 	const double A = o->area;
 	/* 3.1: the design load M_90 = 0.9 M_k at n_90 */
 	o->s_90 = eha_kloss_slip(0.9, m->s_k);
@@ -103,15 +171,19 @@ int eha_rate_sp(const eha_rating_req *r, const eha_rating_pump *p, const eha_rat
 	/* eq 1 and eq 3 at OP1, n_1 = n_90 */
 	o->n1 = o->n_90;
 	o->D1 = displacement(p, A, r->v1, o->pL1, o->n1);
-	o->M1 = o->D1 * o->pL1 / p->eta_hm;
+	if (check_D(o->D1, 1, o->n1, o->pL1, err) < 0)
+		return -1;
+	o->M1 = o->D1 * o->pL1 / hm(p, o->n1, o->pL1);
 	o->M_k1 = m->S_AC * o->M1 / 0.9;
 	/* eq 4: OP2's speed and torque, from n_90 on */
 	double n2 = o->n_90, M_k = o->M_k1, dn = INFINITY;
 	int it;
 	for (it = 1; it <= EHA_RATING_MAX_ITER; it++) {
 		double D2 = displacement(p, A, r->v2, o->pL2, n2);
+		if (check_D(D2, 2, n2, o->pL2, err) < 0)
+			return -1;
 		double D = fmax(o->D1, D2);
-		double M2 = D2 * o->pL2 / p->eta_hm;          /* the servopump at D2 of D */
+		double M2 = D2 * o->pL2 / hm(p, n2, o->pL2);  /* the servopump at D2 of D */
 		M_k = fmax(o->M_k1, m->S_AC * M2 / 0.9);
 		double n2_new = (1.0 - eha_kloss_slip(M2 / M_k, m->s_k)) * m->n_syn;
 		dn = fabs(n2_new - n2);
@@ -238,25 +310,34 @@ static int rate_sm_at(const eha_rating_req *r, const eha_rating_pump *p, const e
 		return -1;
 	if (common(r, o, err) < 0)
 		return -1;
+	eha_rating_pump pm = *p;     /* the maps over n / n_max */
+	pm.n_ref = m->n_max;
+	pm.p_ref = r->p_max;
+	p = &pm;
 	const double A = o->area;
 	/* eq 1 at OP1 (n_1 = op1_share n_max) and at OP2 (at most n_max): the larger */
 	o->op1_share = share;
 	o->D1 = displacement(p, A, r->v1, o->pL1, share * m->n_max);
 	o->D2 = displacement(p, A, r->v2, o->pL2, m->n_max);
+	if (check_D(o->D1, 1, share * m->n_max, o->pL1, err) < 0 || check_D(o->D2, 2, m->n_max, o->pL2, err) < 0)
+		return -1;
 	o->sizing_point = o->D2 > o->D1 ? 2 : 1;
 	o->D = fmax(o->D1, o->D2);
 	/* the speeds with that displacement, eq 2's torques */
-	o->n1 = speed(p, A, r->v1, o->pL1, o->D);
-	o->n2 = speed(p, A, r->v2, o->pL2, o->D);
+	o->n1 = speed_it(p, A, r->v1, o->pL1, o->D, &o->map_iterations);
+	o->n2 = speed_it(p, A, r->v2, o->pL2, o->D, &o->map_iterations);
+	if (o->n2 > m->n_max * (1.0 + 1e-9))
+		return eha_err_set(err, "design: OP2 needs %g rpm, above the motor's %g rpm (the map's efficiency at OP2)",
+		                   o->n2 * 60.0 / (2.0 * 3.14159265358979323846), m->n_max * 60.0 / (2.0 * 3.14159265358979323846));
 	o->eta_vol1 = eta_vol(A, r->v1, o->D, o->n1);
 	o->eta_vol2 = eta_vol(A, r->v2, o->D, o->n2);
-	o->M1 = o->D * o->pL1 / p->eta_hm;
-	o->M2 = o->D * o->pL2 / p->eta_hm;
+	o->M1 = o->D * o->pL1 / hm(p, o->n1, o->pL1);
+	o->M2 = o->D * o->pL2 / hm(p, o->n2, o->pL2);
 	o->P1 = o->M1 * o->n1;
 	o->P2 = o->M2 * o->n2;
 	/* (0): the stall load held at the speed that feeds the pressure leakage */
-	o->n0 = speed(p, A, 0.0, r->p_max, o->D);
-	o->M0 = o->D * r->p_max / p->eta_hm;
+	o->n0 = speed_it(p, A, 0.0, r->p_max, o->D, &o->map_iterations);
+	o->M0 = o->D * r->p_max / hm(p, o->n0, r->p_max);
 	/* the ratings over the normalised curves */
 	double c1 = curve_at(&m->cont, o->n1 / m->n_max), c2 = curve_at(&m->cont, o->n2 / m->n_max);
 	double c0 = curve_at(&m->peak, o->n0 / m->n_max);

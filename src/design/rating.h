@@ -36,7 +36,14 @@
 ** margin); eq 1 at OP1 and OP2 gives V_g (the largest; the other point's
 ** speed follows from it); eq 2 the torques M_1, M_2; (0) holding the stall
 ** load at the creeping speed n_0 = K_Lp p_max / (V_g (1 - K_Lin)) needs
-** M_0 = V_g p_max / eta_hm.  The continuous torque rating is S_DC times the
+** M_0 = V_g p_max / eta_hm.
+**
+** With the pump's efficiency maps eta_vol(n, p_L), eta_hm(n, p_L) instead
+** of the leakage law (eq 1's eta_vol(n_1,2, p_L1,2, V_g)): V_g = A v /
+** (n eta_vol(n, p_L)) at a given speed, and the speed for a given V_g by
+** the fixed point n = A v / (V_g eta_vol(n, p_L)) (to 1e-12 n_ref; the
+** iterations are counted in map_iterations); the creeping speed n_0 where
+** eta_vol(n, p_max) = 0, by bisection (0 when the map has no leakage).  The continuous torque rating is S_DC times the
 ** largest of M_1 and M_2 over the continuous curve m_c(n/n_max), the peak
 ** rating S_DC M_0 over the peak curve m_p(n_0/n_max) (normalised curves,
 ** 1 at standstill; both 1 without curves).  The motor constant that puts
@@ -69,6 +76,11 @@ typedef struct eha_rating_pump {
 	double K_Lin;          /* speed-related leakage, share of the displaced flow, [0, 1) */
 	double K_Lp;           /* pressure-related leakage, m^3/(s Pa) */
 	double eta_hm;         /* hydro-mechanical efficiency, (0, 1] */
+	/* or the pump's efficiency maps over (n / n_ref, p_L / p_max), n_ref the
+	   motor's n_max (fpvs) or n_syn (vpfs): eta_vol replaces the leakage law,
+	   eta_hm the constant (nx = 0: none) */
+	eha_table2 vol_map, hm_map;
+	double n_ref, p_ref;   /* set by the rater */
 } eha_rating_pump;
 
 typedef struct eha_rating_sp {
@@ -102,6 +114,7 @@ typedef struct eha_rating {
 	/* SP */
 	double s_90, n_90, M_k, M_k1, M_k2;
 	int iterations;        /* of eq 4 */
+	int map_iterations;    /* of the speeds on the efficiency maps, in all */
 	double residual;       /* |n_2 change| at the end of eq 4, rad/s */
 	double eps2;           /* the displacement share at OP2 */
 	/* SM */

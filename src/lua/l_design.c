@@ -54,6 +54,42 @@ static void curve(lua_State *L, const char *k, eha_table1 *c)
 	lua_pop(L, 2);
 }
 
+/* t[k] = { x = {...}, y = {...}, z = {...} } (z row by row, z[i*ny + j] at x[i], y[j]) into m, the arrays kept on the stack */
+static void map2(lua_State *L, const char *k, eha_table2 *m)
+{
+	memset(m, 0, sizeof *m);
+	if (lua_getfield(L, 1, k) != LUA_TTABLE) {
+		lua_pop(L, 1);
+		return;
+	}
+	int t = lua_gettop(L);
+	lua_getfield(L, t, "x");
+	lua_getfield(L, t, "y");
+	lua_getfield(L, t, "z");
+	for (int i = 1; i <= 3; i++)
+		luaL_checktype(L, t + i, LUA_TTABLE);
+	lua_Integer nx = luaL_len(L, t + 1), ny = luaL_len(L, t + 2), nz = luaL_len(L, t + 3);
+	if (nx < 2 || ny < 2 || nx > 1000 || ny > 1000 || nz != nx * ny)
+		lx_error(L, "design: the %s map needs 2 .. 1000 speeds and pressures and one value for each pair (%lld x %lld "
+		         "= %lld, got %lld)", k, (long long)nx, (long long)ny, (long long)(nx * ny), (long long)nz);
+	double *a = lua_newuserdatauv(L, sizeof(double) * (size_t)(nx + ny + nz), 0);
+	for (lua_Integer i = 1; i <= nx; i++, lua_pop(L, 1)) {
+		lua_geti(L, t + 1, i);
+		a[i - 1] = luaL_checknumber(L, -1);
+	}
+	for (lua_Integer i = 1; i <= ny; i++, lua_pop(L, 1)) {
+		lua_geti(L, t + 2, i);
+		a[nx + i - 1] = luaL_checknumber(L, -1);
+	}
+	for (lua_Integer i = 1; i <= nz; i++, lua_pop(L, 1)) {
+		lua_geti(L, t + 3, i);
+		a[nx + ny + i - 1] = luaL_checknumber(L, -1);
+	}
+	*m = (eha_table2){ (int)nx, (int)ny, a, a + nx, a + nx + ny };
+	lua_replace(L, t);      /* the userdata keeps the arrays alive */
+	lua_pop(L, 3);
+}
+
 #define SET(name, v) (lua_pushnumber(L, (v)), lua_setfield(L, -2, (name)))
 
 static int l_rate(lua_State *L)
@@ -68,6 +104,8 @@ static int l_rate(lua_State *L)
 	                     .F2 = num(L, "F2", NAN), .v2 = num(L, "v2", NAN), .p_max = num(L, "p_max", NAN),
 	                     .k_by = num(L, "k_by", 0.0) };
 	eha_rating_pump p = { .K_Lin = num(L, "K_Lin", 0.0), .K_Lp = num(L, "K_Lp", 0.0), .eta_hm = num(L, "eta_hm", 1.0) };
+	map2(L, "vol_map", &p.vol_map);
+	map2(L, "hm_map", &p.hm_map);
 	eha_rating o;
 	eha_err err;
 	int rc;
@@ -110,6 +148,7 @@ static int l_rate(lua_State *L)
 	SET("M2", o.M2);
 	SET("P1", o.P1);
 	SET("P2", o.P2);
+	SET("map_iterations", o.map_iterations);
 	if (sp) {
 		SET("s_90", o.s_90);
 		SET("n_90", o.n_90);

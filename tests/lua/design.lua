@@ -210,3 +210,32 @@ test.procedure("design: d:with re-sizes, and builds its actuator from the same p
   local a2 = d:with({ requirements = { p_max = "25 MPa" } }):actuator()
   t:near("DES-WITH-ACT", "its actuator: the new area, from the first one's parts (m^2)", a2:spec().cylinder.area, 100e3 / 25e6, 1e-15)
 end)
+
+test.procedure("design: eq 1 on the pump's efficiency maps, iterated", function(t)
+  local n_max = 8000 * 2 * PI / 60
+  local A = 100e3 / 20e6
+  -- eta_vol rising with the speed: 0.9 at standstill to 1.0 at n_max, whatever the pressure; eta_hm 0.9
+  local vol = { speed = { 0, 1 }, pressure = { 0, 1 }, value = { { 0.9, 0.9 }, { 1.0, 1.0 } } }
+  local hmm = { speed = { 0, 1 }, pressure = { 0, 1 }, value = { { 0.9, 0.9 }, { 0.9, 0.9 } } }
+  local d = eha.design { architecture = "fpvs", requirements = req,
+                         pump = { eta_vol_map = vol, eta_hm_map = hmm }, motor = { speed_max = n_max, op1_speed = 0.8 } }
+  local eta = function(n) return 0.9 + 0.1 * n / n_max end
+  local n1 = 0.8 * n_max
+  local D1 = A * 0.06 / (n1 * eta(n1))
+  local D2 = A * 0.09 / (n_max * eta(n_max))
+  t:near("DES-MAP-D", "eq 1 with the map's eta_vol at OP1 and OP2: the larger (m^3/rad)", d.displacement, math.max(D1, D2),
+         1e-12 * D1)
+  local n = d.op[1].speed
+  t:near("DES-MAP-FIX", "the speed at OP1 satisfies V_g n eta_vol(n) = A v1 (m^3/s)", d.displacement * n * eta(n), A * 0.06, 1e-12 * A * 0.06)
+  t:truth("DES-MAP-ITER", "the fixed point took iterations (" .. d.rating.map_iterations .. ")", d.rating.map_iterations > 2)
+  t:near("DES-MAP-M1", "eq 2 with the map's eta_hm (N m)", d.op[1].torque, d.displacement * 40e3 / A / 0.9, 1e-9)
+  -- leakage that takes all the flow at low speed: eta_vol -0.2 at standstill, 0.5 at 0.2 n_max: n_0 = (0.2/0.7) 0.2 n_max
+  local creep = { speed = { 0, 0.2, 1 }, pressure = { 0, 1 }, value = { { -0.2, -0.2 }, { 0.5, 0.5 }, { 0.95, 0.95 } } }
+  local dc = eha.design { architecture = "fpvs", requirements = req, pump = { eta_vol_map = creep, eta_hm = 0.9 },
+                          motor = { speed_max = n_max } }
+  t:near("DES-MAP-N0", "the creeping speed where the map's eta_vol at p_max is 0 (rad/s)", dc.op[0].speed, 0.2 / 0.7 * 0.2 * n_max,
+         1e-9 * n_max)
+  local ok, msg = pcall(function() local x = eha.design { architecture = "fpvs", requirements = req,
+    pump = { eta_vol_map = { speed = { 0, 1 }, pressure = { 0, 1 }, value = { { 0.9 }, { 1, 1 } } } }, motor = { speed_max = n_max } }; return x end)
+  t:truth("DES-MAP-BAD", "a map row with a missing value is refused: " .. tostring(msg), not ok and tostring(msg):find("row 1 needs 2 values", 1, true) ~= nil)
+end)
