@@ -247,4 +247,29 @@ ok $? "the files completed before the error are there"
 leftovers=$(find "$T/out" -name '*.tmp.*' | tr '\n' ' ')
 is "$leftovers" "" "no temporary (*.tmp.*) file is left in --out"
 
+# ---- the crashes of issue 12, each a clear error now (and clean under SAN=1)
+# a map given in its normalised form (x, y, z) with more z values than x by y: was a heap overflow
+bad map_z_overflow 3 "pump.map: flow_map: z has 20000 values; the 2 x 2 breakpoints need 4" <<'LUA'
+local eha = require "ehalab"
+local z = {} for i = 1, 20000 do z[i] = i end
+eha.pump.map { displacement = "9.94 cm3/rev", flow_map = { x = { 0, 200 }, y = { 0, 2.5e7 }, z = z },
+               torque_map = { x = { 0, 200 }, y = { 0, 2.5e7 }, z = { 0, 10, 0, 10 } } }
+LUA
+# a plain table naming its kind, with a short list: was read uninitialised; now checked as eha.motor.induction{...}
+bad plain_kind_curve 2 "motor.induction: curve: 'speed' and 'torque' must have as many points" <<'LUA'
+local eha = require "ehalab"
+eha.actuator { architecture = "vpfs", motor = { kind = "motor.induction", sync_speed = 1000, breakdown_torque = 5,
+  breakdown_slip = 0.2, inertia = 1e-4, curve = { speed = { 0, 0.5, 0.9, 1, 1.1 }, torque = { 0.5, 0.7 } } } }
+LUA
+# a long symbol whose normalised form does not fit: the suggestion read past the buffer
+bad long_symbol 2 "unknown unit" <<'LUA'
+local eha = require "ehalab"
+eha.units.si("3 " .. string.rep("Ω", 40), "V")
+LUA
+# more script arguments than Lua's stack has room for by default: every one reaches the script
+printf 'print(select("#", ...), arg[500])\n' > many_args.lua
+run "$EHALAB" run many_args.lua $(seq 1 500)
+is "$RC" 0 "500 script arguments: exit 0"
+like "$OUT" "500	500" "500 script arguments: all passed, in order"
+
 done_testing

@@ -440,10 +440,13 @@ static int parse_factor(eha_parser *ps, int sign)
 		return eha_err_set(ps->err, "expected a unit symbol at '%.20s' in '%.*s'",
 				   s, EHA_TEXT_SHOW, ps->text);
 	}
-	if (normalise_symbol(s, len, norm, sizeof norm))
+	/* a symbol whose normalised form does not fit is unknown, and has no suggestion: norm
+	   holds only what normalise_symbol terminated */
+	int fits = normalise_symbol(s, len, norm, sizeof norm);
+	if (fits)
 		u = lookup(norm);
 	if (u == NULL) {
-		const char *hint = len <= EHA_SYM_MAX ? suggest(norm) : NULL;
+		const char *hint = fits ? suggest(norm) : NULL;
 		if (hint != NULL)
 			return eha_err_set(ps->err, "unknown unit '%.*s' in '%.*s' (did you mean '%s'?)",
 					   len > EHA_SYM_MAX ? EHA_SYM_MAX : len, s,

@@ -121,6 +121,17 @@ static void normalise(lua_State *L, int src, const eha_component_desc *k)
 	luaL_setmetatable(L, LX_COMPONENT);
 }
 
+/* whether the value at idx is a component a constructor made (it carries their metatable) */
+static int is_component(lua_State *L, int idx)
+{
+	if (!lua_istable(L, idx) || !lua_getmetatable(L, idx))
+		return 0;
+	luaL_getmetatable(L, LX_COMPONENT);
+	int same = lua_rawequal(L, -1, -2);
+	lua_pop(L, 2);
+	return same;
+}
+
 /* eha.<family>.<kind>{...}: the closure's upvalue is the kind's record */
 static int l_component(lua_State *L)
 {
@@ -515,37 +526,60 @@ static size_t map_size(lua_State *L, int comp, const char *field)
 	return n;
 }
 
-static double *copy_array(lua_State *L, int t, const char *field, double *dst, int *n)
+/* the numbers of list t[field] into dst, at most max of them (a longer list is the caller's error); their count */
+static int copy_array(lua_State *L, int t, const char *field, double *dst, int max)
 {
 	lua_getfield(L, t, field);
-	int len = (int)luaL_len(L, -1);
-	for (int i = 0; i < len; i++) {
+	lua_Integer len = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+	if (len > max)
+		len = max;
+	for (lua_Integer i = 0; i < len; i++) {
 		lua_rawgeti(L, -1, i + 1);
 		dst[i] = lua_tonumber(L, -1);
 		lua_pop(L, 1);
 	}
 	lua_pop(L, 1);
-	if (n)
-		*n = len;
-	return dst + len;
+	return (int)len;
 }
 
-/* the normalised map field into a C table whose arrays live at *arena */
-static int load_map(lua_State *L, int comp, const char *field, eha_table2 *t, double **arena)
+/* the length of list t[field], 0 when it is not a list */
+static lua_Integer list_len(lua_State *L, int t, const char *field)
 {
+	lua_getfield(L, t, field);
+	lua_Integer n = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+	lua_pop(L, 1);
+	return n;
+}
+
+/*
+** The normalised map field into a C table whose arrays live at *arena (room
+** for map_size's count).  A map given already normalised (as act:spec()
+** returns it) was not checked on the way in: z must hold exactly x by y
+** values, else -1 with err -- never more copied than the arena holds.
+*/
+static int load_map(lua_State *L, int comp, const char *field, eha_table2 *t, double **arena, eha_err *err)
+{
+	memset(t, 0, sizeof *t);
 	if (lua_getfield(L, comp, field) != LUA_TTABLE) {
 		lua_pop(L, 1);
-		memset(t, 0, sizeof *t);
 		return 0;
 	}
 	int m = lua_gettop(L);
+	lua_Integer nx = list_len(L, m, "x"), ny = list_len(L, m, "y"), nz = list_len(L, m, "z");
+	if (nx > 100000 || ny > 100000 || nz != nx * ny) {
+		lua_pop(L, 1);
+		return eha_err_set(err, "pump.map: %s: z has %lld values; the %lld x %lld breakpoints need %lld (row by row)",
+		                   field, (long long)nz, (long long)nx, (long long)ny, (long long)(nx * ny));
+	}
 	double *p = *arena;
 	t->x = p;
-	p = copy_array(L, m, "x", p, &t->nx);
+	t->nx = copy_array(L, m, "x", p, (int)nx);
+	p += t->nx;
 	t->y = p;
-	p = copy_array(L, m, "y", p, &t->ny);
+	t->ny = copy_array(L, m, "y", p, (int)ny);
+	p += t->ny;
 	t->z = p;
-	p = copy_array(L, m, "z", p, NULL);
+	p += copy_array(L, m, "z", p, (int)(nx * ny));
 	*arena = p;
 	lua_pop(L, 1);
 	return 1;
@@ -566,10 +600,9 @@ static double *load_pump(lua_State *L, int comp, eha_pump_map *p, eha_err *err)
 		eha_err_set(err, "pump.map: out of memory for the maps");
 		return NULL;
 	}
-	load_map(L, comp, "flow_map", &p->flow, &a);
-	load_map(L, comp, "torque_map", &p->torque, &a);
-	int have_speed = load_map(L, comp, "speed_map", &p->speed, &a);
-	if (eha_pump_map_check_tables(p, err) < 0) {
+	int have_speed;
+	if (load_map(L, comp, "flow_map", &p->flow, &a, err) < 0 || load_map(L, comp, "torque_map", &p->torque, &a, err) < 0 ||
+	    (have_speed = load_map(L, comp, "speed_map", &p->speed, &a, err)) < 0 || eha_pump_map_check_tables(p, err) < 0) {
 		free(arena);
 		return NULL;
 	}
@@ -708,6 +741,11 @@ static const eha_component_desc *spec_component(lua_State *L, int spec, int norm
 		if (!s->plain)
 			lx_error(L, "actuator: '%s' must be made with %s", s->slot, slot_hint(s, hint, sizeof hint));
 		found = find_kind(s->plain);
+		normalise(L, -1, found);
+		lua_remove(L, -2);
+	} else if (!is_component(L, -1)) {
+		/* a plain table naming its kind was never checked by the constructor: it is, now
+		   (its lists, their lengths, every value), as if written eha.<kind>{...} */
 		normalise(L, -1, found);
 		lua_remove(L, -2);
 	}

@@ -496,7 +496,13 @@ int eha_lua_dofile(lua_State *L, const char *path, int argc, char **argv, char *
 		lua_pop(L, 1);
 		return status;
 	}
-	/* arg table as lua.c: arg[0] the script, arg[1..] its arguments; also passed as ... */
+	/* arg table as lua.c: arg[0] the script, arg[1..] its arguments; also passed as ...
+	   (as many as the command line holds: the stack grows for them, as lua.c's does) */
+	if (!lua_checkstack(L, argc + 8)) {
+		snprintf(errbuf, errn, "too many script arguments (%d)", argc);
+		lua_pop(L, 1);
+		return LUA_ERRRUN;
+	}
 	lua_createtable(L, argc, 1);
 	lua_pushstring(L, path);
 	lua_rawseti(L, -2, 0);
