@@ -53,9 +53,8 @@ local designs = {
 }
 
 -- the parts every design shares (the hand-rated examples' choices, doc/papers.md)
-local function build(c, damped)
-  local d = c.design
-  return d:actuator {
+local function parts_of(c, damped)
+  return {
     fluid = eha.fluid { bulk_modulus = "1.2e9 Pa" },
     cylinder = { dead_volume = "2e-5 m3", line_volume = "5e-5 m3",
                  friction = eha.friction.coulomb { coulomb = "1 kN", breakaway = "1.5 kN", viscous = "5000 N*s/m" } },
@@ -66,9 +65,11 @@ local function build(c, damped)
     reservoir = eha.reservoir { pressure = "5 bar" },
     -- the damping cylinder takes 10 % of the OP1 load at 80 mm/s
     damper = damped and eha.damper { coefficient = 0.1 * 48.75e3 / 0.08 ^ 2 } or nil,
-    control = c.control(d),
+    control = c.control,         -- a function of the design: the same K_v = 15 1/s whatever its A and V_g
   }
 end
+local function build(c, damped) return c.design:actuator(parts_of(c, damped)) end
+for _, c in ipairs(designs) do c.parts = parts_of(c, false) end
 
 local half = 0.05                                 -- m: half of the 0.1 m stop-to-stop stroke
 local steps = { 0.05, 0.10, 0.25 }                -- shares of half the stroke (section 2)
@@ -132,8 +133,87 @@ test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
                           ok_bound and "holds" or "is exceeded"))
     end
   end
+  -- the trade study (issue 11 item 11): the design pressure from 14 to 35 MPa, both architectures
+  local trade_designs = {}
+  for _, c in ipairs(designs) do
+    trade_designs[#trade_designs + 1] = { name = c.name, spec = c.design.spec, parts = c.parts }
+  end
+  -- the weight by ILLUSTRATIVE coefficients (chosen by hand, fitted to no actuator: see the file), 6 valves
+  local weight = { coefficients = require "frischemeier_weight_example", options = { valves = 6 } }
+  local tr = eha.design_trade { designs = trade_designs, pressures = { "14 MPa", "21 MPa", "28 MPa", "35 MPa" },
+                                step = { share = 0.1, limits = band_limits }, weight = weight,
+                                bode = { amplitude = 0.02 * half, bound = bound, frequencies = { from = "0.5 Hz", to = "20 Hz", n = 7 } } }
+  local rows, series = {}, {}
+  for _, row in ipairs(tr.rows) do
+    t:truth("FS-TRADE-" .. row.name .. "-" .. row.p_max * 1e-6, row.name .. " at " .. row.p_max * 1e-6 .. " MPa sized and tested",
+            row.error == nil, row.error)
+    rows[#rows + 1] = { row.name, row.p_max * 1e-6, row.area and row.area * 1e4, row.displacement and row.displacement * 2 * math.pi * 1e6,
+                        row.power_op1 and row.power_op1 * 1e-3, row.rise_time, row.step_ok == 1 and "ok" or "fails",
+                        row.bode_margin_db, row.bode_ok == 1 and "ok" or "fails", row.mass }
+  end
+  -- the same power at every pressure, a smaller piston and pump: the wet weight falls with p_max (the cylinder's
+  -- k1 V_H and the pump's k1 V_g shrink as 1/p_max, the motor's and the electronics' terms stay); a point's mass
+  -- from its worker process equals the estimate made here of the same design
+  for _, c in ipairs(designs) do
+    local prev
+    for _, row in ipairs(tr.rows) do
+      if row.name == c.name and row.mass then
+        if prev then
+          t:truth(string.format("FS-TRADE-MASS-%s-%g", c.name, row.p_max * 1e-6), string.format("%s: %.2f kg at %g MPa < %.2f kg at %g MPa",
+                  c.name, row.mass, row.p_max * 1e-6, prev.mass, prev.p_max * 1e-6), row.mass < prev.mass)
+        end
+        prev = row
+      end
+    end
+    local ds = {}
+    for k, x in pairs(c.design.spec) do ds[k] = x end
+    ds.requirements = {}
+    for k, x in pairs(c.design.spec.requirements) do ds.requirements[k] = x end
+    ds.requirements.p_max = "21 MPa"
+    local here = require("ehalab.weight").estimate(eha.design(ds), weight.coefficients, weight.options)
+    for _, row in ipairs(tr.rows) do
+      if row.name == c.name and math.abs(row.p_max - 21e6) < 1 then
+        t:near("FS-TRADE-MASS-" .. c.name, c.name .. " at 21 MPa: the worker's mass equals the estimate here (kg)",
+               row.mass, here.total_mass, 1e-9)
+      end
+    end
+  end
+  -- a higher pressure: a smaller piston, and the same 3.9 kW at the rod; A = F0 / p_max exactly at each point
+  for _, row in ipairs(tr.rows) do
+    if row.area then t:near("FS-TRADE-A-" .. row.name .. "-" .. row.p_max * 1e-6, "trade: A = F0 / p_max (m^2)", row.area,
+                            102e3 / row.p_max, 1e-15) end
+  end
+  print(eha.text_table { header = { "design", "p_max [MPa]", "A [cm^2]", "V_g [cm^3/rev]", "P_OP1 [kW]", "rise [s]", "step",
+                                    "Bode margin [dB]", "Bode", "mass [kg] (illustrative)" },
+                         rows = (function()
+                           local out = {}
+                           for i, r in ipairs(rows) do
+                             out[i] = { r[1], string.format("%.0f", r[2]), string.format("%.2f", r[3] or 0 / 0),
+                                        string.format("%.3f", r[4] or 0 / 0), string.format("%.2f", r[5] or 0 / 0),
+                                        string.format("%.3f", r[6] or 0 / 0), r[7], string.format("%.2f", r[8] or 0 / 0), r[9],
+                                        string.format("%.2f", r[10] or 0 / 0) }
+                           end
+                           return out
+                         end)() })
+  rep:table { id = "trade", caption = "trade study: the design pressure and the architecture",
+              header = { "design", "p_max", "area", "displacement", "power at OP1", "rise time", "step", "Bode margin", "Bode",
+                         "mass (illustrative coefficients, not data)" },
+              units = { nil, "MPa", "cm^2", "cm^3/rev", "kW", "s", nil, "dB", nil, "kg" },
+              format = { nil, "%.0f", "%.2f", "%.3f", "%.2f", "%.3f", nil, "%.2f", nil, "%.2f" }, rows = rows }
+  for _, c in ipairs(designs) do
+    local x, y = {}, {}
+    for _, row in ipairs(tr.rows) do
+      if row.name == c.name and row.displacement then x[#x + 1], y[#y + 1] = row.p_max * 1e-6, row.displacement * 2 * math.pi * 1e6 end
+    end
+    series[#series + 1] = { label = c.name, x = x, y = y, style = "points" }
+  end
+  rep:figure { id = "trade", caption = "the pump displacement against the design pressure",
+               plot = { xlabel = "p_max [MPa]", panels = { { ylabel = "V_g [cm^3/rev]", series = series } } } }
   local md = rep:write()
   t:truth("FS-REPORT", "the design report is written (" .. tostring(md) .. ")", md ~= nil)
 end)
 
-return designs
+-- `ehalab tui examples/frischemeier_sizing.lua` opens both actuators with their designs (the Design screen,
+-- key 7, shows the sheet and re-sizes); the list is for the scripts that require this file
+return { sm = { actuator = build(designs[1], false), design = designs[1].design },
+         sp = { actuator = build(designs[2], false), design = designs[2].design }, designs = designs }

@@ -156,7 +156,9 @@ done
 tm send-keys -t w Tab
 check w " Frequency | " "Tab from the Console goes to the Frequency screen"
 tm send-keys -t w Tab
-check w " Step | " "Tab from the Frequency screen, the last, goes round to the Step screen"
+check w " Design | " "Tab from the Frequency screen goes to the Design screen"
+tm send-keys -t w Tab
+check w " Step | " "Tab from the Design screen, the last, goes round to the Step screen"
 tm send-keys -t w Tab
 check w " Power | " "Tab goes to the next screen"
 tm send-keys -t w BTab

@@ -402,8 +402,10 @@ d:actuator{ ... }: the actuator of the design.  The sizing sets the
 cylinder's area, the pump's displacement and leakage, the motor's rating
 and the damper; the table gives the rest: fluid, load, check, reservoir,
 relief (default: opening 6 % above p_max, so that holding the stall load
-does not bleed through it), control, and the other parameters of motor,
-pump and cylinder as plain tables (the stroke defaults to the requirement's).
+does not bleed through it), control (or a function of the design that
+returns it: a loop gain through A and V_g), and the other parameters of
+motor, pump and cylinder as plain tables (the stroke defaults to the
+requirement's).
 ]]
 function Design:actuator(extra)
   extra = extra or {}
@@ -436,9 +438,107 @@ function Design:actuator(extra)
     else motor.supply_frequency, motor.pole_pairs = self.motor_spec.supply_frequency, self.motor_spec.pole_pairs end
     spec.motor = make(eha.motor.induction, motor, "motor")
   end
+  -- a controller that depends on the design (a loop gain K_v through A and V_g): a function of it
+  if type(spec.control) == "function" then spec.control = spec.control(self) end
   if r.k_by > 0 and spec.damper == nil then spec.damper = eha.damper { coefficient = r.k_by } end
   if spec.relief == nil then spec.relief = eha.valve.relief { p_open = 1.06 * r.p_max, q_nom = 2 * self.flow_max } end
   return make(eha.actuator, spec, "actuator")
+end
+
+--[[
+eha.design_trade{ designs = { { name =, spec = <eha.design's table>, parts = <d:actuator's table> }, ... },
+                  pressures = { "14 MPa", ... }, step = { share = 0.1, limits = { rise_time =, overshoot =,
+                  settling_time =, band = } }, bode = { amplitude =, frequencies =, bound = { corner =, slope =,
+                  level = } }, weight = { coefficients =, options = } (ehalab.weight.estimate's),
+                  workers = 0 }
+A trade study over the design pressure and the architectures (issue 11
+item 11): each (design, p_max) point is sized, built and tested in a worker
+process of eha.sweep; the result's rows give per point the area, the
+displacement, the motor's rating and power, the weight and envelope (with
+`weight`), the step's metrics against the limits and the Bode against the
+bound, with verdicts.
+]]
+function M.trade(spec)
+  local L = 2
+  req_table(spec, "the trade study", L)
+  known(spec, { "designs", "pressures", "step", "bode", "weight", "workers" }, "design_trade", L)
+  if type(spec.designs) ~= "table" or #spec.designs == 0 then fail(L, "design: design_trade needs designs = { { name =, spec =, parts = }, ... }") end
+  if type(spec.pressures) ~= "table" or #spec.pressures == 0 then fail(L, "design: design_trade needs a list of pressures") end
+  local points = {}
+  for _, dz in ipairs(spec.designs) do
+    req_table(dz, "design_trade: a design", L)
+    for _, p in ipairs(spec.pressures) do
+      points[#points + 1] = { design = dz, p_max = si(p, "Pa", "design_trade: pressure", L) }
+    end
+  end
+  local step = spec.step or { share = 0.1 }
+  local bode = spec.bode
+  local wt = spec.weight
+  if wt ~= nil then
+    if type(wt) ~= "table" or type(wt.coefficients) ~= "table" then
+      fail(L, "design: design_trade: weight must be { coefficients = <ehalab.weight's>, options = { valves =, ... } }, got %s",
+           type(wt) == "table" and "no coefficients table" or tostring(wt))
+    end
+    known(wt, { "coefficients", "options" }, "design_trade: weight", L)
+  end
+  local function evaluate(v)
+    local pt = points[v.point]
+    local dz = pt.design
+    local ds = {}
+    for k, x in pairs(dz.spec) do ds[k] = x end
+    ds.requirements = {}
+    for k, x in pairs(dz.spec.requirements) do ds.requirements[k] = x end
+    ds.requirements.p_max = pt.p_max
+    local d = M.design(ds)
+    local out = { p_max = pt.p_max, area = d.area, displacement = d.displacement, power_op1 = d.op[1].power,
+                  rating = d.architecture == "vpfs" and d.rating.M_k or d.rating.M_cont,
+                  peak = d.architecture == "vpfs" and d.rating.M_k or d.rating.M_peak }
+    if wt then
+      local w = require("ehalab.weight").estimate(d, wt.coefficients, wt.options)
+      out.mass, out.height, out.length = w.total_mass, w.envelope.height, w.envelope.length
+    end
+    local act = d:actuator(dz.parts)
+    local half = act:spec().cylinder.stroke / 2
+    local r = assert(act:step { to = (step.share or 0.1) * half, duration = step.duration or "1.5 s",
+                                settling = step.limits and step.limits.band or 0.02 })
+    local m = r.metrics
+    out.rise_time, out.overshoot, out.settling_time = m.rise_time, m.overshoot, m.settling_time
+    local ok = 1
+    local lim = step.limits or {}
+    local function lv(x) return x and (type(x) == "number" and x or core.units.parse(x)) end
+    if lim.rise_time and not (m.rise_time <= lv(lim.rise_time)) then ok = 0 end
+    if lim.overshoot and not (m.overshoot <= lv(lim.overshoot)) then ok = 0 end
+    if lim.settling_time and not (m.settling_time <= lv(lim.settling_time)) then ok = 0 end
+    out.step_ok = ok
+    if bode then
+      local b = assert(act:bode { frequencies = bode.frequencies or { from = "0.5 Hz", to = "20 Hz", n = 7 },
+                                  amplitude = bode.amplitude or 0.02 * half, workers = 1 })
+      out.bandwidth = b.bandwidth
+      local bd = bode.bound
+      if bd then
+        local fc = lv(bd.corner)
+        local margin = -math.huge
+        for i, f in ipairs(b.frequency) do
+          local lvl = f <= fc and (bd.level or 0) or (bd.level or 0) + bd.slope * math.log(f / fc, 10)
+          margin = math.max(margin, b.gain_db[i] - lvl)
+        end
+        out.bode_margin_db = -margin
+        out.bode_ok = margin <= 0 and 1 or 0
+      end
+    end
+    return out
+  end
+  local index = {}
+  for k = 1, #points do index[k] = k end
+  local sw = core.sweep { parameters = { { name = "point", values = index } }, design = "list", workers = spec.workers,
+                          progress = false, evaluate = evaluate }
+  local rows = {}
+  for k, pt in ipairs(points) do
+    local run = sw.runs[k]
+    rows[k] = { name = pt.design.name, p_max = pt.p_max, error = run.error }
+    for name, x in pairs(run.outputs or {}) do rows[k][name] = x end
+  end
+  return { rows = rows, wall_time = sw.wall_time, workers = sw.workers }
 end
 
 return M

@@ -15,6 +15,7 @@ M.mission = require("ehalab.study").mission
 -- design{...}: requirements to rated components and an actuator (ehalab/design.lua)
 M.design = require("ehalab.design").design
 M.surface_requirements = require("ehalab.design").surface_requirements
+M.design_trade = require("ehalab.design").trade
 
 -- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
 function M.format(value, unit, digits)

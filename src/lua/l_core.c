@@ -18,6 +18,8 @@ int luaopen_ehalab_core(lua_State *L)
 	lx_open_fit(L);
 	lx_open_sensitivity(L);
 	lx_open_design(L);
+	lx_open_weight(L);
+	lx_open_thermal(L);
 	lx_open_sweep(L);
 	lua_pushstring(L, EHALAB_VERSION);
 	lua_setfield(L, -2, "version");

@@ -688,6 +688,7 @@ static const slot_spec slots[] = {
 	{ "control", "control", NULL, 1, NULL, NULL },
 	{ "accumulator", "accumulator", "accumulator", 0, "accumulator", NULL },
 	{ "rig", "rig", "rig", 0, "rig", NULL },
+	{ "thermal", "thermal", "thermal.lumped", 0, NULL, NULL },
 };
 
 /* the constructors a slot takes, from the registry: "eha.motor.lag2{...}, .dc{...} or .pmsm{...}" */
@@ -771,7 +772,7 @@ static int read_slot(lua_State *L, int norm, const char *slot, const eha_compone
 
 static const char *const actuator_fields[] = {
 	"architecture", "fluid", "motor", "pump", "cylinder", "load", "relief", "check", "shuttle", "reservoir",
-	"damper", "control", "accumulator", "motor_speed", "rig", NULL
+	"damper", "control", "accumulator", "motor_speed", "rig", "thermal", NULL
 };
 
 /* refuse a field the architecture does not take, suggesting the nearest */
@@ -1002,6 +1003,7 @@ static int hydrostatic_actuator(lua_State *L, int ai)
 	s->has_shuttle = read_slot(L, norm, "shuttle", &eha_shuttle_desc, &s->shuttle);
 	read_slot(L, norm, "reservoir", &eha_reservoir_desc, &s->res);
 	s->has_accumulator = read_slot(L, norm, "accumulator", &eha_accumulator_desc, &s->acc);
+	s->has_thermal = read_slot(L, norm, "thermal", &eha_thermal_lumped_desc, &s->thermal);
 	read_slot(L, norm, "control", ctrl, &s->ctrl);
 	s->pump_kind = kinds_of[2];
 	read_kind_slot(L, norm, "pump", s->pump_kind, a, &s->pmap);      /* the pump union */

@@ -131,6 +131,8 @@ void lx_open_input(lua_State *L);        /* core.read_csv */
 void lx_open_fit(lua_State *L);          /* core.fit and the Fit metatable */
 void lx_open_sensitivity(lua_State *L);  /* core.sensitivity */
 void lx_open_design(lua_State *L);       /* core._rate, core._kloss, core._kloss_slip (lua/ehalab/design.lua) */
+void lx_open_weight(lua_State *L);       /* core._weight, core._weight_forms (lua/ehalab/weight.lua) */
+void lx_open_thermal(lua_State *L);      /* core._thermal (lua/ehalab/thermal.lua) */
 void lx_open_sweep(lua_State *L);        /* core.sweep and the Sweep metatable */
 
 /* push the columns of a CSV file read as eha.read_csv does (the script's

@@ -21,6 +21,7 @@
 #include "model/pump.h"
 #include "model/pump_gear.h"
 #include "model/rig.h"
+#include "model/thermal_lumped.h"
 #include "model/servovalve.h"
 #include "model/supply.h"
 #include "model/valve.h"
@@ -57,6 +58,7 @@ const eha_component_desc *const eha_registry[] = {
 	&eha_pid_desc,
 	&eha_ctrl_lua_desc,
 	&eha_rig_desc,
+	&eha_thermal_lumped_desc,
 };
 
 const int eha_registry_count = (int)(sizeof eha_registry / sizeof eha_registry[0]);

@@ -32,7 +32,7 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, RIG, NFULL = RIG + EHA_RIG_NSTATES };
+enum { X, V, PA, PB, Z, W, WD, I, U, WI, EPS, EPSR, XI, DVACC, TOIL, RIG, NFULL = RIG + EHA_RIG_NSTATES };
 
 static const eha_channel states[NFULL] = {
 	[X] = { "x", "m", "rod position" },
@@ -49,12 +49,13 @@ static const eha_channel states[NFULL] = {
 	[EPSR] = { "displacement_rate", "1/s", "rate state of the servopump's displacement lag" },
 	[XI] = { "error_integral", "m s", "integral of the position error" },
 	[DVACC] = { "dV_accumulator", "m^3", "liquid the boost accumulator took in since the start" },
+	[TOIL] = { "T_oil", "K", "lumped oil temperature (thermal.lumped)" },
 	[RIG] = EHA_ROD_RIG_STATES,        /* RIG .. RIG + EHA_RIG_NSTATES - 1 */
 };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_W, O_WCMD, O_UCTRL, O_QDEM, O_UMOT, O_IMOT, O_TMOT,
        O_DISP, O_DISPCMD, O_QPUMP, O_QLEAK, O_QDRAIN, O_QCHECK, O_QRELIEF, O_QSHUTTLE, O_QEXT,
-       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, O_RIG, NOUT = O_RIG + EHA_ROD_RIG_NCHANNELS };
+       O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_TSHAFT, O_PHYD, O_Z, O_XI, O_GASA, O_GASB, O_PACC, O_VACC, O_TOIL, O_MU, O_RIG, NOUT = O_RIG + EHA_ROD_RIG_NCHANNELS };
 
 static const eha_channel outputs[NOUT] = {
 	[O_XREF] = EHA_ROD_CH_XREF,
@@ -88,6 +89,8 @@ static const eha_channel outputs[NOUT] = {
 	[O_GASB] = { "gas_B", "1", "free gas and vapour per liquid volume of side B" },
 	[O_PACC] = { "p_accumulator", "Pa", "pressure of the boost accumulator (gauge)" },
 	[O_VACC] = { "V_accumulator", "m^3", "liquid stored in the boost accumulator" },
+	[O_TOIL] = { "T_oil", "K", "lumped oil temperature (thermal.lumped)" },
+	[O_MU] = { "viscosity", "Pa s", "the oil's dynamic viscosity at T_oil (thermal.lumped)" },
 	[O_RIG] = EHA_ROD_RIG_CHANNELS,    /* O_RIG .. */
 };
 
@@ -193,6 +196,13 @@ static void pump_eval(const eha_hydrostatic *a, double w, double dp, double eps,
 	a->pump_ops->eval(pump_struct(a), w, dp, eps, dir, a->mu, p);
 }
 
+/* the oil's dynamic viscosity at the temperature T (its table, as at the start) */
+static double oil_viscosity(const eha_hydrostatic *a, double T)
+{
+	double nu;
+	return eha_viscosity_eval(&a->viscosity, T, a->fluid.density, &nu);
+}
+
 /* speed at full (or fixed) displacement that delivers the net flow q at dp */
 static double pump_speed_for(const eha_hydrostatic *a, double q, double dp)
 {
@@ -295,6 +305,7 @@ static void hyd_tolerances(const eha_system *s, double *nominal)
 	              full[PA] / a->fluid.bulk_modulus;
 	if (a->rod.has_rig)
 		eha_rig_nominal(&a->rod.rig, &full[RIG]);
+	full[TOIL] = 100.0;             /* K: 1e-4 K at rtol 1e-6 */
 	compress(a, full, nominal);
 }
 
@@ -605,6 +616,7 @@ static int hyd_initial(eha_system *s, double *y, eha_err *err)
 	}
 	full[X] = x0;
 	full[DVACC] = 0.0;
+	full[TOIL] = a->has_thermal ? a->thermal.temperature : 0.0;
 	if (a->rod.has_rig)            /* the rig at rest holding its command, the load the state above carries */
 		eha_rig_rest(&a->rod.rig, eha_system_load(s, 0.0, x0, full[V]), &full[RIG]);
 	s->u_hold = 0.0;
@@ -619,6 +631,8 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	eha_hydrostatic *a = (eha_hydrostatic *)s;
 	double Y[NFULL], D_[NFULL] = { 0 };
 	expand(a, y, Y);
+	if (a->has_thermal)            /* the viscosity the pump's losses see follows the oil's temperature */
+		a->mu = oil_viscosity(a, Y[TOIL]);
 	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], w = Y[W];
 	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus;
 	const double pr = boost_pressure(a, Y[DVACC]);
@@ -702,42 +716,49 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	/* the accumulator takes what the make-up valves do not draw and the drain returns */
 	const double q_boost = qc_a + qc_b + qs_a + qs_b - qd_a - qd_b;     /* from the boost source into the circuit */
 	D_[DVACC] = a->has_accumulator ? -q_boost : 0.0;
-	compress(a, D_, ydot);
-	if (out == NULL && pw == NULL)
-		return 0;
 
-	if (pw != NULL) {
-		double full[NPOWER] = { 0 };
+	/* the power terms: for the ledger, and with a lumped oil temperature for its heat */
+	double pwf[NPOWER] = { 0 };
+	if (pw != NULL || a->has_thermal) {
 		eha_rod_power rp;
 		eha_rod_power_terms(&a->rod, v, Y[Z], &rf, &rp);
-		eha_rod_power_rows(&rp, &rod_rows, full);
-		full[P_ELEC] = mo.pw[EHA_MT_ELECTRICAL];
-		full[P_SHAFT] = mo.pw[EHA_MT_SHAFT];   /* a speed source also accelerates the pump's rotor */
-		full[P_RES] = pr * q_boost;
-		full[P_ACC] = pr * D_[DVACC];      /* dE/dt = p q into the gas (accumulator.h (5)) */
-		full[P_STAGE] = mo.pw[EHA_MT_STAGE];
-		full[P_SWITCH] = mo.pw[EHA_MT_SWITCH];
-		full[P_COND] = mo.pw[EHA_MT_COND];
-		full[P_COPPER] = mo.pw[EHA_MT_COPPER];
-		full[P_IRON] = mo.pw[EHA_MT_IRON];
-		full[P_SLIP] = mo.pw[EHA_MT_SLIP];
-		full[P_STATOR] = mo.pw[EHA_MT_STATOR];
-		full[P_MFRIC] = mo.pw[EHA_MT_FRICTION];
-		full[P_PFRIC] = ps.t_fric * w;
-		full[P_PLEAK] = ps.q_leak * dp;
-		full[P_DRAIN] = qd_a * (pa - pr) + qd_b * (pb - pr);
-		full[P_CLEAK] = q_cl * dp;
-		full[P_CEXT] = qe_a * pa + qe_b * pb;
-		full[P_CHECK] = qc_a * (pr - pa) + qc_b * (pr - pb);
-		full[P_RELIEF] = (qr_ab - qr_ba) * dp;
-		full[P_SHUTTLE] = qs_a * (pr - pa) + qs_b * (pr - pb);
-		full[P_INDUCT] = mo.pw[EHA_MT_INDUCTANCE];
-		full[P_ROTOR] = shaft_inertia(a) * w * wdot;
-		full[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
-		full[P_GAS] = pa * va * ca * D_[PA] + pb * vb * cb * D_[PB];
-		for (int k = 0; k < a->layout.npower; k++)
-			pw[k] = full[a->layout.pw[k]];
+		eha_rod_power_rows(&rp, &rod_rows, pwf);
+		pwf[P_ELEC] = mo.pw[EHA_MT_ELECTRICAL];
+		pwf[P_SHAFT] = mo.pw[EHA_MT_SHAFT];   /* a speed source also accelerates the pump's rotor */
+		pwf[P_RES] = pr * q_boost;
+		pwf[P_ACC] = pr * D_[DVACC];      /* dE/dt = p q into the gas (accumulator.h (5)) */
+		pwf[P_STAGE] = mo.pw[EHA_MT_STAGE];
+		pwf[P_SWITCH] = mo.pw[EHA_MT_SWITCH];
+		pwf[P_COND] = mo.pw[EHA_MT_COND];
+		pwf[P_COPPER] = mo.pw[EHA_MT_COPPER];
+		pwf[P_IRON] = mo.pw[EHA_MT_IRON];
+		pwf[P_SLIP] = mo.pw[EHA_MT_SLIP];
+		pwf[P_STATOR] = mo.pw[EHA_MT_STATOR];
+		pwf[P_MFRIC] = mo.pw[EHA_MT_FRICTION];
+		pwf[P_PFRIC] = ps.t_fric * w;
+		pwf[P_PLEAK] = ps.q_leak * dp;
+		pwf[P_DRAIN] = qd_a * (pa - pr) + qd_b * (pb - pr);
+		pwf[P_CLEAK] = q_cl * dp;
+		pwf[P_CEXT] = qe_a * pa + qe_b * pb;
+		pwf[P_CHECK] = qc_a * (pr - pa) + qc_b * (pr - pb);
+		pwf[P_RELIEF] = (qr_ab - qr_ba) * dp;
+		pwf[P_SHUTTLE] = qs_a * (pr - pa) + qs_b * (pr - pb);
+		pwf[P_INDUCT] = mo.pw[EHA_MT_INDUCTANCE];
+		pwf[P_ROTOR] = shaft_inertia(a) * w * wdot;
+		pwf[P_HYD] = pa * va / beta * D_[PA] + pb * vb / beta * D_[PB];
+		pwf[P_GAS] = pa * va * ca * D_[PA] + pb * vb * cb * D_[PB];
 	}
+	if (a->has_thermal) {
+		double loss = 0.0;         /* every watt the ledger loses heats the oil */
+		for (int k = 0; k < NPOWER; k++)
+			if (terms[k].kind == EHA_PW_LOSS)
+				loss += pwf[k];
+		D_[TOIL] = eha_thermal_lumped_rate(&a->thermal, Y[TOIL], loss);
+	}
+	compress(a, D_, ydot);
+	if (pw != NULL)
+		for (int k = 0; k < a->layout.npower; k++)
+			pw[k] = pwf[a->layout.pw[k]];
 	if (out != NULL) {
 		double full[NOUT];
 		full[O_XREF] = xref;
@@ -771,6 +792,8 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_GASB] = gas_b;
 		full[O_PACC] = pr;
 		full[O_VACC] = acc_liquid(a, Y[DVACC]);
+		full[O_TOIL] = Y[TOIL];
+		full[O_MU] = a->mu;
 		eha_rod_rig_outputs(&ro, &full[O_RIG]);
 		for (int k = 0; k < a->layout.noutputs; k++)
 			out[k] = full[a->layout.out[k]];
@@ -881,6 +904,10 @@ static const void *hyd_component(const eha_system *s, const char *slot, const eh
 	if (strcmp(slot, "accumulator") == 0 && a->has_accumulator) {
 		*kind = &eha_accumulator_desc;
 		return &a->acc;
+	}
+	if (strcmp(slot, "thermal") == 0 && a->has_thermal) {
+		*kind = &eha_thermal_lumped_desc;
+		return &a->thermal;
 	}
 	if (strcmp(slot, "rig") == 0 && a->rod.has_rig) {
 		*kind = &eha_rig_desc;
@@ -1008,6 +1035,15 @@ static int check_combination(eha_hydrostatic *a, eha_err *err)
 		if (!(a->mu > 0.0))
 			return eha_err_set(err, "%s: no viscosity at %g K for the gear pump", arch, T);
 	}
+	if (a->has_thermal) {          /* the lumped oil temperature starts at the fluid's, in its environment */
+		if (isnan(a->thermal.temperature))
+			a->thermal.temperature = a->viscosity.temperature;
+		if (isnan(a->thermal.ambient))
+			a->thermal.ambient = a->thermal.temperature;
+		if (eha_viscosity_check_temperature(&a->viscosity, a->thermal.temperature, err) < 0)
+			return -1;
+		a->mu = oil_viscosity(a, a->thermal.temperature);
+	}
 	return 0;
 }
 
@@ -1042,6 +1078,7 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	keep_s[DVACC] = a->has_accumulator;
 	for (int k = 0; k < EHA_RIG_NSTATES; k++)
 		keep_s[RIG + k] = a->rod.has_rig;
+	keep_s[TOIL] = a->has_thermal;
 
 	int keep_o[NOUT];
 	for (int i = 0; i < NOUT; i++)
@@ -1060,6 +1097,7 @@ int eha_hydrostatic_init(eha_hydrostatic *a, eha_err *err)
 	keep_o[O_PACC] = keep_o[O_VACC] = a->has_accumulator;
 	for (int k = 0; k < EHA_ROD_RIG_NCHANNELS; k++)
 		keep_o[O_RIG + k] = a->rod.has_rig;
+	keep_o[O_TOIL] = keep_o[O_MU] = a->has_thermal;
 
 	int keep_p[NPOWER];
 	for (int i = 0; i < NPOWER; i++)

@@ -24,6 +24,7 @@
 #define EHA_HYDROSTATIC_H
 
 #include "model/accumulator.h"
+#include "model/thermal_lumped.h"
 #include "model/controller.h"
 #include "model/fluid.h"
 #include "model/motor.h"
@@ -74,6 +75,8 @@ typedef struct eha_hydrostatic {
 	eha_reservoir res;             /* the boost source, unless the circuit has an accumulator: */
 	eha_accumulator acc;           /* then it draws from and returns to the accumulator */
 	int has_accumulator;
+	eha_thermal_lumped thermal;           /* a lumped oil temperature the run carries (thermal_lumped.h) */
+	int has_thermal;
 	eha_pid ctrl;
 	double motor_speed;            /* vpfs: the constant speed; vpvs: the least speed; rad/s */
 	/* the shaft's modes, switched at roots (the rod has its own) */

@@ -6,7 +6,7 @@
 **   at the prompt: Enter evaluates ("return <line>" first, then the line as
 **   a statement: tui_session_eval), Left/Right/Home/End/Backspace/Delete
 **   edit, Ctrl-U clears, Up/Down walk the history, PgUp/PgDn scroll the log,
-**   Esc leaves the prompt (then q quits and 1-6 switch screens; Enter or i
+**   Esc leaves the prompt (then q quits and 1-7 switch screens; Enter or i
 **   comes back); Tab and the F keys switch screens from the prompt too, and
 **   ? on an empty line shows the help.
 **
@@ -105,7 +105,7 @@ static void draw(tui *t, int rows, int cols)
 	/* the prompt */
 	int yp = rows - 1;
 	if (!cs->focus) {
-		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-6 switch screens)  %s", cs->line);
+		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-7 switch screens)  %s", cs->line);
 		tui_text(t, yp, 0, TUI_ROLE_DIM, buf);
 		return;
 	}
@@ -172,7 +172,7 @@ static int on_key(tui *t, int ch)
 		return 0;
 	case 27:
 		cs->focus = 0;
-		tui_status(t, 0, "left the prompt: q quits, 1-6 switch screens, Enter returns to the prompt");
+		tui_status(t, 0, "left the prompt: q quits, 1-7 switch screens, Enter returns to the prompt");
 		return 1;
 	case '\r': case '\n': case KEY_ENTER:
 		if (s->running)
@@ -213,7 +213,7 @@ const tui_screen tui_screen_console = {
 	"Enter      evaluate the line (an expression's values are printed)\n"
 	"Up/Down    walk the history; Left/Right/Home/End/Backspace/Delete edit\n"
 	"PgUp/PgDn  scroll the log\n"
-	"Esc        leave the prompt (then q quits, 1-6 switch screens; Enter returns)\n"
+	"Esc        leave the prompt (then q quits, 1-7 switch screens; Enter returns)\n"
 	"           in scope: the script's actuators by name, act = the selected one\n",
 	draw, on_key, NULL, init, NULL
 };

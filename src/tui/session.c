@@ -27,6 +27,8 @@
 #include <string.h>
 
 #include "core/metrics.h"
+#include "core/table.h"
+#include "design/rating.h"
 #include "lua/l_actuator.h"
 #include "lua/l_copy.h"
 #include "lua/l_result.h"
@@ -366,7 +368,10 @@ static void add_actuator(lua_State *L, staging *st, const char *name, int idx)
 	snprintf(a->name, sizeof a->name, "%s", name);
 	lua_pushvalue(L, idx);
 	a->ref = luaL_ref(L, LUA_REGISTRYINDEX);
+	a->design_ref = LUA_NOREF;
 }
+
+static void attach_design(lua_State *L, staging *st, int t, const char *prefix);
 
 /* the string keys of the table at t, sorted, as a new array at the top */
 static void sorted_keys(lua_State *L, int t)
@@ -414,7 +419,8 @@ static int collect_p(lua_State *L)
 			lua_getfield(L, 2, key);                /* keys key value */
 			if (luaL_testudata(L, -1, LX_ACTUATOR))
 				add_actuator(L, st, key, -1);
-			else if (lua_istable(L, -1) && strcmp(key, "requirements") && strcmp(key, "requirement")) {
+			else if (lua_istable(L, -1) && strcmp(key, "requirements") && strcmp(key, "requirement") &&
+			         strcmp(key, "design")) {
 				sorted_keys(L, -1);                 /* keys key value subkeys */
 				for (lua_Integer j = 1; lua_rawgeti(L, -1, j) == LUA_TSTRING; j++) {
 					lua_getfield(L, -3, lua_tostring(L, -1));
@@ -426,10 +432,12 @@ static int collect_p(lua_State *L)
 					lua_pop(L, 2);
 				}
 				lua_pop(L, 2);                      /* the nil and subkeys */
+				attach_design(L, st, lua_gettop(L), key);
 			}
 			lua_pop(L, 2);
 		}
 		lua_pop(L, 1);                              /* the nil */
+		attach_design(L, st, 2, "");
 		qsort(st->act, (size_t)st->nact, sizeof st->act[0], cmp_actuator);
 		/* the requirements: session.h's spelling first, the examples' second */
 		if (lua_getfield(L, 2, "requirements") == LUA_TTABLE)
@@ -1350,4 +1358,465 @@ const char *tui_session_format(double value, const char *unit, char *buf, size_t
 		}
 	snprintf(buf, n, "%.6g%s%s", value, unit[0] ? " " : "", unit);
 	return buf;
+}
+
+/* -------------------------------------------- the design (Design screen) */
+
+/* an eha.design result: a sheet, and the methods with and actuator (lua/ehalab/design.lua) */
+static int is_design(lua_State *L, int idx)
+{
+	idx = lua_absindex(L, idx);
+	if (!lua_istable(L, idx))
+		return 0;
+	int ok = lua_getfield(L, idx, "sheet") == LUA_TTABLE;
+	ok = lua_getfield(L, idx, "with") == LUA_TFUNCTION && ok;
+	ok = lua_getfield(L, idx, "actuator") == LUA_TFUNCTION && ok;
+	lua_pop(L, 3);
+	return ok;
+}
+
+/* the actuator `name` was collected from the table of prefix ("": the script's own) */
+static int from_table(const char *name, const char *prefix)
+{
+	if (prefix[0] == '\0')
+		return strchr(name, '.') == NULL;
+	size_t l = strlen(prefix);
+	return strncmp(name, prefix, l) == 0 && name[l] == '.' && strchr(name + l + 1, '.') == NULL;
+}
+
+/*
+** The field `design` of the table at t (the script's table, prefix "", or
+** its sub-table `prefix`) becomes the design of that table's actuator
+** `actuator`, else of its only actuator (session.h); anything else there
+** is the script's mistake and stops the load, saying what is expected.
+*/
+static void attach_design(lua_State *L, staging *st, int t, const char *prefix)
+{
+	const char *dot = prefix[0] ? "." : "";
+	if (lua_getfield(L, t, "design") == LUA_TNIL) {
+		lua_pop(L, 1);
+		return;
+	}
+	char who[96];
+	if (prefix[0])
+		snprintf(who, sizeof who, "the field %s.design", prefix);
+	else
+		snprintf(who, sizeof who, "the script's design");
+	if (!is_design(L, -1))
+		luaL_error(L, "%s is a %s, not an eha.design result: a workbench script gives its design as "
+		           "{ actuator = d:actuator{...}, design = d }", who, luaL_typename(L, -1));
+	char want[80];
+	snprintf(want, sizeof want, "%s%sactuator", prefix, dot);
+	int found = -1, only = -1, count = 0;
+	for (int i = 0; i < st->nact; i++) {
+		if (strcmp(st->act[i].name, want) == 0)
+			found = i;
+		if (from_table(st->act[i].name, prefix))
+			count++, only = i;
+	}
+	if (found < 0 && count == 1)
+		found = only;
+	if (found < 0)
+		luaL_error(L, "%s has no actuator to belong to: it is the design of the field '%s' beside it "
+		           "({ actuator = d:actuator{...}, design = d }), or of the table's only actuator", who, want);
+	luaL_unref(L, LUA_REGISTRYINDEX, st->act[found].design_ref);
+	st->act[found].design_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+}
+
+int tui_design_verdict(double margin)
+{
+	/* a point exactly on its rating (safety 1) computes limit / need - 1
+	   as a rounding error either side of 0: that is tight, not a failure */
+	if (!(margin >= -1e-9))
+		return TUI_VERDICT_FAILS;
+	return margin < TUI_VERDICT_TIGHT_BELOW ? TUI_VERDICT_TIGHT : TUI_VERDICT_OK;
+}
+
+const char *tui_design_verdict_text(int verdict)
+{
+	return verdict == TUI_VERDICT_OK ? "ok" : verdict == TUI_VERDICT_TIGHT ? "tight" : "FAILS";
+}
+
+/* a normalised curve at x (clamped, linear), 1 without one */
+static double norm_curve(const double *x, const double *y, int n, double at)
+{
+	if (n < 2)
+		return 1.0;
+	eha_table1 c = { n, x, y };
+	return eha_table1_eval(&c, at);
+}
+
+double tui_design_torque(const tui_design *d, int peak, double n)
+{
+	if (strcmp(d->architecture, "vpfs") == 0) {
+		if (!(d->n_syn > 0.0) || !(d->s_k > 0.0) || !isfinite(d->M_k))
+			return NAN;
+		return d->M_k * eha_kloss(1.0 - n / d->n_syn, d->s_k);
+	}
+	if (!(d->n_max > 0.0))
+		return NAN;
+	double x = n / d->n_max;
+	return peak ? d->M_peak * norm_curve(d->peak_x, d->peak_y, d->npeak, x)
+	            : d->M_cont * norm_curve(d->cont_x, d->cont_y, d->ncont, x);
+}
+
+static void add_margin(tui_design *d, const char *what, double need, double limit, const char *unit)
+{
+	if (d->nmargin == TUI_DESIGN_MARGINS || !isfinite(need) || !isfinite(limit) || !(need > 0.0))
+		return;
+	tui_design_margin *m = &d->margin[d->nmargin++];
+	snprintf(m->what, sizeof m->what, "%s", what);
+	snprintf(m->unit, sizeof m->unit, "%s", unit);
+	m->need = need;
+	m->limit = limit;
+	m->margin = limit / need - 1.0;
+	m->verdict = tui_design_verdict(m->margin);
+}
+
+/* the margins (session.h, tui_design) from what design_p read */
+static void design_margins(tui_design *d)
+{
+	int vpfs = strcmp(d->architecture, "vpfs") == 0;
+	char what[32];
+	d->nmargin = 0;
+	for (int k = 1; k <= 2; k++) {
+		if (k == 2 && d->op2_is_op1_motor)
+			break;
+		const tui_design_op *o = &d->op[k];
+		const char *name = k == 1 && d->op2_is_op1_motor ? "OP1,2" : k == 1 ? "OP1" : "OP2";
+		snprintf(what, sizeof what, "%s torque / %s", name, vpfs ? "M_kipp" : "continuous");
+		add_margin(d, what, o->torque, vpfs ? d->M_k : tui_design_torque(d, 0, o->speed), "N m");
+	}
+	if (!vpfs) {
+		add_margin(d, "OP0 torque / peak", d->op[0].torque, tui_design_torque(d, 1, d->op[0].speed), "N m");
+		if (d->k_m > 0.0)
+			add_margin(d, "OP0 current / i_max", d->op[0].torque / d->k_m, d->i_max, "A");
+	}
+	int same_p = d->op[2].pressure == d->op[1].pressure;
+	for (int k = 1; k <= 2; k++) {
+		if (k == 2 && same_p)
+			break;
+		snprintf(what, sizeof what, "%s pressure / p_max", k == 1 && same_p ? "OP1,2" : k == 1 ? "OP1" : "OP2");
+		add_margin(d, what, d->op[k].pressure * 1e-6, d->p_max * 1e-6, "MPa");
+	}
+}
+
+/* field k of the table at t, a number, else NAN */
+static double num_field(lua_State *L, int t, const char *k)
+{
+	lua_getfield(L, t, k);
+	double v = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : NAN;
+	lua_pop(L, 1);
+	return v;
+}
+
+/* element i of the table at t as text ("" when it is neither a string nor a number) */
+static void text_at(lua_State *L, int t, lua_Integer i, const char *name, char *buf, size_t n)
+{
+	if (lua_geti(L, t, i) == LUA_TNIL) {
+		lua_pop(L, 1);
+		lua_getfield(L, t, name);
+	}
+	const char *v = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+	snprintf(buf, n, "%s", v);
+	lua_pop(L, 1);
+}
+
+/* a normalised curve { x = {...}, y = {...} } of the table at t's field k */
+static int read_norm_curve(lua_State *L, int t, const char *k, double *x, double *y)
+{
+	int n = 0;
+	if (lua_getfield(L, t, k) == LUA_TTABLE) {
+		int c = lua_gettop(L);
+		lua_getfield(L, c, "x");
+		lua_getfield(L, c, "y");
+		if (lua_istable(L, -2) && lua_istable(L, -1))
+			for (lua_Integer i = 1; n < TUI_DESIGN_CURVE; i++) {
+				int tx = lua_geti(L, c + 1, i), ty = lua_geti(L, c + 2, i);
+				if (tx != LUA_TNUMBER || ty != LUA_TNUMBER) {
+					lua_pop(L, 2);
+					break;
+				}
+				x[n] = lua_tonumber(L, -2);
+				y[n] = lua_tonumber(L, -1);
+				n++;
+				lua_pop(L, 2);
+			}
+		lua_pop(L, 2);
+	}
+	lua_pop(L, 1);
+	return n;
+}
+
+/* the requirement a sheet row states: the quantity's start, and "requirement" as its origin */
+static void row_requirement(tui_design_row *r)
+{
+	static const struct { const char *quantity, *req; } map[] = {
+		{ "stall load", "stall" }, { "OP1 load", "op1.force" }, { "OP1 speed v1", "op1.velocity" },
+		{ "OP2 load", "op2.force" }, { "OP2 speed v2", "op2.velocity" }, { "largest pressure", "p_max" },
+		{ "settling: largest step", "settling.step" }, { "settling: time", "settling.time" },
+	};
+	r->req[0] = '\0';
+	if (strncmp(r->from, "requirement", 11) != 0)
+		return;
+	for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+		if (strncmp(r->quantity, map[i].quantity, strlen(map[i].quantity)) == 0) {
+			snprintf(r->req, sizeof r->req, "%s", map[i].req);
+			return;
+		}
+}
+
+typedef struct design_ctx {
+	tui_session *s;
+	tui_design *d;
+} design_ctx;
+
+/* the selected actuator's design into ctx->d (a table at the registry ref; args: ctx) */
+static int design_p(lua_State *L)
+{
+	design_ctx *c = lua_touserdata(L, 1);
+	tui_session *s = c->s;
+	tui_design *d = c->d;
+	lua_settop(L, 0);
+	lua_rawgeti(L, LUA_REGISTRYINDEX, s->act[s->cur].design_ref);     /* 1 d */
+	field_text(L, 1, "architecture", d->architecture, sizeof d->architecture);
+	if (lua_getfield(L, 1, "sheet") != LUA_TTABLE)                    /* 2 sheet */
+		return luaL_error(L, "the design has no sheet");
+	for (lua_Integer i = 1; d->nrows < TUI_DESIGN_ROWS && lua_geti(L, 2, i) == LUA_TTABLE; i++) {
+		tui_design_row *r = &d->rows[d->nrows++];
+		int row = lua_gettop(L);
+		text_at(L, row, 1, "quantity", r->quantity, sizeof r->quantity);
+		text_at(L, row, 3, "unit", r->unit, sizeof r->unit);
+		text_at(L, row, 4, "from", r->from, sizeof r->from);
+		if (lua_geti(L, row, 2) == LUA_TNIL) {
+			lua_pop(L, 1);
+			lua_getfield(L, row, "value");
+		}
+		r->value = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : NAN;
+		lua_pop(L, 2);
+		row_requirement(r);
+	}
+	lua_settop(L, 1);
+	if (lua_getfield(L, 1, "op") == LUA_TTABLE)                        /* 2 op */
+		for (int k = 0; k < 3; k++) {
+			tui_design_op *o = &d->op[k];
+			if (lua_geti(L, 2, k) == LUA_TTABLE) {
+				o->force = num_field(L, -1, "force");
+				o->velocity = num_field(L, -1, "velocity");
+				o->pressure = num_field(L, -1, "pressure");
+				o->speed = num_field(L, -1, "speed");
+				o->torque = num_field(L, -1, "torque");
+			} else
+				o->force = o->velocity = o->pressure = o->speed = o->torque = NAN;
+			lua_pop(L, 1);
+		}
+	lua_settop(L, 1);
+	d->op2_is_op1 = d->op[2].force == d->op[1].force && d->op[2].velocity == d->op[1].velocity;
+	/* vpfs: the same load and speed at the rod is another point of the motor
+	   (the servopump at OP2's share of its displacement, eq 4) */
+	d->op2_is_op1_motor = d->op2_is_op1 && d->op[2].speed == d->op[1].speed && d->op[2].torque == d->op[1].torque;
+	d->area = num_field(L, 1, "area");
+	d->displacement = num_field(L, 1, "displacement");
+	lua_getfield(L, 1, "rating");                                      /* 2 rating */
+	if (lua_istable(L, 2)) {
+		d->M_k = num_field(L, 2, "M_k");
+		d->M_cont = num_field(L, 2, "M_cont");
+		d->M_peak = num_field(L, 2, "M_peak");
+	}
+	lua_getfield(L, 1, "inputs");                                      /* 3 inputs */
+	if (lua_istable(L, 3)) {
+		d->p_max = num_field(L, 3, "p_max");
+		d->n_syn = num_field(L, 3, "n_syn");
+		d->s_k = num_field(L, 3, "s_k");
+		d->n_max = num_field(L, 3, "n_max");
+		d->ncont = read_norm_curve(L, 3, "cont", d->cont_x, d->cont_y);
+		d->npeak = read_norm_curve(L, 3, "peak", d->peak_x, d->peak_y);
+	}
+	lua_settop(L, 0);
+	/* the actuator's own motor: its k_m and the drive's current limit */
+	lua_rawgeti(L, LUA_REGISTRYINDEX, s->act[s->cur].ref);            /* 1 act */
+	lua_getfield(L, 1, "spec");
+	lua_pushvalue(L, 1);
+	lua_call(L, 1, 1);                                                 /* 1 act 2 spec */
+	if (lua_istable(L, 2) && lua_getfield(L, 2, "motor") == LUA_TTABLE) {
+		d->k_m = num_field(L, -1, "k_m");
+		d->i_max = num_field(L, -1, "i_max");
+	}
+	return 0;
+}
+
+int tui_session_design(tui_session *s, tui_design *out, eha_err *err)
+{
+	char msg[ERRN];
+	memset(out, 0, sizeof *out);
+	out->k_m = out->i_max = NAN;
+	if (s->L == NULL || s->nact == 0 || s->act[s->cur].design_ref == LUA_NOREF)
+		return 0;
+	if (s->running)
+		return eha_err_set(err, "the design is read when the run has ended");
+	design_ctx c = { s, out };
+	lua_pushcfunction(s->L, design_p);
+	lua_pushlightuserdata(s->L, &c);
+	if (session_pcall(s, s->L, 1, 0, msg, sizeof msg) != LUA_OK) {
+		strip_traceback(msg);
+		log_error(s, "design", msg, err);
+		return -1;
+	}
+	design_margins(out);
+	return 1;
+}
+
+typedef struct design_edit_ctx {
+	tui_session *s;
+	const tui_design_row *row;
+	const char *text;
+	double value;                  /* SI, as read */
+	double area, displacement;     /* of the new design */
+	int act_ref, design_ref;
+} design_edit_ctx;
+
+/* the dimension of a requirement (tui_design_row.req) */
+static const eha_dim *req_dim(const char *req)
+{
+	const char *f = strchr(req, '.') ? strchr(req, '.') + 1 : req;
+	if (strcmp(f, "force") == 0 || strcmp(f, "stall") == 0)
+		return &EHA_DIM_FORCE;
+	if (strcmp(f, "velocity") == 0)
+		return &EHA_DIM_VELOCITY;
+	if (strcmp(f, "p_max") == 0)
+		return &EHA_DIM_PRESSURE;
+	if (strcmp(f, "step") == 0)
+		return &EHA_DIM_LENGTH;
+	return &EHA_DIM_TIME;
+}
+
+/* requirements.<table>.<field> is given in the spec of the design at d */
+static int spec_has(lua_State *L, int d, const char *table, const char *field)
+{
+	int top = lua_gettop(L), has = 0;
+	if (lua_getfield(L, d, "spec") == LUA_TTABLE && lua_getfield(L, -1, "requirements") == LUA_TTABLE &&
+	    lua_getfield(L, -1, table) == LUA_TTABLE)
+		has = lua_getfield(L, -1, field) != LUA_TNIL;
+	lua_settop(L, top);
+	return has;
+}
+
+/*
+** The requirement of ctx->row set to ctx->text, re-sized and rebuilt (args:
+** ctx): d:with{ requirements = { ... } } (lua/ehalab/design.lua: merged
+** one level deep into the design's requirements), then its :actuator().
+** Called from C, so the errors that d:with raises at its caller carry no
+** position of ours.  The new actuator's and design's refs go to ctx.
+*/
+static int design_edit_p(lua_State *L)
+{
+	design_edit_ctx *e = lua_touserdata(L, 1);
+	tui_session *s = e->s;
+	const char *req = e->row->req;
+	lua_settop(L, 0);
+	lua_rawgeti(L, LUA_REGISTRYINDEX, s->act[s->cur].design_ref);   /* 1 d */
+	/* the value: a bare number is in the unit the sheet shows it in */
+	double v;
+	if (plain_number(e->text, &v) && e->row->unit[0])
+		lua_pushfstring(L, "%s %s", e->text, e->row->unit);
+	else if (plain_number(e->text, &v))
+		lua_pushnumber(L, v);
+	else
+		lua_pushstring(L, e->text);                                 /* 2 the value */
+	eha_err err;
+	if (lx_quantity(L, 2, req_dim(req), 0, e->row->quantity, &v, &err) < 0)
+		return luaL_error(L, "%s", err.msg);
+	if (!isfinite(v))
+		return luaL_error(L, "%s: %s is not a finite number", e->row->quantity, e->text);
+	e->value = v;
+	/* { requirements = { field = v } } or { requirements = { table = { field = v, ... } } } */
+	char table[16];
+	const char *dot = strchr(req, '.');
+	snprintf(table, sizeof table, "%.*s", dot ? (int)(dot - req) : (int)strlen(req), req);
+	lua_createtable(L, 0, 1);                                       /* 3 changes */
+	lua_createtable(L, 0, 1);                                       /* 4 requirements */
+	if (dot == NULL) {
+		lua_pushnumber(L, v);
+		lua_setfield(L, 4, req);
+	} else {
+		const char *field = dot + 1;
+		int power = strcmp(table, "op1") == 0 && spec_has(L, 1, "op1", "power");
+		int op2_speed = strcmp(req, "op2.velocity") == 0 && !spec_has(L, 1, "op2", "force");
+		lua_getfield(L, 1, "inputs");                               /* the loads as rated, without the damper */
+		double F1 = num_field(L, -1, "F1"), v1 = num_field(L, -1, "v1"), F2 = num_field(L, -1, "F2");
+		lua_pop(L, 1);
+		lua_createtable(L, 0, 2);                                   /* 5 the sub-table */
+		if (power && strcmp(field, "force") == 0) {
+			/* OP1 stated as a power stays one: the load F1 at v1 is the power F1 v1 */
+			lx_set_number(L, "power", v * v1);
+		} else if (power) {
+			lx_set_number(L, "velocity", v);
+			lx_set_number(L, "power", F1 * v);                      /* F1 kept */
+		} else {
+			lx_set_number(L, field, v);
+			/* a speed without a force would make OP2 unloaded: OP2's load is kept */
+			if (op2_speed)
+				lx_set_number(L, "force", F2);
+		}
+		lua_setfield(L, 4, table);
+	}
+	lua_setfield(L, 3, "requirements");                             /* 3 changes */
+	lua_getfield(L, 1, "with");
+	lua_pushvalue(L, 1);
+	lua_pushvalue(L, 3);
+	lua_call(L, 2, 1);                                              /* 4 d2 */
+	if (!is_design(L, 4))
+		return luaL_error(L, "design:with returned no design");
+	e->area = num_field(L, 4, "area");
+	e->displacement = num_field(L, 4, "displacement");
+	lua_getfield(L, 4, "actuator");
+	lua_pushvalue(L, 4);
+	lua_call(L, 1, 1);                                              /* 5 act2 */
+	if (!luaL_testudata(L, 5, LX_ACTUATOR))
+		return luaL_error(L, "the re-sized design's :actuator() returned a %s, not an actuator", luaL_typename(L, 5));
+	e->act_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+	e->design_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+	return 0;
+}
+
+int tui_session_design_edit(tui_session *s, const tui_design_row *row, const char *text, eha_err *err)
+{
+	char msg[ERRN], what[96];
+	snprintf(what, sizeof what, "design: %s", row->quantity);
+	if (s->L == NULL || s->nact == 0 || s->act[s->cur].design_ref == LUA_NOREF)
+		return log_error(s, what, "the selected actuator has no design", err), -1;
+	if (s->running)
+		return log_error(s, what, "a run is in progress", err), -1;
+	if (row->req[0] == '\0')
+		return log_error(s, what, "a sized value, not a requirement: edit a requirement row", err), -1;
+	while (isspace((unsigned char)*text))
+		text++;
+	if (*text == '\0')
+		return log_error(s, what, "no value given (e.g. \"25 MPa\", or a number in the row's unit)", err), -1;
+	design_edit_ctx e = { s, row, text, NAN, NAN, NAN, LUA_NOREF, LUA_NOREF };
+	s->interrupt = 0;
+	lua_pushcfunction(s->L, design_edit_p);
+	lua_pushlightuserdata(s->L, &e);
+	if (session_pcall(s, s->L, 1, 0, msg, sizeof msg) != LUA_OK) {
+		strip_traceback(msg);
+		/* the design's messages start "design: ", which `what` says already */
+		const char *m = strncmp(msg, "design: ", 8) == 0 ? msg + 8 : msg;
+		log_error(s, what, m, NULL);
+		eha_err_set(err, "%s", m);
+		return -1;
+	}
+	tui_actuator *a = &s->act[s->cur];
+	luaL_unref(s->L, LUA_REGISTRYINDEX, a->ref);
+	luaL_unref(s->L, LUA_REGISTRYINDEX, a->design_ref);
+	a->ref = e.act_ref;
+	a->design_ref = e.design_ref;
+	s->edits++;
+	default_step(s);
+	char line[TUI_LOG_WIDTH];
+	snprintf(line, sizeof line, "design: %s = %s (%.6g in SI): re-sized, piston area %.6g cm^2, displacement "
+	         "%.6g cm^3/rev; the actuator rebuilt", row->quantity, text, e.value, e.area * 1e4,
+	         e.displacement * 2.0 * 3.14159265358979323846 * 1e6);
+	tui_session_log(s, line);
+	s->error[0] = '\0';
+	return 0;
 }

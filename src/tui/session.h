@@ -16,6 +16,12 @@
 **     step = { to = "12.5 mm", duration = "1 s", settling = "0.35 s", band = 0.02 },
 **   }
 ** Procedures the script registers with ehalab.test are listed (not run).
+**
+** A design (the Design screen): a field `design` (an eha.design result) of
+** that table is the design of the table's field `actuator`, or of its only
+** actuator; a table of actuators one level down carries its own,
+**   return { actuator = d:actuator{...}, design = d }
+**   return { sm = { actuator = a1, design = d1 }, sp = { actuator = a2, design = d2 } }
 */
 #ifndef EHA_TUI_SESSION_H
 #define EHA_TUI_SESSION_H
@@ -34,6 +40,8 @@
 typedef struct tui_actuator {
 	char name[64];          /* the field name in the script's table ("actuator", "damped") */
 	int ref;                /* registry reference to the actuator userdata */
+	int design_ref;         /* registry reference to its eha.design result, LUA_NOREF: none
+	                           (tui_session_design, below) */
 } tui_actuator;
 
 typedef struct tui_op {
@@ -233,6 +241,99 @@ int tui_session_freq_target(tui_session *s, tui_freq_target *out, eha_err *err);
 ** p->message (a Lua error, an interrupt, the time limit).
 */
 int tui_session_freq_point(tui_session *s, double f, double amplitude, double around, eha_freq_point *p);
+
+/* ---- the design of the selected actuator (the Design screen) ---- */
+
+#define TUI_DESIGN_ROWS 80      /* sheet rows kept at most */
+#define TUI_DESIGN_CURVE 32     /* points of a normalised motor curve kept at most */
+#define TUI_DESIGN_MARGINS 8
+
+typedef struct tui_design_row {
+	char quantity[64], unit[16], from[160];
+	double value;           /* in `unit`, as the sheet gives it (NAN: not a number) */
+	char req[16];           /* the requirement the row states ("stall", "p_max", "op1.force",
+	                           "op1.velocity", "op2.force", "op2.velocity", "settling.step",
+	                           "settling.time"), "" for a sized value */
+} tui_design_row;
+
+/* a margin's verdict: limit / need - 1 >= 10 %, in [0, 10 %), below 0 */
+enum { TUI_VERDICT_OK = 0, TUI_VERDICT_TIGHT, TUI_VERDICT_FAILS };
+#define TUI_VERDICT_TIGHT_BELOW 0.10
+
+typedef struct tui_design_margin {
+	char what[32];          /* "OP1 torque / continuous" */
+	double need, limit;     /* in `unit` */
+	char unit[8];
+	double margin;          /* limit / need - 1 */
+	int verdict;            /* TUI_VERDICT_* */
+} tui_design_margin;
+
+typedef struct tui_design_op {
+	double force, velocity, pressure, speed, torque;   /* N (with the damper), m/s, Pa, rad/s, N m */
+} tui_design_op;
+
+/*
+** What the Design screen shows of a design, read out of its Lua table
+** (lua/ehalab/design.lua) so that drawing calls no Lua: the sheet, the
+** operating points, the motor's rating and curves, and the margins:
+**   fpvs: the torques at OP1 and OP2 against the continuous rating
+**         M_cont m_c(n/n_max), at OP0 against the peak rating M_peak
+**         m_p(n0/n_max), the current at OP0 (M0 / the motor's k_m)
+**         against the actuator's i_max;
+**   vpfs: the torques at OP1 and OP2 against the break-down torque M_kipp
+**         (past it the induction motor stalls; on its Kloss curve every
+**         operating point is where the motor settles, so the curve itself
+**         leaves no margin to show);
+**   both: the load pressures at OP1 and OP2 against p_max.
+** OP2 is left out of a margin when its value there is OP1's (no op2 stated).
+*/
+typedef struct tui_design {
+	char architecture[8];   /* "fpvs", "vpfs" */
+	tui_design_row rows[TUI_DESIGN_ROWS];
+	int nrows;
+	tui_design_op op[3];
+	int op2_is_op1;         /* OP2 is OP1 on the force-velocity plane (no op2 stated) */
+	int op2_is_op1_motor;   /* ... and on the motor's plane too (fpvs: one speed, one torque) */
+	double p_max, area, displacement;          /* Pa, m^2, m^3/rad */
+	/* vpfs: Kloss through s_k, n_syn (rad/s), M_k (N m) */
+	double n_syn, s_k, M_k;
+	/* fpvs: the ratings over normalised curves m(n / n_max) (none: 1 throughout) */
+	double n_max, M_cont, M_peak;
+	int ncont, npeak;
+	double cont_x[TUI_DESIGN_CURVE], cont_y[TUI_DESIGN_CURVE];
+	double peak_x[TUI_DESIGN_CURVE], peak_y[TUI_DESIGN_CURVE];
+	/* the actuator's motor: k_m (N m/A) and i_max (A), NAN when it has none */
+	double k_m, i_max;
+	tui_design_margin margin[TUI_DESIGN_MARGINS];
+	int nmargin;
+} tui_design;
+
+/* 1 with *out filled when the selected actuator has a design, 0 when it has
+   none, -1 with err (a run in progress, a design table it cannot read) */
+int tui_session_design(tui_session *s, tui_design *out, eha_err *err);
+
+/*
+** Re-size on an edited requirement: row is a sheet row with a requirement
+** (row->req), text a value with units ("25 MPa") or a bare number in the
+** row's unit.  d:with{ requirements = { ... } } sizes the design again,
+** its :actuator() is built from the parts the first actuator was built from,
+** and both replace the selected actuator and its design (an edit: s->edits
+** counts it; parameter edits made since are replaced with it).  OP1 stated
+** as a power stays a power (the load edited: power = F1 v1; the speed
+** edited: F1 kept), and an edited OP2 speed keeps OP2's load.  A refusal
+** (the units, the design's own error, a failed build) changes nothing: -1
+** with the reason in err, logged.  0 on success, a line in the log.
+*/
+int tui_session_design_edit(tui_session *s, const tui_design_row *row, const char *text, eha_err *err);
+
+/* the motor's torque limit at speed n (rad/s): vpfs Kloss M_k 2 s s_k /
+   (s^2 + s_k^2), s = 1 - n/n_syn; fpvs the continuous (peak = 0) or peak
+   (1) rating over its curve; NAN without a motor rating */
+double tui_design_torque(const tui_design *d, int peak, double n);
+/* the verdict of a margin (TUI_VERDICT_*; NAN fails) and its text mark:
+   "ok", "tight", "FAILS" */
+int tui_design_verdict(double margin);
+const char *tui_design_verdict_text(int verdict);
 
 /* a value in SI written for the Parameters screen in a readable unit of
    the parameter's SI unit (4.5e-3 "m^2" is "45 cm^2", which the units parser reads back); buf returned */

@@ -68,7 +68,7 @@ _Static_assert((int)TUI_ROLE_TITLE == (int)EHA_ROLE_COUNT, "tui.h's roles follow
 
 const tui_screen *const tui_screens[] = {
 	&tui_screen_step, &tui_screen_power, &tui_screen_oppoints, &tui_screen_params, &tui_screen_console,
-	&tui_screen_freq, NULL
+	&tui_screen_freq, &tui_screen_design, NULL
 };
 
 /* playback speeds ('+' and '-'); 0 is "max" */
@@ -78,8 +78,9 @@ static const double speeds[] = { 0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0, 0.0
 #define POLL_S 0.01         /* keys polled at least every 10 ms while a run plays */
 
 static const char common_help[] =
-	"1-6        show a screen (Step, Power, Operating points, Parameters, Console, Frequency)\n"
-	"F2-F7      the same, also while the Console's prompt takes the printable keys\n"
+	"1-7        show a screen: Step, Power, Operating points, Parameters, Console,\n"
+	"           Frequency, Design\n"
+	"F2-F8      the same, also while the Console's prompt takes the printable keys\n"
 	"Tab S-Tab  next / previous screen\n"
 	"r          run the step test of the selected actuator (again; Frequency: the sweep)\n"
 	"x Esc      stop the run in progress (what was computed is kept), or the sweep\n"
@@ -243,6 +244,7 @@ static void colours_init(tui *t)
 		[TUI_ROLE_GOOD] = { COLOR_GREEN, -1, A_NORMAL, A_BOLD },
 		[TUI_ROLE_BAD] = { COLOR_RED, -1, A_BOLD | A_UNDERLINE, A_BOLD },
 		[TUI_ROLE_SELECT] = { -1, -1, A_REVERSE, A_REVERSE },
+		[TUI_ROLE_TIGHT] = { COLOR_YELLOW, -1, A_BOLD, A_BOLD },
 	};
 	if (t->color) {
 		start_color();
@@ -827,6 +829,11 @@ static void do_run(tui *t)
 double tui_now(void)
 {
 	return now_s();
+}
+
+void tui_run(tui *t)
+{
+	do_run(t);
 }
 
 /*

@@ -50,7 +50,7 @@ typedef struct tui_screen {
 extern const tui_screen *const tui_screens[];
 /* the screens (one file each) */
 extern const tui_screen tui_screen_step, tui_screen_power, tui_screen_oppoints, tui_screen_params,
-	tui_screen_console, tui_screen_freq;
+	tui_screen_console, tui_screen_freq, tui_screen_design;
 
 /* extra colour roles of the workbench, after the canvas roles (canvas.h
    EHA_ROLE_COUNT = 16); tui_text takes either kind */
@@ -63,6 +63,7 @@ enum {
 	TUI_ROLE_GOOD,                     /* a requirement that holds */
 	TUI_ROLE_BAD,                      /* a requirement that fails */
 	TUI_ROLE_SELECT,                   /* a selected row (reverse) */
+	TUI_ROLE_TIGHT,                    /* a margin that holds, but by less than 10 % */
 	TUI_ROLE_COUNT
 };
 #define TUI_ROLE_NONE 0                /* the terminal's own colours (EHA_ROLE_NONE) */
@@ -166,6 +167,22 @@ typedef struct tui_freq_screen {
 	int modes_first;                   /* e: the modes' table before the points' */
 } tui_freq_screen;
 
+/* Design (screen_design.c): d is a cache of tui_session_design, read
+   again when `key` no longer matches (a load, a selection, an edit) */
+typedef struct tui_design_screen {
+	tui_design d;
+	int has;                           /* 1: d holds the design, 0: none, -1: msg says why */
+	char msg[EHA_ERR_MSG];
+	struct {
+		const lua_State *L;
+		int loads, cur, ref, design_ref;
+	} key;
+	int sel, top;                      /* selected sheet row, first row shown */
+	char edit[TUI_LOG_WIDTH];          /* the requirement being edited */
+	int editing, edit_pos;
+	int refused;                       /* the last Enter was refused (the reason is in the status line) */
+} tui_design_screen;
+
 /* one of each; the Step screen keeps nothing between frames */
 typedef struct tui_screen_states {
 	tui_power_screen power;
@@ -173,6 +190,7 @@ typedef struct tui_screen_states {
 	tui_params_screen params;
 	tui_console_screen console;
 	tui_freq_screen freq;
+	tui_design_screen design;
 } tui_screen_states;
 
 struct tui {
@@ -242,6 +260,9 @@ void tui_status(tui *t, int error, const char *fmt, ...) __attribute__((format(p
 void tui_task(tui *t, int (*step)(tui *t, void *user), void *user);
 /* monotonic seconds */
 double tui_now(void);
+/* run the step test as the key r does (played live, the status line says
+   how it ended): for a screen that changed the actuator (the Design screen) */
+void tui_run(tui *t);
 
 /* a key for a line being edited (Parameters value, Console prompt; screen_params.c):
    1 when it was a line-editing key; bytes >= 0x20 are inserted */

@@ -233,6 +233,40 @@ test.procedure("studies: each writes its report", function(t)
   -- the other files' lines are checked by tests/studies.t (eha.read_csv reads numeric columns only)
 end)
 
+test.procedure("a lumped oil temperature: the ledger's losses heat it, the viscosity follows", function(t)
+  local spec = lin_act:spec()
+  local C, G = 2000, 2
+  spec.thermal = eha.thermal.lumped { heat_capacity = C, conductance = G, temperature = "40 degC" }
+  local h = eha.actuator(spec):holding { force = "10 kN", hold = "20 s", window = "1 s" }
+  local r = h.result
+  -- the thermal mass's own balance over the run: C (T_end - T_0) = integral of the losses - G integral (T - T_amb)
+  local loss_E = 0
+  for _, l in ipairs(r.ledger) do if l.kind == "loss" then loss_E = loss_E + r.energy[l.name] end end
+  local ts, Ts = r:series("t"), r:series("T_oil")
+  local cool = 0
+  for k = 2, r.n do cool = cool + 0.5 * (ts[k] - ts[k - 1]) * ((Ts[k] - 313.15) + (Ts[k - 1] - 313.15)) end
+  local lhs = C * (r:final("T_oil") - 313.15)
+  t:near("ST-TH-BAL", "C dT = the ledger's loss energy - G integral (T - T_amb) (J)", lhs, loss_E - G * cool, 1e-4 * loss_E)
+  -- after the load's ramp the loss is the leakage law's constant P: T_end - T_0 = P/G (1 - e^(-t/tau)) from there on
+  local P = (C_l + C_ip) * (10e3 / A) ^ 2
+  local t1 = 0.5
+  local T1 = r:value("T_oil", t1) - 313.15
+  local tau, dt = C / G, r:final("t") - t1
+  local expect = P / G + (T1 - P / G) * math.exp(-dt / tau)
+  t:near("ST-TH-EXP", "T after the ramp: P/G + (T1 - P/G) e^(-t/tau) (K above the start)", r:final("T_oil") - 313.15, expect,
+         1e-4 * expect)
+  -- a gear pump: its leakage grows as the oil heats and thins (Yang's EHA, holding 50 kN)
+  local yeha = require "yang2024_eha"
+  local ys = yeha.actuator:spec()
+  ys.thermal = eha.thermal.lumped { heat_capacity = "4 kJ/K", conductance = "1 W/K" }
+  local hy = eha.actuator(ys):holding { force = "50 kN", hold = "30 s", window = "0.5 s" }
+  local ry = hy.result
+  t:min("ST-TH-HOT", "30 s of holding 50 kN heat the oil (K)", ry:final("T_oil") - ry:value("T_oil", 0), 3)
+  t:max("ST-TH-THIN", "the viscosity falls as it heats (end over start)", ry:final("viscosity") / ry:value("viscosity", 0), 0.95)
+  t:min("ST-TH-LEAK", "the gear pump leaks more at the end than after the ramp (W)", ry:final("P_pump_leakage"),
+        ry:value("P_pump_leakage", 1) * 1.01)
+end)
+
 -- the message of a call that must fail
 local function refused(f)
   local ok, msg = pcall(f)
