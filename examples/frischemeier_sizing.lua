@@ -149,7 +149,8 @@ test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
             row.error == nil, row.error)
     rows[#rows + 1] = { row.name, row.p_max * 1e-6, row.area and row.area * 1e4, row.displacement and row.displacement * 2 * math.pi * 1e6,
                         row.power_op1 and row.power_op1 * 1e-3, row.rise_time, row.step_ok == 1 and "ok" or "fails",
-                        row.bode_margin_db, row.bode_ok == 1 and "ok" or "fails", row.mass }
+                        row.bode_margin_db, row.bode_ok == 1 and "ok" or "fails", row.mass,
+                        row.height and row.height * 1e3, row.length and row.length * 1e3 }
   end
   -- the same power at every pressure, a smaller piston and pump: the wet weight falls with p_max (the cylinder's
   -- k1 V_H and the pump's k1 V_g shrink as 1/p_max, the motor's and the electronics' terms stay); a point's mass
@@ -184,33 +185,119 @@ test.procedure("Frischemeier: sized by eha.design, then simulated", function(t)
                             102e3 / row.p_max, 1e-15) end
   end
   print(eha.text_table { header = { "design", "p_max [MPa]", "A [cm^2]", "V_g [cm^3/rev]", "P_OP1 [kW]", "rise [s]", "step",
-                                    "Bode margin [dB]", "Bode", "mass [kg] (illustrative)" },
+                                    "Bode margin [dB]", "Bode", "mass [kg]", "height [mm]", "length [mm]" },
                          rows = (function()
                            local out = {}
                            for i, r in ipairs(rows) do
                              out[i] = { r[1], string.format("%.0f", r[2]), string.format("%.2f", r[3] or 0 / 0),
                                         string.format("%.3f", r[4] or 0 / 0), string.format("%.2f", r[5] or 0 / 0),
                                         string.format("%.3f", r[6] or 0 / 0), r[7], string.format("%.2f", r[8] or 0 / 0), r[9],
-                                        string.format("%.2f", r[10] or 0 / 0) }
+                                        string.format("%.2f", r[10] or 0 / 0), string.format("%.0f", r[11] or 0 / 0),
+                                        string.format("%.0f", r[12] or 0 / 0) }
                            end
                            return out
                          end)() })
   rep:table { id = "trade", caption = "trade study: the design pressure and the architecture",
               header = { "design", "p_max", "area", "displacement", "power at OP1", "rise time", "step", "Bode margin", "Bode",
-                         "mass (illustrative coefficients, not data)" },
-              units = { nil, "MPa", "cm^2", "cm^3/rev", "kW", "s", nil, "dB", nil, "kg" },
-              format = { nil, "%.0f", "%.2f", "%.3f", "%.2f", "%.3f", nil, "%.2f", nil, "%.2f" }, rows = rows }
+                         "mass", "height", "length" },
+              units = { nil, "MPa", "cm^2", "cm^3/rev", "kW", "s", nil, "dB", nil, "kg", "mm", "mm" },
+              format = { nil, "%.0f", "%.2f", "%.3f", "%.2f", "%.3f", nil, "%.2f", nil, "%.2f", "%.0f", "%.0f" }, rows = rows }
+  print("# the mass and envelope: " .. weight.coefficients.label)
+  local masses = {}
   for _, c in ipairs(designs) do
-    local x, y = {}, {}
+    local x, y, m = {}, {}, {}
     for _, row in ipairs(tr.rows) do
-      if row.name == c.name and row.displacement then x[#x + 1], y[#y + 1] = row.p_max * 1e-6, row.displacement * 2 * math.pi * 1e6 end
+      if row.name == c.name and row.displacement then
+        x[#x + 1], y[#y + 1], m[#x + 1] = row.p_max * 1e-6, row.displacement * 2 * math.pi * 1e6, row.mass
+      end
     end
     series[#series + 1] = { label = c.name, x = x, y = y, style = "points" }
+    masses[#masses + 1] = { label = c.name, x = x, y = m, style = "points" }
   end
-  rep:figure { id = "trade", caption = "the pump displacement against the design pressure",
-               plot = { xlabel = "p_max [MPa]", panels = { { ylabel = "V_g [cm^3/rev]", series = series } } } }
+  rep:figure { id = "trade", caption = "the pump displacement and the mass (illustrative coefficients, not data) "
+                                       .. "against the design pressure",
+               plot = { xlabel = "p_max [MPa]", panels = { { ylabel = "V_g [cm^3/rev]", series = series },
+                                                          { ylabel = "mass [kg] (illustrative)", series = masses } } } }
   local md = rep:write()
   t:truth("FS-REPORT", "the design report is written (" .. tostring(md) .. ")", md ~= nil)
+end)
+
+-- The continuous rating in time (issue 11 item 6): both designs hold OP1's load for two hours with a lumped
+-- oil temperature (eha.thermal.lumped: the ledger's losses heat the actuator, its surface cools it, the
+-- viscosity follows; these designs' leakage, Frischemeier's K_Lp p, does not depend on it, so their loss stays
+-- constant while the oil thins).  Frischemeier gives no thermal data; the values are chosen and say why:
+local heat = {
+  mass = 70,              -- kg: the 60-90 kg class of a 100 kN EHA (ehalab.weight's illustrative set gives 63-71 kg)
+  c_f = 520,              -- J/(kg K): 67 kg of steel at 460 and 3 kg of oil at 1900, mass-weighted
+  alpha_area = 3,         -- W/K: 10 W/(m^2 K), still air and radiation, over about 0.3 m^2 of casing
+  env = "55 degC",        -- the hot-day bay temperature of the environmental categories (DO-160 A2: 55 degC)
+  fluid_max = "90 degC",  -- a continuous fluid limit kept below the 107 degC of phosphate-ester fluids (seal life)
+}
+test.procedure("Frischemeier: holding OP1's load for two hours, the oil temperature in time", function(t)
+  local thermal = require "ehalab.thermal"
+  local T_max = eha.units.si(heat.fluid_max, "K")
+  local C, G = heat.mass * heat.c_f, heat.alpha_area
+  local rows = {}
+  for _, key in ipairs { "sm", "sp" } do
+    local c = key == "sm" and designs[1] or designs[2]
+    local spec = build(c, false):spec()
+    spec.thermal = eha.thermal.lumped { heat_capacity = C, conductance = G, ambient = heat.env, temperature = heat.env }
+    local h = eha.actuator(spec):holding { force = "48.75 kN", hold = "7200 s", window = "10 s", dt = "1 s" }
+    local r = h.result
+    local ts, Ts = r:series("t"), r:series("T_oil")
+    local Ps = {}                               -- the loss power: the ledger's loss terms summed
+    for k = 1, r.n do Ps[k] = 0 end
+    for _, l in ipairs(r.ledger) do
+      if l.kind == "loss" then
+        local p = r:series("P_" .. l.name)
+        for k = 1, r.n do Ps[k] = Ps[k] + p[k] end
+      end
+    end
+    local T0 = Ts[1]
+    -- the first time the oil reaches the limit, linear between the samples
+    local t_cross
+    for k = 2, r.n do
+      if Ts[k] >= T_max then t_cross = ts[k - 1] + (T_max - Ts[k - 1]) / (Ts[k] - Ts[k - 1]) * (ts[k] - ts[k - 1]); break end
+    end
+    -- the loss grows as the oil thins (the leakage): with a constant loss P the lumped body reaches dT after
+    -- -C/G ln(1 - G dT / P); the run's crossing lies between the times for its loss after the load's ramp and at the end
+    local function reach(P) local a = G * (T_max - T0) / P; return a < 1 and -C / G * math.log(1 - a) or math.huge end
+    local P_early, P_end = Ps[11], Ps[r.n]      -- at 10 s (dt = 1 s): after the load's ramp
+    local th = thermal.accumulator { duty = { { result = r, name = c.name .. " holding 48.75 kN" } }, c_f = heat.c_f, mass = heat.mass,
+                                     theta_env_max = heat.env, theta_fluid_max = heat.fluid_max, alpha_acc = "12 W/(m^2*K)",
+                                     kappa_loss = 0.4, alpha_eha = G, area_eha = 1 }
+    if t_cross then
+      local lo, hi = reach(P_end), reach(P_early)
+      local span = math.abs(hi - lo) < 0.5 and string.format("%.0f s", lo) or string.format("%.0f s to %.0f s", lo, hi)
+      t:truth("FS-TH-BRACKET-" .. c.id, string.format("%s reaches %s after %.0f s; the closed form at its loss held constant "
+              .. "(%.1f W at 10 s, %.1f W at 2 h) gives %s", c.name, heat.fluid_max, t_cross, P_early, P_end, span),
+              t_cross >= lo * (1 - 1e-3) and t_cross <= hi * (1 + 1e-3))
+      -- eq 6 lets the temperature rise linearly: it reaches the limit first (a conservative rating)
+      t:truth("FS-TH-EQ6-" .. c.id, string.format("%s: eq 6 at the run's mean loss reaches it after %.0f s, before the run's %.0f s",
+              c.name, th.t_reach, t_cross), th.t_reach <= t_cross)
+    else
+      t:truth("FS-TH-BRACKET-" .. c.id, string.format("%s stays below %s for 2 h (%.1f degC at the end); a constant loss "
+              .. "of %.1f W would reach it after %.0f s", c.name, heat.fluid_max, Ts[r.n] - 273.15, P_end, reach(P_end)),
+              reach(P_end) > ts[r.n])
+    end
+    rows[#rows + 1] = { c.name, P_early, P_end, Ts[r.n] - 273.15, r:value("viscosity", 0) * 1e3, r:final("viscosity") * 1e3,
+                        t_cross or 0 / 0, th.t_reach }
+  end
+  -- Frischemeier's conclusion: the EHA-SP's "main problem is the heat emission of the permanently running
+  -- motor and pump even while the actuator is not moving"
+  t:truth("FS-TH-SP-HOTTER", string.format("holding, the EHA-SP loses %.0f W, the EHA-SM %.0f W", rows[2][3], rows[1][3]),
+          rows[2][3] > 2 * rows[1][3])
+  print(eha.text_table { header = { "design", "loss at 10 s [W]", "loss at 2 h [W]", "T at 2 h [degC]", "mu start [mPa s]",
+                                    "mu end [mPa s]", "90 degC after [s]", "eq 6: after [s]" },
+                         rows = (function()
+                           local out = {}
+                           for i, r in ipairs(rows) do
+                             out[i] = { r[1], string.format("%.1f", r[2]), string.format("%.1f", r[3]), string.format("%.1f", r[4]),
+                                        string.format("%.2f", r[5]), string.format("%.2f", r[6]),
+                                        r[7] == r[7] and string.format("%.0f", r[7]) or "never", string.format("%.0f", r[8]) }
+                           end
+                           return out
+                         end)() })
 end)
 
 -- `ehalab tui examples/frischemeier_sizing.lua` opens both actuators with their designs (the Design screen,

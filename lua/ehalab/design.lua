@@ -300,11 +300,16 @@ builds its actuator from the parts the first one was built from.
 ]]
 function Design:with(changes)
   if type(changes) ~= "table" then fail(1, "design:with: expects a table of changes, got a %s", type(changes)) end
-  local function merge(base, over)
+  local function merge(base, over, key)
     local out = {}
     for k, v in pairs(base or {}) do out[k] = v end
+    -- an operating point is stated by its force or by its power: the one the change gives replaces the other
+    if key == "op1" or key == "op2" then
+      if over.force ~= nil then out.power = nil end
+      if over.power ~= nil then out.force = nil end
+    end
     for k, v in pairs(over or {}) do
-      if type(v) == "table" and type(out[k]) == "table" and v.kind == nil then out[k] = merge(out[k], v)
+      if type(v) == "table" and type(out[k]) == "table" and v.kind == nil then out[k] = merge(out[k], v, k)
       else out[k] = v end
     end
     return out

@@ -201,6 +201,11 @@ test.procedure("design: d:with re-sizes, and builds its actuator from the same p
   t:near("DES-WITH-KEEP", "the rest as it was: OP1's speed (m/s)", d2.op[1].velocity, 0.06, 1e-15)
   local d3 = d:with { requirements = { op1 = { velocity = "70 mm/s" } } }
   t:near("DES-WITH-MERGE", "op1 = { velocity } keeps op1's force (N)", d3.op[1].force, 40e3, 1e-9)
+  -- an OP1 stated by its power changed to a force: the force replaces the power, and back
+  local dp = d:with { requirements = { op1 = { power = "3 kW" } } }
+  t:near("DES-WITH-POWER", "op1 = { power = 3 kW } at 60 mm/s: F1 = P / v1 (N)", dp.op[1].force, 3e3 / 0.06, 1e-9)
+  local df = dp:with { requirements = { op1 = { force = "45 kN" } } }
+  t:near("DES-WITH-FORCE", "then op1 = { force = 45 kN }: the force replaces the power (N)", df.op[1].force, 45e3, 1e-9)
   local parts = { load = { mass = "500 kg" }, cylinder = { dead_volume = "2e-5 m3", line_volume = "5e-5 m3" },
                   motor = { resistance = "0.1 Ohm", inductance = "0.5 mH", inertia = "3e-4 kg*m^2", k_m = 0.25, u_max = "270 V", t_pwm = "0.1 ms",
                             i_max = "80 A" },
