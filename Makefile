@@ -6,6 +6,8 @@
 # make calibrate  fit the Yang 2024 models to condition (a) again (examples/yang2024_calibrated.lua)
 # make install    PREFIX=/usr/local DESTDIR=
 # make check SAN=1  build with AddressSanitizer + UndefinedBehaviorSanitizer
+# make fuzz       libFuzzer harnesses (clang), FUZZ_TIME s each, kept corpus in tests/fuzz/corpus/
+# make valgrind   the C tests and a sample of scripts under valgrind's memcheck
 
 PREFIX    ?= /usr/local
 BINDIR    ?= $(PREFIX)/bin
@@ -62,8 +64,15 @@ LIB_SRC  := $(sort $(wildcard src/core/*.c src/model/*.c src/system/*.c src/stud
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/c/%.c=$(BUILD)/tests/%)
+# the fuzz harnesses (tests/fuzz/fuzz_*.c): make check replays their corpora
+# with tests/fuzz/driver.c as main and the normal compiler; make fuzz links
+# them with clang's libFuzzer
+FUZZ_SRC := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_REPLAY := $(FUZZ_SRC:tests/fuzz/%.c=$(BUILD)/fuzz/replay_%)
+FUZZ_DEFS = -DFUZZ_LUADIR='"$(abspath lua)"' -DFUZZ_TESTLUA='"$(abspath tests/lua)"' -Itests/fuzz
+FUZZ_TIME ?= 60
 
-.PHONY: all demo check check-only bench calibrate install uninstall clean deps tests
+.PHONY: all demo check check-only bench calibrate install uninstall clean deps tests fuzz valgrind
 
 all: $(BUILD)/ehalab
 
@@ -76,7 +85,7 @@ $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
 
--include $(LIB_OBJ:.o=.d) $(BUILD)/obj/src/main.d $(TEST_BIN:=.d)
+-include $(LIB_OBJ:.o=.d) $(BUILD)/obj/src/main.d $(TEST_BIN:=.d) $(FUZZ_REPLAY:=.d)
 
 $(BUILD)/libehalab.a: $(LIB_OBJ)
 	@rm -f $@
@@ -89,7 +98,11 @@ $(BUILD)/tests/%: tests/c/%.c $(BUILD)/libehalab.a
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -MMD -MP -o $@ $< $(BUILD)/libehalab.a $(LDLIBS_ALL)
 
-tests: $(BUILD)/ehalab $(TEST_BIN)
+$(BUILD)/fuzz/replay_%: tests/fuzz/%.c tests/fuzz/driver.c $(BUILD)/libehalab.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(FUZZ_DEFS) -MMD -MP -o $@ $< tests/fuzz/driver.c $(BUILD)/libehalab.a $(LDLIBS_ALL)
+
+tests: $(BUILD)/ehalab $(TEST_BIN) $(FUZZ_REPLAY)
 
 # The two set-up commands of the README: each installs what is missing first.
 demo: deps
@@ -102,6 +115,29 @@ check: deps
 check-only: tests
 	EHALAB=$(abspath $(BUILD)/ehalab) EHALAB_BUILD=$(abspath $(BUILD)) \
 	  prove --exec '' $(TEST_BIN) tests/*.t
+
+# libFuzzer: the library again with clang's coverage and ASan/UBSan in
+# BUILD-fuzz, each harness run FUZZ_TIME s on its kept corpus (new inputs
+# that add coverage are merged into tests/fuzz/corpus/HARNESS/); findings
+# land in BUILD-fuzz/findings/ (scripts/fuzz prints runs and findings)
+fuzz:
+	@scripts/deps fuzz
+	@$(MAKE) -s --no-print-directory BUILD=$(BUILD)-fuzz CC=clang SAN= WERROR= \
+	  OPT='-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined' \
+	  $(FUZZ_SRC:tests/fuzz/%.c=$(BUILD)-fuzz/libfuzzer/%)
+	@scripts/fuzz $(BUILD)-fuzz $(FUZZ_TIME) $(FUZZ_SRC:tests/fuzz/%.c=%)
+
+# a harness linked with libFuzzer (only in the clang build of make fuzz)
+$(BUILD)/libfuzzer/%: tests/fuzz/%.c $(BUILD)/libehalab.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(FUZZ_DEFS) -fsanitize=fuzzer -o $@ $< $(BUILD)/libehalab.a $(LDLIBS_ALL)
+
+# memcheck over the C tests and a sample of short script runs; zero errors
+# (scripts/valgrind prints the summary)
+valgrind:
+	@scripts/deps valgrind
+	@$(MAKE) --no-print-directory tests
+	@scripts/valgrind $(BUILD)
 
 # fit the Yang 2024 models to the released condition (a) again and write the
 # set the examples load (examples/yang2024_calibrated.lua; about 3 minutes)
@@ -129,4 +165,4 @@ uninstall:
 	rm -rf $(DESTDIR)$(DATADIR)
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(BUILD)-fuzz out

@@ -50,6 +50,67 @@ for i, c in ipairs(cases) do
   print(string.format("  energy balance residual %.2g of the input energy", first.balance.relative))
 end
 
+-- The benchmark model of issue 14 (examples/position_servo.lua): its 3 s
+-- and 300 s runs at the default rtol (1e-6) and at 1e-5, output every 1 ms:
+-- solver work, us per step, wall time per simulated second (which must not
+-- grow with the length), and the position against a converged reference.
+-- The reference is the 3 s run at rtol 1e-10, its own convergence the
+-- largest difference to 1e-9.  Over 300 s a self-excited limit cycle's
+-- phase drifts freely (any two integrators part after enough periods), so
+-- the long run is compared by its cycle over the last second -- amplitude,
+-- frequency, mid-line -- against the reference's over 2-3 s, and pointwise
+-- over its first 3 s.  Under `ehalab test`: the 3 s run once, no reference.
+local servo = require "position_servo"
+local servo_rows, servo_balance = {}, {}
+do
+  local dt = "1 ms"
+  local function max_diff(ra, rb, t1)
+    local a, b, t = ra:series("x"), rb:series("x"), ra:series("t")
+    local e = 0
+    for k = 1, math.min(#a, #b) do if t[k] <= t1 then e = math.max(e, math.abs(a[k] - b[k])) end end
+    return e
+  end
+  local ref, conv
+  if not core._testing() then
+    ref = assert(servo.run { rtol = 1e-10, dt = dt })
+    conv = max_diff(ref, assert(servo.run { rtol = 1e-9, dt = dt }), 3)
+    local amp, f, mid = servo.cycle(ref, 2, 3)
+    print(string.format("bench: position servo (issue 14), reference rtol 1e-10 over 3 s: %d steps; max |x(1e-9) - x(1e-10)| "
+      .. "= %.2g m; its cycle over 2-3 s +-%.3f mm at %.3f Hz about %.5f m", ref.stats.steps, conv, amp * 1e3, f, mid))
+  end
+  local lengths = core._testing() and { 3 } or { 3, 300 }
+  for _, rt in ipairs(core._testing() and { 1e-6 } or { 1e-6, 1e-5 }) do
+    for _, T in ipairs(lengths) do
+      local n = T > 3 and 1 or runs
+      local times, first = {}, nil
+      for k = 1, n do
+        local r = assert(servo.run { duration = T, rtol = rt, dt = dt })
+        times[k] = r.stats.wall_time
+        first = first or r
+      end
+      table.sort(times)
+      local s, med = first.stats, times[(n + 1) // 2]
+      servo_balance[#servo_balance + 1] = { first.balance.relative, rt }
+      print(string.format("bench: position servo (issue 14), %g s at rtol %g (%d samples at 1 ms)", T, rt, s.samples))
+      print(string.format("  wall time      first %.2f ms, min %.2f ms, median %.2f ms (of %d runs); %.2f ms per simulated s",
+        first.stats.wall_time * 1e3, times[1] * 1e3, med * 1e3, n, med * 1e3 / T))
+      print(string.format("  solver work    %d steps, %d RHS calls, %d Jacobians, %d error-test failures; %.2f us per step",
+        s.steps, s.rhs_calls, s.jac_evals, s.err_test_fails, med / s.steps * 1e6))
+      local row = { T = T, rtol = rt, steps = s.steps, rhs = s.rhs_calls, wall = med, us = med / s.steps * 1e6 }
+      if ref then
+        row.err = max_diff(ref, first, 3)
+        local a0, f0, m0 = servo.cycle(ref, 2, 3)
+        local a1, f1, m1 = servo.cycle(first, T - 1, T)
+        print(string.format("  against the reference: max |x - x_ref| over 0-3 s %.3g m (%.3g %% of the 0.5 m step); cycle "
+          .. "over the last second +-%.3f mm (ref %.3f), %.3f Hz (ref %.3f), mid %.5f m (ref %.5f)", row.err,
+          100 * row.err / servo.step, a1 * 1e3, a0 * 1e3, f1, f0, m1, m0))
+      end
+      print(string.format("  energy balance residual %.2g of the input energy", first.balance.relative))
+      servo_rows[#servo_rows + 1] = row
+    end
+  end
+end
+
 -- The frequency response (issue 9): a 25-frequency sine-dwell sweep,
 -- 0.1 to 30 Hz at 2 % of the stroke, on the EHA-SM (goal: 0.5 s on 2
 -- cores), and one linearisation at rest.  Under `ehalab test`: a shorter
@@ -112,6 +173,10 @@ end
 test.procedure("bench cases run and close their ledger", function(t)
   for i, r in ipairs(results) do
     t:max(string.format("BENCH-%d", i), r.name .. ": energy balance residual", math.abs(r.balance), 0.005)
+  end
+  for i, b in ipairs(servo_balance) do
+    t:max(string.format("BENCH-SERVO-%d", i), string.format("position servo at rtol %g: energy balance residual", b[2]),
+          math.abs(b[1]), math.max(1e-6, b[2]))
   end
   t:truth("BENCH-BODE", "the sine dwell computed every frequency", bode.failed == nil or #bode.failed == 0)
   t:truth("BENCH-LIN", "the linearisation has its modes", #lin.eigen == #lin.states)

@@ -12,6 +12,11 @@
 -- Conditions (b)-(e) are withheld on purpose and must never be added here,
 -- nor anywhere else in the project: they are the blind test of the
 -- calibrated models, predicted from them and compared only afterwards.
+--
+-- Data only: `ehalab test` on this file alone has nothing to check (said
+-- here, so that it skips instead of failing; it does not count when the
+-- file is required by another).
+require("ehalab.test").nothing_to_test("a data module: the measured results, checked by the scripts that use them")
 return {
   source = "Yang B., Lu Y., Jiang H., Ling Z., Li T., Liu H., Ouyang X.: Quantitative Comparative Study " ..
            "on the Performance of a Valve-Controlled Actuator and Electro-Hydrostatic Actuator. " ..

@@ -13,10 +13,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "lua/sandbox.h"
 #include "plot/outfile.h"
+#include "plot/gnuplot.h"
+#include "plot/tmpreg.h"
 #include "study/sweep.h"
 #include "tui/tui.h"
 
@@ -74,12 +77,61 @@ static const char merge_usage[] =
 	"\n"
 	"exit status: 0 merged, 2 a usage error or parts that do not make one sweep.\n";
 
+/*
+** The first Ctrl-C asks the script to stop (the hook raises at its next
+** instruction; the watchdog ends the process if it is stuck in C code).
+** The second ends the process at once: the temporaries of outputs being
+** written are removed, and only async-signal-safe calls are made
+** (clock_gettime is one).  "Second" means a later press: one within
+** SIGINT_SAME s of the first is the same one delivered twice -- timeout(1)
+** sends a signal it gets to its child and to the child's process group.
+*/
+#define SIGINT_SAME 0.25
 static void on_sigint(int sig)
 {
+	static double first;
+	struct timespec ts;
 	(void)sig;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	double now = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+	if (g_abort && now - first < SIGINT_SAME)
+		return;
+	if (g_abort) {
+		static const char msg[] = "ehalab: interrupted again: stopped at once\n";
+		eha_plot_kill_running();
+		eha_tmpreg_unlink_all();
+		if (write(STDERR_FILENO, msg, sizeof msg - 1) < 0)
+			_exit(130);
+		_exit(130);
+	}
+	first = now;
 	g_abort = 1;
 	if (g_L != NULL)
 		eha_lua_interrupt(g_L);
+}
+
+/*
+** SIGTERM and SIGHUP (a batch system's stop, a closed terminal) end the
+** process as they would, but without the temporaries of outputs being
+** written (plot/tmpreg.h): nothing half-written stays in --out.
+*/
+static void on_sigterm(int sig)
+{
+	eha_plot_kill_running();            /* a gnuplot in its own process group would stay */
+	eha_tmpreg_unlink_all();
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+/*
+** SIGTERM, SIGHUP: the process ends by the signal as before (status 143,
+** 129), but without leaving the temporary of an output being written.
+*/
+static void on_term(int sig)
+{
+	eha_tmpreg_unlink_all();
+	signal(sig, SIG_DFL);
+	raise(sig);
 }
 
 /*
@@ -130,13 +182,19 @@ static int usage_error(const char *fmt, const char *arg)
 	return 2;
 }
 
-static int parse_number(const char *opt, const char *val, double lo, double hi, double *out)
+/*
+** A limit: 0 (none), or a number in [lo, hi] of `unit`.  A positive value
+** below lo is refused, not rounded: --memory-limit 1e-9 became 0 bytes,
+** which means no limit at all.
+*/
+static int parse_limit(const char *opt, const char *val, double lo, double hi, const char *unit, double *out)
 {
 	char *end;
 	errno = 0;
 	double v = val ? strtod(val, &end) : 0;
-	if (val == NULL || end == val || *end || errno || !(v >= lo && v <= hi)) {
-		fprintf(stderr, "ehalab: %s needs a number between %g and %g, got '%s'\n", opt, lo, hi, val ? val : "");
+	if (val == NULL || !val[0] || end == val || *end || errno || !(v == 0.0 || (v >= lo && v <= hi))) {
+		fprintf(stderr, "ehalab: %s needs 0 (no limit) or a number of %s between %.10g and %.10g, got '%s'\n", opt,
+		        unit, lo, hi, val ? val : "(nothing)");
 		return -1;
 	}
 	*out = v;
@@ -160,17 +218,17 @@ static int parse_option_as(cli *c, int argc, char **argv, int *i, int strict)
 	else if (strcmp(a, "--plot-dump") == 0)
 		c->lua.plot_dump = 1;
 	else if (strcmp(a, "--out") == 0) {
-		if (!val)
-			return usage_error("%s needs a folder", a), -1;
+		if (!val || !val[0])
+			return usage_error("%s needs a folder name (got nothing)", a), -1;
 		c->lua.out_dir = val;
 		(*i)++;
 	} else if (strcmp(a, "--junit") == 0) {
-		if (!val)
-			return usage_error("%s needs a file name", a), -1;
+		if (!val || !val[0])
+			return usage_error("%s needs a file name (got nothing)", a), -1;
 		c->junit = val;
 		(*i)++;
 	} else if (strcmp(a, "--time-limit") == 0) {
-		if (parse_number(a, val, 0, 1e7, &v) < 0)
+		if (parse_limit(a, val, 0.001, 1e7, "seconds", &v) < 0)
 			return -1;
 		c->lua.time_limit = v;
 		(*i)++;
@@ -182,7 +240,8 @@ static int parse_option_as(cli *c, int argc, char **argv, int *i, int strict)
 		}
 		(*i)++;
 	} else if (strcmp(a, "--memory-limit") == 0) {
-		if (parse_number(a, val, 0, 1 << 20, &v) < 0)
+		/* below 1 MiB a state cannot even open its libraries */
+		if (parse_limit(a, val, 1, 1 << 20, "MiB", &v) < 0)
 			return -1;
 		c->lua.memory_limit = (size_t)(v * 1048576.0);
 		(*i)++;
@@ -230,13 +289,42 @@ static void file_failed(cli *c, const char *path, char *err)
 		report_error(err);
 		return;
 	}
-	c->lua.tap->count++;
-	c->lua.tap->errors++;
-	printf("not ok %d - %s: the script failed\n", c->lua.tap->count, path);
-	lx_junit_error(c->lua.tap, path, "the script failed", err);   /* before strtok cuts err up */
-	for (char *line = strtok(err, "\n"); line; line = strtok(NULL, "\n"))
-		printf("#   %s\n", line);
-	fflush(stdout);
+	lx_tap_file_failed(c->lua.tap, path, err);   /* escaped: a file name cannot forge a TAP line */
+}
+
+static cli *volatile g_cli;              /* for the watchdog's stop (cli_hard_stop) */
+static const char *volatile g_file;     /* the script being run */
+
+/*
+** The watchdog found the script stuck past a limit in C code or a finalizer
+** (sandbox.c) and removed the temporaries: what is printed so far goes
+** out, under `ehalab test` with a "not ok" line and the plan so that a TAP
+** reader sees the failure, then the message, and the process ends.  This
+** runs on the watchdog's thread: stdout only if the stuck thread does not
+** hold it (ftrylockfile), stderr by write(2).
+*/
+static void cli_hard_stop(const char *msg, int status)
+{
+	cli *c = g_cli;
+	if (ftrylockfile(stdout) == 0) {
+		if (c != NULL && c->lua.tap != NULL) {
+			char name[256];
+			const char *f = g_file ? g_file : "?";
+			size_t k = 0;
+			for (; f[k] && k + 1 < sizeof name; k++)      /* a name cannot start a TAP line */
+				name[k] = (unsigned char)f[k] < 0x20 || f[k] == 0x7f ? '?' : f[k];
+			name[k] = '\0';
+			int n = c->lua.tap->count + 1;
+			printf("not ok %d - %s: the script failed\n#   %s\n1..%d\n", n, name, msg, n);
+		}
+		fflush(stdout);
+		funlockfile(stdout);
+	}
+	char line[800];
+	int n = snprintf(line, sizeof line, "ehalab: %s\n", msg);
+	if (n > 0 && write(STDERR_FILENO, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1) < 0)
+		status = 2;
+	_exit(status);
 }
 
 /* run one script file in a fresh state; returns the exit status it implies */
@@ -253,6 +341,7 @@ static int run_file(cli *c, const char *path, int argc, char **argv, int *checks
 		return 2;
 	}
 	g_L = L;
+	g_file = path;
 	int status = 0;
 	if (eha_lua_dofile(L, path, argc, argv, err, sizeof err) != LUA_OK) {
 		file_failed(c, path, err);
@@ -281,7 +370,16 @@ static int run_file(cli *c, const char *path, int argc, char **argv, int *checks
 		}
 	}
 	g_L = NULL;
-	eha_lua_close(L);
+	/* an error in a __gc finalizer (also one run by lua_close) fails the
+	   file: Lua swallows it, so it is reported here (sandbox.c warned) */
+	char gcmsg[600];
+	if (eha_lua_close_status(L, gcmsg, sizeof gcmsg) > 0 && status != 2 && status != 130) {
+		if (c->lua.tap) {
+			snprintf(err, sizeof err, "%s", gcmsg);
+			file_failed(c, path, err);
+		}
+		status = 2;
+	}
 	if (sim_failures > 0) {
 		fprintf(stderr, "ehalab: %s: %d simulation%s could not be finished (see the messages above)\n",
 		        path, sim_failures, sim_failures > 1 ? "s" : "");
@@ -293,24 +391,8 @@ static int run_file(cli *c, const char *path, int argc, char **argv, int *checks
 
 static int write_junit(const char *path, eha_tap *tap)
 {
-	eha_outfile o;
 	eha_err err;
-	if (eha_outfile_open(&o, path, &err) < 0) {
-		report_error(err.msg);
-		return -1;
-	}
-	fprintf(o.fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	        "<testsuites tests=\"%d\" failures=\"%d\" errors=\"%d\">\n"
-	        "  <testsuite name=\"ehalab\" tests=\"%d\" failures=\"%d\" errors=\"%d\">\n",
-	        tap->count, tap->failed, tap->errors, tap->count, tap->failed, tap->errors);
-	rewind(tap->junit);
-	char buf[4096];
-	size_t n;
-	while ((n = fread(buf, 1, sizeof buf, tap->junit)) > 0)
-		fwrite(buf, 1, n, o.fp);
-	fputs("  </testsuite>\n</testsuites>\n", o.fp);
-	if (eha_outfile_commit(&o, &err) < 0) {
-		eha_outfile_abort(&o);
+	if (lx_junit_write(path, tap, &err) < 0) {   /* l_test.c: valid UTF-8 XML, time attributes */
 		report_error(err.msg);
 		return -1;
 	}
@@ -330,19 +412,14 @@ static int cmd_test(cli *c, int nfiles, char **files)
 	}
 	c->lua.tap = &tap;
 	for (int i = 0; i < nfiles && !g_abort; i++) {
-		tap.file = files[i];
-		printf("# %s\n", files[i]);
-		fflush(stdout);
+		lx_tap_file(&tap, files[i]);                /* "# FILE", escaped */
 		int st = run_file(c, files[i], 0, NULL, &checks, &failed);
 		if (st == 130 || (st == 2 && worst != 130) || (st == 1 && worst == 0))
 			worst = st;
 	}
-	printf("1..%d\n", tap.count);
-	if (tap.failed || tap.errors)
-		printf("# %d of %d checks failed, %d errors\n", tap.failed, tap.count, tap.errors);
-	fflush(stdout);
-	if (c->junit && write_junit(c->junit, &tap) < 0 && worst == 0)
-		worst = 2;
+	worst = lx_tap_finish(&tap, worst);           /* the plan; no check at all is a failure */
+	if (c->junit && write_junit(c->junit, &tap) < 0 && worst != 130)
+		worst = 2;                                  /* the JUnit verdicts are lost */
 	if (tap.junit)
 		fclose(tap.junit);
 	return worst;
@@ -472,6 +549,7 @@ done:
 int main(int argc, char **argv)
 {
 	cli c = { 0 };
+	lx_stdio_guard();   /* a closed stdout must not become the first file we open */
 	c.lua.time_limit = 600.0;
 	c.lua.memory_limit = (size_t)2048 << 20;
 	c.lua.out_dir = ".";
@@ -482,11 +560,11 @@ int main(int argc, char **argv)
 	for (; i < argc; i++) {
 		if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
 			fputs(usage_text, stdout);
-			return 0;
+			return lx_stdout_finish(0);
 		}
 		if (strcmp(argv[i], "-V") == 0 || strcmp(argv[i], "--version") == 0) {
 			printf("ehalab %s (Lua %s.%s, SUNDIALS CVODE 6)\n", EHALAB_VERSION, LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
-			return 0;
+			return lx_stdout_finish(0);
 		}
 		int r = parse_option(&c, argc, argv, &i);
 		if (r < 0)
@@ -522,12 +600,20 @@ int main(int argc, char **argv)
 	}
 
 	if (strcmp(cmd, "merge") == 0)
-		return cmd_merge(argc - i, argv + i);
+		return lx_stdout_finish(cmd_merge(argc - i, argv + i));
 
+	g_cli = &c;
+	eha_lua_on_hard_stop(cli_hard_stop);
 	struct sigaction sa = { 0 };
 	sa.sa_handler = on_sigint;
 	sigemptyset(&sa.sa_mask);
 	sigaction(SIGINT, &sa, NULL);
+	sa.sa_handler = on_term;
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	sa.sa_handler = on_sigterm;
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
 
 	eha_err err;
 	if (strcmp(cmd, "run") == 0) {
@@ -555,7 +641,7 @@ int main(int argc, char **argv)
 		int st = run_file(&c, argv[i], nargs, args, &checks, &failed);
 		if (checks > 0)
 			printf("%d of %d checks passed\n", checks - failed, checks);
-		return g_abort ? 130 : st;
+		return lx_stdout_finish(g_abort ? 130 : st);   /* lost output is exit 2 */
 	}
 	if (strcmp(cmd, "test") == 0) {
 		char *files[argc];
@@ -571,8 +657,10 @@ int main(int argc, char **argv)
 			return usage_error("%s needs at least one file: ehalab test FILE.lua...", cmd);
 		if (eha_mkdir_p(c.lua.out_dir, &err) < 0)
 			return report_error(err.msg), 2;
+		if (!c.lua.trust && eha_outfile_confine(c.lua.out_dir, &err) < 0)
+			return report_error(err.msg), 2;   /* a JUnit file under --out goes through it too */
 		int st = cmd_test(&c, nfiles, files);
-		return g_abort ? 130 : st;
+		return lx_stdout_finish(g_abort ? 130 : st);   /* lost verdicts are exit 2 */
 	}
 	return usage_error("unknown command '%s' (commands: tui, run, test, merge)", cmd);
 }

@@ -43,7 +43,7 @@ is "$RC" 2 "test without a file exits 2"
 like "$ERR" "test needs at least one file" "... says so"
 run "$EHALAB" --time-limit abc run x.lua
 is "$RC" 2 "--time-limit with a bad number exits 2"
-like "$ERR" "--time-limit needs a number" "... says what it needs"
+like "$ERR" "--time-limit needs 0 (no limit) or a number of seconds" "... says what it needs"
 run "$EHALAB" --memory-limit -5 run x.lua
 is "$RC" 2 "--memory-limit with a negative number exits 2"
 run "$EHALAB" --out
@@ -118,7 +118,7 @@ is "$(grep -c '<failure ' "$T/report.xml")" 1 "one <failure>"
 like "$(grep '<failure ' "$T/report.xml")" 'name="REQ-DYN-02 rise time"' "the <failure> is the failing check's"
 like "$(grep '<failure ' "$T/report.xml")" 'limit &lt;= 1 ms' "... with the limit (escaped)"
 is "$(grep -c '<error ' "$T/report.xml")" 1 "one <error>, for the syntax error"
-like "$(cat "$T/report.xml")" '<testsuites tests="8" failures="1" errors="1">' "the totals agree with TAP"
+like "$(cat "$T/report.xml")" '<testsuites tests="8" failures="1" errors="1" time="' "the totals agree with TAP"
 is "$(ls "$T" | grep -c 'report.xml.tmp')" 0 "no temporary file beside the report"
 
 # --junit before the command also works, and the XML escapes what it must
@@ -137,6 +137,7 @@ ok $? "markup characters in ids, names and details keep the XML well-formed"
 # ------------------------------------------------------------ --out
 cat > writes.lua <<'LUA'
 local eha = require "ehalab"
+require("ehalab.test").nothing_to_test("it only writes files")
 local act = require "act" ()
 local r = assert(act:step { to = "10 mm", duration = "0.2 s" })
 assert(r:write_csv("r.csv"))

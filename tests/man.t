@@ -374,7 +374,11 @@ EOF
 # --------------------------------------------------------------- 4. groff
 for page in "$MAN1" "$MAN7"; do
 	if command -v groff > /dev/null 2>&1; then
-		w=$(groff -t -man -Tutf8 -ww -z "$page" 2>&1)
+		# tbl's "table text block will not fit on one page" says where a page
+		# break of the 66-line tty page falls in a long table (it moves with
+		# every paragraph added above it), not that the page is wrong: it is
+		# the one warning not counted
+		w=$(groff -t -man -Tutf8 -ww -z "$page" 2>&1 | grep -v 'table text block will not fit on one page$')
 		is "$w" "" "$(basename "$page") renders without a warning"
 	else
 		skip "groff is not installed: $(basename "$page") not rendered"

@@ -90,8 +90,8 @@ WORST=$(printf '%s\n' "$REF" | sed -n 's/.*worst at \([0-9.e+-]*\) Hz.*/\1/p')
 cat > "$T/gnuplot" <<EOF
 #!/bin/sh
 cat > "$T/gnuplot.in"
-out=\$(sed -n "s/^set output '\\(.*\\)'\$/\\1/p" "$T/gnuplot.in" | head -1)
-[ -n "\$out" ] && printf 'PNG' > "\$out"
+# the output is gnuplot's stdout (the temporary file); a whole PNG: the signature ... IEND
+grep -q '^set output\$' "$T/gnuplot.in" && printf '\211PNG\r\n\032\n\0\0\0\0IEND\256B\`\202'
 exit 0
 EOF
 chmod +x "$T/gnuplot"

@@ -17,16 +17,60 @@ local M = {}
 local procedures = {}
 
 -- a limit is a number (SI) or a string with units; the unit is also how the
--- measured value is shown
+-- measured value is shown.  Returns the SI value, the unit as written (nil
+-- for a number) and its dimension as an SI unit ("s", "kg", "1"; nil for a
+-- number: SI of whatever the value is)
 local function limit_of(x, what)
-  if type(x) == "number" then return x, nil end
+  if type(x) == "number" then return x, nil, nil end
   if type(x) ~= "string" then
     error(string.format("%s: a limit must be a number (SI) or a string with units, got a %s", what, type(x)), 4)
   end
-  local ok, v = pcall(units.parse, x)
+  local ok, v, dim = pcall(units.parse, x)
   if not ok then error(string.format("%s: limit %q: %s", what, x, v), 4) end
   local unit = x:match("^%s*[-+]?[%d%.]+[eE]?[-+]?%d*%s*(.-)%s*$")
-  return v, unit ~= "" and unit or nil
+  return v, unit ~= "" and unit or nil, unit ~= "" and dim or nil
+end
+
+-- the dimension of a unit ("mm" -> "m"), raising with `what` when it is not one
+local function dim_of_unit(unit, what, level)
+  if type(unit) ~= "string" or unit == "" then
+    error(string.format("%s: the value's unit must be a string such as \"s\" or \"mm\", got %s", what, tostring(unit)), level)
+  end
+  local ok, _, dim = pcall(units.parse, "1 " .. unit)
+  if not ok then error(string.format("%s: the value's unit %q: %s", what, unit, _), level) end
+  return dim
+end
+
+--[[
+The dimension rule.  A value is a plain number in SI; its dimension is known
+when the check states the value's unit (the last argument: t:max(id, what,
+v, "2 s", "s")), or when the value came from a result as it is (r.metrics.*,
+r:final, r:max, r:min: see lx_note_unit).  Every limit given with units must
+then have that dimension; the limits of one check must agree with each other
+in any case.  A limit "1 kg" for a settling time is refused, not compared.
+]]
+local function check_dims(id, value, unit, limits)
+  local vdim, vsrc
+  if unit ~= nil then
+    vdim, vsrc = dim_of_unit(unit, id, 4), string.format("stated as %q", unit)   -- 4: the script's line
+  else
+    vdim, vsrc = core._unit_of(value)
+  end
+  local first
+  for _, l in ipairs(limits) do
+    if l.dim then
+      if vdim and l.dim ~= vdim then
+        error(string.format("%s: the limit %q is in %s, but the value is in %s (%s): a limit must have the " ..
+                            "value's dimension", id, l.text, l.dim, vdim, vsrc), 3)
+      end
+      if first and l.dim ~= first.dim then
+        error(string.format("%s: the limits %q (%s) and %q (%s) have different dimensions", id, first.text,
+                            first.dim, l.text, l.dim), 3)
+      end
+      first = first or l
+    end
+  end
+  return unit
 end
 
 local function show(v, unit)
@@ -51,35 +95,37 @@ end
 
 local function is_number(v) return type(v) == "number" and v == v end
 
--- t:max(id, what, value, limit): value <= limit
-function Proc:max(id, what, value, limit)
-  local l, unit = limit_of(limit, id)
+-- t:max(id, what, value, limit [, unit]): value <= limit; unit: the value's (SI value, checked dimension)
+function Proc:max(id, what, value, limit, vunit)
+  local l, unit, dim = limit_of(limit, id)
+  unit = check_dims(id, value, vunit, { { dim = dim, text = limit } }) or unit
   local ok = is_number(value) and value <= l
   return record(self, id, what, ok, show(value, unit), "<= " .. show(l, unit))
 end
 
--- t:min(id, what, value, limit): value >= limit
-function Proc:min(id, what, value, limit)
-  local l, unit = limit_of(limit, id)
+-- t:min(id, what, value, limit [, unit]): value >= limit
+function Proc:min(id, what, value, limit, vunit)
+  local l, unit, dim = limit_of(limit, id)
+  unit = check_dims(id, value, vunit, { { dim = dim, text = limit } }) or unit
   local ok = is_number(value) and value >= l
   return record(self, id, what, ok, show(value, unit), ">= " .. show(l, unit))
 end
 
--- t:within(id, what, value, lo, hi): lo <= value <= hi
-function Proc:within(id, what, value, lo, hi)
-  local a, unit = limit_of(lo, id)
-  local b, unit2 = limit_of(hi, id)
-  unit = unit or unit2
+-- t:within(id, what, value, lo, hi [, unit]): lo <= value <= hi
+function Proc:within(id, what, value, lo, hi, vunit)
+  local a, unit, da = limit_of(lo, id)
+  local b, unit2, db = limit_of(hi, id)
+  unit = check_dims(id, value, vunit, { { dim = da, text = lo }, { dim = db, text = hi } }) or unit or unit2
   if a > b then error(string.format("%s: band [%s, %s] is empty", id, show(a, unit), show(b, unit)), 2) end
   local ok = is_number(value) and value >= a and value <= b
   return record(self, id, what, ok, show(value, unit), string.format("in [%s, %s]", show(a, unit), show(b, unit)))
 end
 
--- t:near(id, what, value, target, tolerance): |value - target| <= tolerance
-function Proc:near(id, what, value, target, tol)
-  local c, unit = limit_of(target, id)
-  local d, unit2 = limit_of(tol, id)
-  unit = unit or unit2
+-- t:near(id, what, value, target, tolerance [, unit]): |value - target| <= tolerance
+function Proc:near(id, what, value, target, tol, vunit)
+  local c, unit, dc = limit_of(target, id)
+  local d, unit2, dd = limit_of(tol, id)
+  unit = check_dims(id, value, vunit, { { dim = dc, text = target }, { dim = dd, text = tol } }) or unit or unit2
   local ok = is_number(value) and math.abs(value - c) <= d
   return record(self, id, what, ok, show(value, unit), string.format("%s +- %s", show(c, unit), show(d, unit)))
 end
@@ -227,14 +273,22 @@ local function read_band(limits, id)
     if not band_known[k] then error(string.format("%s: step_bands: unknown limit '%s' (known: rise_time, overshoot, "
                                                   .. "settling_time, steady_state_error, band)", id, tostring(k)), 4) end
   end
+  -- each limit in its own dimension: a time, a share, a length
+  local function get(name, want, text)
+    local v, _, dim = limit_of(limits[name], id)
+    if dim ~= nil and dim ~= want then
+      error(string.format("%s: step_bands: %s = %q is in %s, it must be %s", id, name, limits[name], dim, text), 4)
+    end
+    return v
+  end
   local b = {}
-  if limits.rise_time ~= nil then b.rise_time = limit_of(limits.rise_time, id) end
-  if limits.settling_time ~= nil then b.settling_time = limit_of(limits.settling_time, id) end
-  if limits.overshoot ~= nil then b.overshoot = limit_of(limits.overshoot, id) end
+  if limits.rise_time ~= nil then b.rise_time = get("rise_time", "s", "a time (\"0.1 s\")") end
+  if limits.settling_time ~= nil then b.settling_time = get("settling_time", "s", "a time (\"0.3 s\")") end
+  if limits.overshoot ~= nil then b.overshoot = get("overshoot", "1", "a number of per cent (5)") end
   local e = limits.steady_state_error
-  if type(e) == "string" and e:find("%%") then b.sse_share = limit_of(e, id)
-  elseif e ~= nil then b.sse = limit_of(e, id) end
-  b.band = limits.band and limit_of(limits.band, id) or 0.02
+  if type(e) == "string" and e:find("%%") then b.sse_share = get("steady_state_error", "1", "a length or a share")
+  elseif e ~= nil then b.sse = get("steady_state_error", "m", "a length (\"0.1 mm\") or a share (\"2 %\")") end
+  b.band = limits.band and get("band", "1", "a share (0.02 or \"2 %\")") or 0.02
   return b
 end
 
@@ -304,6 +358,17 @@ end
 -- t:note(...): a line in the report (a TAP comment under `ehalab test`)
 function Proc:note(...)
   print(...)
+end
+
+-- test.nothing_to_test(reason): this file has no checks on purpose (a
+-- library of procedures, a study run elsewhere).  `ehalab test` fails a run
+-- in which no check was made; with this it prints "1..0 # SKIP reason"
+-- instead and exits 0.  Under `ehalab run` it does nothing.
+function M.nothing_to_test(reason)
+  if type(reason) ~= "string" or reason == "" then
+    error("test.nothing_to_test(reason): say why there is nothing to test (a string)", 2)
+  end
+  core._nothing_to_test(reason)
 end
 
 -- test.procedure(name, fn): register a procedure; fn(t) gets the checks above

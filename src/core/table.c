@@ -14,13 +14,14 @@ int eha_table_check_axis(const char *axis_name, const double *x, int n, eha_err 
 	if (x == NULL || n < 2)
 		return eha_err_set(err, "axis '%s': needs at least 2 breakpoints, got %d",
 				   a, x == NULL ? 0 : n);
+	/* indices in messages are 1-based: the tables come from Lua lists */
 	for (int i = 0; i < n; i++) {
 		if (!isfinite(x[i]))
 			return eha_err_set(err, "axis '%s': breakpoint %d is %g, must be a finite number",
-					   a, i, x[i]);
+					   a, i + 1, x[i]);
 		if (i > 0 && !(x[i] > x[i - 1]))
 			return eha_err_set(err, "axis '%s': breakpoints must be strictly increasing, "
-					   "but [%d] = %.10g follows [%d] = %.10g", a, i, x[i], i - 1, x[i - 1]);
+					   "but [%d] = %.10g follows [%d] = %.10g", a, i + 1, x[i], i, x[i - 1]);
 	}
 	return 0;
 }
@@ -37,7 +38,7 @@ int eha_table1_check(const char *name, const eha_table1 *t, eha_err *err)
 	for (int i = 0; i < t->n; i++)
 		if (!isfinite(t->y[i]))
 			return eha_err_set(err, "table '%s': value %d is %g, must be a finite number",
-					   nm, i, t->y[i]);
+					   nm, i + 1, t->y[i]);
 	return 0;
 }
 
@@ -59,7 +60,7 @@ int eha_table2_check(const char *name, const eha_table2 *t, eha_err *err)
 		for (int j = 0; j < t->ny; j++)
 			if (!isfinite(t->z[i * t->ny + j]))
 				return eha_err_set(err, "table '%s': value [%d][%d] is %g, must be a finite number",
-						   nm, i, j, t->z[i * t->ny + j]);
+						   nm, i + 1, j + 1, t->z[i * t->ny + j]);
 	return 0;
 }
 

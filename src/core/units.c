@@ -8,7 +8,9 @@
 #include "core/units.h"
 #include "core/suggest.h"
 
+#include <locale.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -347,18 +349,22 @@ static int strcaseeq(const char *a, const char *b)
 	return *a == *b;
 }
 
+static int split_product(const char *sym, char *out, size_t n);
+
 /*
 ** The nearest known symbol, for "did you mean": a case-insensitive match
 ** first (the usual slip is "Mpa"), else the closest by edit distance when
 ** it is close enough to be a plausible typo rather than a guess.
 */
-static const char *suggest(const char *sym)
+static const char *suggest(const char *sym, char *split, size_t n)
 {
 	int best = 1000, len = (int)strlen(sym);
 	const char *hit = NULL;
 	for (int i = 0; i < EHA_NUNITS; i++)
 		if (strcaseeq(sym, eha_units[i].sym))
 			return eha_units[i].sym;
+	if (split_product(sym, split, n))
+		return split;
 	for (int i = 0; i < EHA_NUNITS; i++) {
 		int d = eha_edit_distance(sym, eha_units[i].sym);
 		if (d < best)
@@ -375,6 +381,43 @@ static const eha_unit *lookup(const char *sym)
 		if (strcmp(sym, eha_units[i].sym) == 0)
 			return &eha_units[i];
 	return NULL;
+}
+
+/* a known symbol that may stand in a product (not a refused one) */
+static const eha_unit *lookup_usable(const char *sym, size_t len)
+{
+	char buf[EHA_SYM_MAX + 1];
+	if (len == 0 || len > EHA_SYM_MAX)
+		return NULL;
+	memcpy(buf, sym, len);
+	buf[len] = '\0';
+	const eha_unit *u = lookup(buf);
+	return u && !u->refuse ? u : NULL;
+}
+
+/*
+** "kNm" is almost always kN times m written without the space: a product
+** of two or three known symbols is a better guess than the nearest single
+** symbol ("km").  The longest first symbol wins ("mms": "mm s", not
+** "m ms"); out gets the symbols joined by spaces.  1 when found.
+*/
+static int split_product(const char *sym, char *out, size_t n)
+{
+	size_t len = strlen(sym);
+	for (size_t a = len - 1; a >= 1 && a < len; a--) {
+		if (!lookup_usable(sym, a))
+			continue;
+		if (lookup_usable(sym + a, len - a)) {
+			snprintf(out, n, "%.*s %s", (int)a, sym, sym + a);
+			return 1;
+		}
+		for (size_t b = len - a - 1; b >= 1 && a + b < len; b--)
+			if (lookup_usable(sym + a, b) && lookup_usable(sym + a + b, len - a - b)) {
+				snprintf(out, n, "%.*s %.*s %s", (int)a, sym, (int)b, sym + a, sym + a + b);
+				return 1;
+			}
+	}
+	return 0;
 }
 
 /* the exponent after a symbol: ^n, ^-n, -n, n, or superscripts; 1 if none */
@@ -446,7 +489,8 @@ static int parse_factor(eha_parser *ps, int sign)
 	if (fits)
 		u = lookup(norm);
 	if (u == NULL) {
-		const char *hint = fits ? suggest(norm) : NULL;
+		char split[3 * EHA_SYM_MAX + 3];
+		const char *hint = fits ? suggest(norm, split, sizeof split) : NULL;
 		if (hint != NULL)
 			return eha_err_set(ps->err, "unknown unit '%.*s' in '%.*s' (did you mean '%s'?)",
 					   len > EHA_SYM_MAX ? EHA_SYM_MAX : len, s,
@@ -562,10 +606,35 @@ static int whole_degc(const char *p)
 	return *rest == '\0';
 }
 
+/*
+** The "C" locale for numbers, made once: strtod follows LC_NUMERIC, and
+** after a front end's setlocale(LC_ALL, "") a German locale would read
+** "0.5 m" as 0 and refuse it (or "0,5" as 0.5).  Numbers in ehalab's text
+** are always written with '.'.
+*/
+static locale_t c_numeric;
+static pthread_once_t c_numeric_once = PTHREAD_ONCE_INIT;
+
+static void make_c_numeric(void)
+{
+	c_numeric = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+}
+
+static double strtod_c(const char *s, char **end)
+{
+	pthread_once(&c_numeric_once, make_c_numeric);
+	if (c_numeric == (locale_t)0)
+		return strtod(s, end);     /* no memory for a locale: the process's own */
+	locale_t old = uselocale(c_numeric);
+	double v = strtod(s, end);
+	uselocale(old);
+	return v;
+}
+
 int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 {
 	eha_parser ps = { text, text, { 0, 0, 0, 0, 0 }, 1.0, 0, err };
-	eha_quantity r = { 0.0, D_NONE, 0, 0 };
+	eha_quantity r = { 0.0, D_NONE, 0, 0, 0 };
 	char *end;
 	double v;
 
@@ -574,7 +643,7 @@ int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 	skip_ws(&ps);
 	if (*ps.p == '\0')
 		return eha_err_set(err, "empty value: expected a number with an optional unit, e.g. '28 MPa'");
-	v = strtod(ps.p, &end);
+	v = strtod_c(ps.p, &end);
 	if (end == ps.p)
 		return eha_err_set(err, "'%.*s' does not start with a number", EHA_TEXT_SHOW, text);
 	if (!isfinite(v))
@@ -583,6 +652,7 @@ int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 	skip_ws(&ps);
 	if (*ps.p == '\0') {
 		r.value = v;
+		r.bare = 1;
 	} else if (whole_degc(ps.p)) {
 		r.value = v + 273.15;
 		r.dim = EHA_DIM_TEMPERATURE;
@@ -590,6 +660,10 @@ int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 		if (parse_expression(&ps))
 			return -1;
 		r.value = v * ps.f;
+		/* a scale below the doubles ("1 um^72" = 1e-432 m^72) is no zero */
+		if (v != 0.0 && (ps.f == 0.0 || r.value == 0.0))
+			return eha_err_set(err, "'%.*s' is out of range in SI units (its scale underflows)",
+					   EHA_TEXT_SHOW, text);
 		r.dim.m = (signed char)ps.e[0];
 		r.dim.kg = (signed char)ps.e[1];
 		r.dim.s = (signed char)ps.e[2];
@@ -600,6 +674,10 @@ int eha_units_parse(const char *text, eha_quantity *q, eha_err *err)
 	}
 	if (!isfinite(r.value))
 		return eha_err_set(err, "'%.*s' is out of range in SI units", EHA_TEXT_SHOW, text);
+	/* below DBL_MIN a double has lost its precision: an underflow or a typo */
+	if (fpclassify(r.value) == FP_SUBNORMAL)
+		return eha_err_set(err, "'%.*s' is subnormal in SI units (below 2.2e-308): no physical value",
+				   EHA_TEXT_SHOW, text);
 	if (q != NULL)
 		*q = r;
 	return 0;
@@ -632,7 +710,7 @@ int eha_units_convert(const char *text, eha_dim expected, double *si, eha_err *e
 
 	if (eha_units_parse(text, &q, err))
 		return -1;
-	if (!eha_dim_eq(q.dim, expected)) {
+	if (!q.bare && !eha_dim_eq(q.dim, expected)) {
 		describe(q.dim, 1, given, sizeof given);
 		describe(expected, 0, want, sizeof want);
 		return eha_err_set(err, "'%.*s' is %s, expected %s", EHA_TEXT_SHOW, text, given, want);

@@ -3,7 +3,8 @@
 ** "6000 rpm") turned into SI numbers with a dimension.  Everything inside
 ** ehalab is SI; this is the only place where units are spelt.
 **
-** Grammar: a number (C strtod syntax) then optional whitespace then a unit
+** Grammar: a number (C strtod syntax, always with a '.' whatever the
+** locale) then optional whitespace then a unit
 ** expression; a bare number is SI.  A unit expression is factors joined by
 ** '*', '.', a middle dot or whitespace, with at most one '/' after which
 ** everything is in the denominator (or one parenthesised group:
@@ -49,13 +50,15 @@ typedef struct eha_quantity {
 	eha_dim dim;
 	int has_hz;	/* the unit contained Hz (callers may refuse it for rad/s) */
 	int has_angle;	/* the unit contained an angle: rad, rev, deg or rpm */
+	int bare;	/* a number without a unit: SI in whatever dimension is expected */
 } eha_quantity;
 
 /* Parse text into q.  0 on success, -1 with a message in err. */
 int eha_units_parse(const char *text, eha_quantity *q, eha_err *err);
 
 /*
-** Parse and check the dimension.  On a mismatch the message says what was
+** Parse and check the dimension.  A bare number ("50") is SI, like a Lua
+** number: it is taken in the expected dimension.  On a mismatch the message says what was
 ** given and what is expected, e.g. "'5 m' is a length (m), expected a
 ** pressure (Pa)".  The caller prefixes the parameter name.
 */

@@ -52,6 +52,11 @@ typedef struct lx_law {
 } lx_law;
 void lx_law_push(lua_State *L, int act, lx_actuator *a, lx_law *law);
 int lx_law_sample(void *user, double t, const double *out, double *u);
+/* raise when called from a Lua callback of a running simulation (a command
+   or load function, a control.lua law): what ("act:step") would start a
+   simulation inside it, replacing the outer run's command and law on the
+   system they share, so every study method refuses first (l_law.c) */
+void lx_no_nested_run(lua_State *L, const char *what);
 
 /* l_model.c, for act:with and eha.fit: the parameter descriptors of a
    component kind (part 0 its own, part 1 the fluid's viscosity; NULL when

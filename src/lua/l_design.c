@@ -19,8 +19,10 @@
 
 static double num(lua_State *L, const char *k, double def)
 {
+	char what[64];
+	snprintf(what, sizeof what, "design: '%s'", k);
 	lua_getfield(L, 1, k);
-	double v = luaL_optnumber(L, -1, def);
+	double v = lx_optnum(L, -1, def, what);
 	lua_pop(L, 1);
 	return v;
 }
@@ -36,8 +38,8 @@ static void curve(lua_State *L, const char *k, eha_table1 *c)
 	int t = lua_gettop(L);
 	lua_getfield(L, t, "x");
 	lua_getfield(L, t, "y");
-	luaL_checktype(L, -2, LUA_TTABLE);
-	luaL_checktype(L, -1, LUA_TTABLE);
+	if (!lua_istable(L, -2) || !lua_istable(L, -1))
+		lx_error(L, "design: the %s curve must be { x = {n/n_max ...}, y = {M ...} }", k);
 	lua_Integer n = luaL_len(L, -2);
 	if (n != luaL_len(L, -1) || n < 2 || n > 1000)
 		lx_error(L, "design: the %s curve needs as many speeds as torques, 2 .. 1000", k);
@@ -45,8 +47,11 @@ static void curve(lua_State *L, const char *k, eha_table1 *c)
 	for (lua_Integer i = 1; i <= n; i++) {
 		lua_geti(L, t + 1, i);
 		lua_geti(L, t + 2, i);
-		a[i - 1] = luaL_checknumber(L, -2);
-		a[n + i - 1] = luaL_checknumber(L, -1);
+		char wx[64], wy[64];
+		snprintf(wx, sizeof wx, "design: the %s curve's x[%lld]", k, (long long)i);
+		snprintf(wy, sizeof wy, "design: the %s curve's y[%lld]", k, (long long)i);
+		a[i - 1] = lx_optnum(L, -2, NAN, wx);
+		a[n + i - 1] = lx_optnum(L, -1, NAN, wy);
 		lua_pop(L, 2);
 	}
 	*c = (eha_table1){ (int)n, a, a + n };
@@ -67,23 +72,31 @@ static void map2(lua_State *L, const char *k, eha_table2 *m)
 	lua_getfield(L, t, "y");
 	lua_getfield(L, t, "z");
 	for (int i = 1; i <= 3; i++)
-		luaL_checktype(L, t + i, LUA_TTABLE);
+		if (!lua_istable(L, t + i))
+			lx_error(L, "design: the %s map must be { x = {...}, y = {...}, z = {...} }, its %s is a %s", k,
+			         i == 1 ? "x" : i == 2 ? "y" : "z", luaL_typename(L, t + i));
 	lua_Integer nx = luaL_len(L, t + 1), ny = luaL_len(L, t + 2), nz = luaL_len(L, t + 3);
 	if (nx < 2 || ny < 2 || nx > 1000 || ny > 1000 || nz != nx * ny)
 		lx_error(L, "design: the %s map needs 2 .. 1000 speeds and pressures and one value for each pair (%lld x %lld "
 		         "= %lld, got %lld)", k, (long long)nx, (long long)ny, (long long)(nx * ny), (long long)nz);
 	double *a = lua_newuserdatauv(L, sizeof(double) * (size_t)(nx + ny + nz), 0);
 	for (lua_Integer i = 1; i <= nx; i++, lua_pop(L, 1)) {
+		char w[64];
+		snprintf(w, sizeof w, "design: the %s map's x[%lld]", k, (long long)i);
 		lua_geti(L, t + 1, i);
-		a[i - 1] = luaL_checknumber(L, -1);
+		a[i - 1] = lx_optnum(L, -1, NAN, w);
 	}
 	for (lua_Integer i = 1; i <= ny; i++, lua_pop(L, 1)) {
+		char w[64];
+		snprintf(w, sizeof w, "design: the %s map's y[%lld]", k, (long long)i);
 		lua_geti(L, t + 2, i);
-		a[nx + i - 1] = luaL_checknumber(L, -1);
+		a[nx + i - 1] = lx_optnum(L, -1, NAN, w);
 	}
 	for (lua_Integer i = 1; i <= nz; i++, lua_pop(L, 1)) {
+		char w[64];
+		snprintf(w, sizeof w, "design: the %s map's z[%lld]", k, (long long)i);
 		lua_geti(L, t + 3, i);
-		a[nx + ny + i - 1] = luaL_checknumber(L, -1);
+		a[nx + ny + i - 1] = lx_optnum(L, -1, NAN, w);
 	}
 	*m = (eha_table2){ (int)nx, (int)ny, a, a + nx, a + nx + ny };
 	lua_replace(L, t);      /* the userdata keeps the arrays alive */
@@ -97,7 +110,7 @@ static int l_rate(lua_State *L)
 	luaL_checktype(L, 1, LUA_TTABLE);
 	lua_settop(L, 1);
 	lua_getfield(L, 1, "kind");
-	const char *kind = luaL_checkstring(L, -1);
+	const char *kind = lx_checkcstring(L, -1, "design: 'kind'", NULL);
 	int sp = strcmp(kind, "sp") == 0;
 	lua_pop(L, 1);
 	eha_rating_req r = { .F0 = num(L, "F0", NAN), .F1 = num(L, "F1", NAN), .v1 = num(L, "v1", NAN),

@@ -175,7 +175,7 @@ static void read_parameters(lua_State *L, int opts, fit_ctx *c)
 		}
 		if (lua_type(L, -1) != LUA_TSTRING)
 			lx_error(L, "%s needs the parameter's path first, e.g. { \"motor.k_m\", lower = ..., upper = ... }", what);
-		const char *path = lua_tostring(L, -1);
+		const char *path = lx_checkcstring(L, -1, what, NULL);   /* a NUL would cut the path */
 		resolve_args ra = { path, &p->path };
 		lua_pushcfunction(L, resolve_p);
 		lua_pushvalue(L, c->act);

@@ -38,7 +38,9 @@ static double read_hz(lua_State *L, int idx, const char *what)
 	if (lua_type(L, idx) != LUA_TSTRING)
 		lx_error(L, "bode: %s: expected a frequency in Hz (a number or a string such as \"2 Hz\"), got a %s", what,
 		         luaL_typename(L, idx));
-	const char *text = lua_tostring(L, idx);
+	char w[96];
+	snprintf(w, sizeof w, "bode: %s", what);
+	const char *text = lx_checkcstring(L, idx, w, NULL);
 	eha_quantity q;
 	eha_err err;
 	if (eha_units_parse(text, &q, &err) < 0)
@@ -85,12 +87,8 @@ static int read_frequencies(lua_State *L, int t, double **out)
 		lua_pop(L, 2);
 		lua_getfield(L, ft, "n");
 		lua_Integer ni = 25;
-		if (!lua_isnil(L, -1)) {
-			int isint;
-			ni = lua_tointegerx(L, -1, &isint);
-			if (!isint)
-				lx_error(L, "bode: frequencies.n must be a whole number of frequencies (2 .. %d)", EHA_FREQ_MAX);
-		}
+		if (!lua_isnil(L, -1))
+			ni = lx_checkint(L, -1, 2, EHA_FREQ_MAX, "bode: frequencies.n");
 		lua_pop(L, 1);
 		if (ni < 2 || ni > EHA_FREQ_MAX)
 			lx_error(L, "bode: frequencies.n = %lld is out of range (accepted: 2 .. %d)", (long long)ni, EHA_FREQ_MAX);
@@ -291,6 +289,7 @@ static void push_result(lua_State *L, const eha_freq_result *r)
 static int act_bode(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:bode");
 	if (!lua_istable(L, 2))
 		return lx_error(L, "bode: expected a table of options, e.g. act:bode{ frequencies = { from = \"0.1 Hz\", "
 		                "to = \"30 Hz\", n = 25 }, amplitude = \"2 %%\" } (got a %s)", luaL_typename(L, 2));
@@ -300,7 +299,7 @@ static int act_bode(lua_State *L)
 	eha_freq_defaults(&o);
 
 	lua_getfield(L, 2, "kind");
-	const char *kind = luaL_optstring(L, -1, "position");
+	const char *kind = lx_optcstring(L, -1, "position", "bode: 'kind'");
 	if (strcmp(kind, "position") == 0)
 		o.kind = EHA_FREQ_POSITION;
 	else if (strcmp(kind, "stiffness") == 0)

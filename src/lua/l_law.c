@@ -8,11 +8,12 @@
 
 #include "lua/l_actuator.h"
 
-static int traceback_handler(lua_State *L)
+void lx_no_nested_run(lua_State *L, const char *what)
 {
-	const char *msg = lua_tostring(L, 1);
-	luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
-	return 1;
+	const char *cb = lx_ctx(L)->in_sim_callback;
+	if (cb != NULL)
+		lx_error(L, "%s called inside a running simulation's %s: a simulation cannot start another one (it "
+		         "would replace the outer run's command and law); run it before or after the outer run", what, cb);
 }
 
 void lx_law_push(lua_State *L, int act, lx_actuator *a, lx_law *law)
@@ -22,7 +23,7 @@ void lx_law_push(lua_State *L, int act, lx_actuator *a, lx_law *law)
 	law->L = L;
 	law->failed = 0;
 	law->error[0] = '\0';
-	lua_pushcfunction(L, traceback_handler);
+	lua_pushcfunction(L, lx_msghandler);
 	law->msgh = lua_gettop(L);
 	lua_getiuservalue(L, act, 1);
 	lua_getfield(L, -1, "control");
@@ -39,6 +40,7 @@ int lx_law_sample(void *user, double t, const double *out, double *u)
 {
 	lx_law *f = user;
 	lua_State *L = f->L;
+	eha_lua_ctx *c = lx_ctx(L);
 	lua_pushvalue(L, f->law);
 	lua_pushnumber(L, t);
 	lua_createtable(L, 0, f->cls->noutputs);
@@ -46,7 +48,11 @@ int lx_law_sample(void *user, double t, const double *out, double *u)
 		lua_pushnumber(L, out[k]);
 		lua_setfield(L, -2, f->cls->outputs[k].name);
 	}
-	if (lua_pcall(L, 2, 1, f->msgh) != LUA_OK) {
+	const char *outer = c->in_sim_callback;
+	c->in_sim_callback = "control.lua law";
+	int st = lua_pcall(L, 2, 1, f->msgh);
+	c->in_sim_callback = outer;
+	if (st != LUA_OK) {
 		if (!f->failed)
 			snprintf(f->error, sizeof f->error, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
 		f->failed = 1;

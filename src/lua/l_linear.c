@@ -58,6 +58,7 @@ static const char *const lin_known[] = { "at", "load", "outputs", "friction", "d
 static int act_linearize(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:linearize");
 	if (lua_isnoneornil(L, 2)) {
 		lua_settop(L, 1);
 		lua_newtable(L);
@@ -71,7 +72,7 @@ static int act_linearize(lua_State *L)
 	memset(&o, 0, sizeof o);
 
 	lua_getfield(L, 2, "mode");
-	const char *mode = luaL_optstring(L, -1, "position");
+	const char *mode = lx_optcstring(L, -1, "position", "linearize: 'mode'");
 	if (strcmp(mode, "position") && strcmp(mode, "open"))
 		return lx_error(L, "linearize: 'mode' must be \"position\" (closed loop: 'at' is the position command) or "
 		                "\"open\" (open loop: 'at' is the drive's own input), got \"%s\"", mode);
@@ -79,7 +80,7 @@ static int act_linearize(lua_State *L)
 	lua_pop(L, 1);
 
 	lua_getfield(L, 2, "friction");
-	const char *fr = luaL_optstring(L, -1, "sliding");
+	const char *fr = lx_optcstring(L, -1, "sliding", "linearize: 'friction'");
 	if (strcmp(fr, "sliding") == 0)
 		o.friction = EHA_LIN_SLIDING;
 	else if (strcmp(fr, "operating_point") == 0)
@@ -90,7 +91,7 @@ static int act_linearize(lua_State *L)
 	lua_pop(L, 1);
 
 	lua_getfield(L, 2, "deadband");
-	const char *db = luaL_optstring(L, -1, "outside");
+	const char *db = lx_optcstring(L, -1, "outside", "linearize: 'deadband'");
 	if (strcmp(db, "outside") && strcmp(db, "operating_point"))
 		return lx_error(L, "linearize: 'deadband' must be \"outside\" (an error within the controller's deadband "
 		                "taken outside it: the default) or \"operating_point\" (as it is there: no gain), got \"%s\"", db);
@@ -352,14 +353,14 @@ static int l_bode(lua_State *L)
 		lx_check_keys(L, 3, "bode", bode_known, 0);
 		lua_getfield(L, 3, "input");
 		if (!lua_isnil(L, -1))
-			input = pick(L, "input", luaL_checkstring(L, -1), input_names, EHA_LIN_NIN);
+			input = pick(L, "input", lx_checkcstring(L, -1, "bode: 'input'", NULL), input_names, EHA_LIN_NIN);
 		lua_pop(L, 1);
 		lua_getfield(L, 3, "output");
 		if (!lua_isnil(L, -1)) {
 			const char *names[EHA_LIN_MAX_OUT];
 			for (int k = 0; k < lin->no; k++)
 				names[k] = lin->outputs[k].name;
-			output = pick(L, "output", luaL_checkstring(L, -1), names, lin->no);
+			output = pick(L, "output", lx_checkcstring(L, -1, "bode: 'output'", NULL), names, lin->no);
 		}
 		lua_pop(L, 1);
 	}

@@ -16,6 +16,18 @@
 #include "lua/lx.h"
 #include "model/registry.h"
 
+/*
+** Lengths of lists are raw (lua_rawlen): luaL_len honours __len, which may
+** answer differently each time -- a map was sized from one answer and copied
+** with another (a heap overflow).  Tables with __len or __index are refused
+** where they come in (lx_check_plain); the raw length keeps the sizing and
+** the copying of what is read consistent in any case.
+*/
+static lua_Integer rawlen(lua_State *L, int idx)
+{
+	return lua_istable(L, idx) ? (lua_Integer)lua_rawlen(L, idx) : 0;
+}
+
 /* ------------------------------------------------------------------ kinds */
 
 /*
@@ -106,6 +118,7 @@ static void normalise(lua_State *L, int src, const eha_component_desc *k)
 			lx_error(L, "%s: internal: the struct (%zu bytes) is larger than EHA_KIND_MAX_SIZE", k->name, k->size);
 		memset(&obj, 0, sizeof obj);
 		lx_read_params(L, src, k, &obj, lk->extra);
+		lx_warn_implausible(L, src, k, &obj);
 		for (int i = 0; i < k->nparams; i++) {
 			double v = *eha_param_ptr(&obj, &k->params[i]);
 			if (isnan(v))
@@ -138,10 +151,9 @@ static int l_component(lua_State *L)
 	const eha_component_desc *k = lua_touserdata(L, lua_upvalueindex(1));
 	if (!lua_istable(L, 1))
 		return lx_error(L, "%s: expected a table of parameters, e.g. eha.%s{ ... }", k->name, k->name);
-	if (lua_getmetatable(L, 1)) {
-		lua_pop(L, 1);
+	if (is_component(L, 1)) {
 		lua_getfield(L, 1, "kind");
-		if (lua_isstring(L, -1) && strcmp(lua_tostring(L, -1), k->name) == 0) {
+		if (lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), k->name) == 0) {
 			lua_pop(L, 1);
 			lua_settop(L, 1);        /* already normalised */
 			return 1;
@@ -164,10 +176,12 @@ const eha_component_desc *lx_kind_desc(const char *kind, int part)
 /* lua_CFunction: (kind, table) -> the table read as that kind, as its constructor would (act:with) */
 int lx_build_component(lua_State *L)
 {
-	const eha_component_desc *k = find_kind(luaL_checkstring(L, 1));
-	luaL_checktype(L, 2, LUA_TTABLE);
+	const char *kind = lx_checkcstring(L, 1, "component kind", NULL);
+	const eha_component_desc *k = find_kind(kind);
+	if (!lua_istable(L, 2))
+		return lx_error(L, "%s: expected a table of parameters, got a %s", kind, luaL_typename(L, 2));
 	if (k == NULL)
-		return luaL_error(L, "unknown component kind '%s'", lua_tostring(L, 1));
+		return lx_error(L, "unknown component kind '%s'", kind);
 	normalise(L, 2, k);
 	return 1;
 }
@@ -182,6 +196,7 @@ static void lugre_set(lua_State *L, int src, const char *which, int dst)
 	snprintf(name, sizeof name, "friction.lugre (%s)", which);
 	d.name = name;
 	lx_read_params(L, src, &d, &s, kind_extra);
+	lx_warn_implausible(L, src, &d, &s);
 	lx_push_params(L, &eha_lugre_set_desc, &s);
 	lua_setfield(L, dst, which);
 }
@@ -197,11 +212,10 @@ static void lugre_nested(lua_State *L, int src, int dst)
 	if (have_pos) {
 		lua_pushnil(L);
 		while (lua_next(L, src)) {
-			if (lua_type(L, -2) != LUA_TSTRING ||
-			    (strcmp(lua_tostring(L, -2), "positive") && strcmp(lua_tostring(L, -2), "negative") &&
-			     strcmp(lua_tostring(L, -2), "kind")))
+			const char *key = lx_tokey(L, -2, "friction.lugre");
+			if (key == NULL || (strcmp(key, "positive") && strcmp(key, "negative") && strcmp(key, "kind")))
 				lx_error(L, "friction.lugre: with 'positive' and 'negative' sets, put '%s' inside them",
-				         lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?");
+				         key ? key : luaL_typename(L, -2));
 			lua_pop(L, 1);
 		}
 		lugre_set(L, lua_absindex(L, -2), "positive", dst);
@@ -220,7 +234,7 @@ static void cylinder_nested(lua_State *L, int src, int dst)
 		if (!luaL_testudata(L, -1, LX_COMPONENT) && !lua_istable(L, -1))
 			lx_error(L, "cylinder: 'friction' must be a friction law, e.g. eha.friction.lugre{...}");
 		lua_getfield(L, -1, "kind");
-		const char *kind = lua_tostring(L, -1);
+		const char *kind = lua_type(L, -1) == LUA_TSTRING ? lx_checkcstring(L, -1, "cylinder: friction kind", NULL) : NULL;
 		if (kind == NULL || (strcmp(kind, "friction.lugre") && strcmp(kind, "friction.coulomb") &&
 		                     strcmp(kind, "friction.stribeck")))
 			lx_error(L, "cylinder: 'friction' must be made by eha.friction.lugre{...}, .coulomb{...} "
@@ -250,7 +264,8 @@ static int number_list(lua_State *L, int t, const char *field, const eha_dim *di
 	lua_getfield(L, t, field);
 	if (!lua_istable(L, -1))
 		lx_error(L, "%s: '%s' must be a list of numbers", where, field);
-	int n = (int)luaL_len(L, -1);
+	lx_check_plain(L, -1, where);
+	int n = (int)rawlen(L, -1);
 	if (n < 2)
 		lx_error(L, "%s: '%s' needs at least 2 points, got %d", where, field, n);
 	lua_createtable(L, n, 0);
@@ -264,6 +279,8 @@ static int number_list(lua_State *L, int t, const char *field, const eha_dim *di
 			lx_raise(L, &err);
 		if (!isfinite(v))
 			lx_error(L, "%s is not a finite number", what);
+		if (!lx_number_ok(v))
+			lx_error(L, "%s = %g is subnormal (below 2.2e-308): no physical value", what, v);
 		lua_pop(L, 1);
 		lua_pushnumber(L, v);
 		lua_rawseti(L, -2, i);
@@ -276,7 +293,7 @@ static int number_list(lua_State *L, int t, const char *field, const eha_dim *di
 static int copy_list(lua_State *L, int t, const char *field, double *dst, int n)
 {
 	lua_getfield(L, t, field);
-	int len = (int)luaL_len(L, -1);
+	int len = (int)rawlen(L, -1);
 	for (int i = 0; i < len && i < n; i++) {
 		lua_rawgeti(L, -1, i + 1);
 		dst[i] = lua_tonumber(L, -1);
@@ -304,6 +321,7 @@ static void fluid_nested(lua_State *L, int src, int dst)
 	d.name = "fluid";
 	d.check = NULL;                   /* run below, with the table */
 	lx_read_params(L, src, &d, &v, visc_extra);
+	lx_warn_implausible(L, src, &d, &v);
 	if (lua_getfield(L, src, "viscosity_table") != LUA_TNIL) {
 		if (!lua_istable(L, -1))
 			lx_error(L, "fluid: 'viscosity_table' must be { temperature = {...}, viscosity = {...} }");
@@ -384,13 +402,14 @@ static double unit_scale(lua_State *L, int map, const char *axis, const eha_dim 
 	double scale = 1.0;
 	lua_getfield(L, map, "units");
 	if (lua_istable(L, -1)) {
+		lx_check_plain(L, -1, where);
 		lua_getfield(L, -1, axis);
-		if (lua_isstring(L, -1)) {
-			char text[96], what[128];
+		if (lua_type(L, -1) == LUA_TSTRING) {
+			char what[128];
 			eha_err err;
-			snprintf(text, sizeof text, "1 %s", lua_tostring(L, -1));
 			snprintf(what, sizeof what, "%s: units.%s", where, axis);
-			lua_pushstring(L, text);
+			/* the whole unit, however long (a fixed buffer would cut it silently) */
+			lua_pushfstring(L, "1 %s", lx_checkcstring(L, -1, what, NULL));
 			if (lx_quantity(L, -1, dim, 0, what, &scale, &err) < 0)
 				lx_raise(L, &err);
 			lua_pop(L, 1);
@@ -414,6 +433,8 @@ static double map_number(lua_State *L, int idx, const eha_dim *dim, double scale
 		lx_raise(L, &err);
 	if (!isfinite(v))
 		lx_error(L, "%s is not a finite number", what);
+	if (!lx_number_ok(v))
+		lx_error(L, "%s = %g is subnormal (below 2.2e-308): no physical value", what, v);
 	return v;
 }
 
@@ -424,7 +445,8 @@ static int map_axis(lua_State *L, int map, const char *where, const char *axis, 
 	lua_getfield(L, map, axis);
 	if (!lua_istable(L, -1))
 		lx_error(L, "%s: axis '%s' is missing (a list of breakpoints)", where, axis);
-	int n = (int)luaL_len(L, -1);
+	lx_check_plain(L, -1, where);
+	int n = (int)rawlen(L, -1);
 	if (n < 2)
 		lx_error(L, "%s: axis '%s' needs at least 2 breakpoints, got %d", where, axis, n);
 	lua_createtable(L, n, 0);
@@ -462,6 +484,7 @@ static void read_map(lua_State *L, int src, int dst, const map_axes *m, int requ
 	if (!lua_istable(L, -1))
 		lx_error(L, "%s must be a table { %s = {...}, %s = {...}, %s = {{...}, ...} }", where, m->xname, m->yname, m->zname);
 	int map = lua_gettop(L);
+	lx_check_plain(L, map, where);
 	/* a map already normalised (x, y, z in SI, as act:spec() gives it): kept
 	   as it is; load_pump checks it with the rest */
 	if (lua_getfield(L, map, "x") == LUA_TTABLE && lua_getfield(L, map, "z") == LUA_TTABLE &&
@@ -473,7 +496,9 @@ static void read_map(lua_State *L, int src, int dst, const map_axes *m, int requ
 	lua_settop(L, map);
 	lua_pushnil(L);
 	while (lua_next(L, map)) {
-		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+		const char *key = lx_tokey(L, -2, where);
+		if (key == NULL)
+			key = "?";
 		if (strcmp(key, m->xname) && strcmp(key, m->yname) && strcmp(key, m->zname) && strcmp(key, "units"))
 			lx_error(L, "%s: unknown field '%s' (known: %s, %s, %s, units)", where, key, m->xname, m->yname, m->zname);
 		lua_pop(L, 1);
@@ -486,12 +511,12 @@ static void read_map(lua_State *L, int src, int dst, const map_axes *m, int requ
 	lua_setfield(L, out, "y");
 	double scale = unit_scale(L, map, m->zname, m->zdim, where);
 	lua_getfield(L, map, m->zname);
-	if (!lua_istable(L, -1) || (int)luaL_len(L, -1) != nx)
+	if (!lua_istable(L, -1) || (lx_check_plain(L, -1, where), (int)rawlen(L, -1) != nx))
 		lx_error(L, "%s: '%s' must be a list of %d rows (one per %s breakpoint)", where, m->zname, nx, m->xname);
 	lua_createtable(L, nx * ny, 0);
 	for (int i = 1; i <= nx; i++) {
 		lua_rawgeti(L, -2, i);
-		if (!lua_istable(L, -1) || (int)luaL_len(L, -1) != ny)
+		if (!lua_istable(L, -1) || (lx_check_plain(L, -1, where), (int)rawlen(L, -1) != ny))
 			lx_error(L, "%s: %s row %d must have %d values (one per %s breakpoint)", where, m->zname, i, ny, m->yname);
 		for (int j = 1; j <= ny; j++) {
 			char what[128];
@@ -516,9 +541,9 @@ static size_t map_size(lua_State *L, int comp, const char *field)
 	size_t n = 0;
 	if (lua_getfield(L, comp, field) == LUA_TTABLE) {
 		lua_getfield(L, -1, "x");
-		size_t nx = luaL_len(L, -1);
+		size_t nx = rawlen(L, -1);
 		lua_getfield(L, -2, "y");
-		size_t ny = luaL_len(L, -1);
+		size_t ny = rawlen(L, -1);
 		lua_pop(L, 2);
 		n = nx + ny + nx * ny;
 	}
@@ -530,7 +555,7 @@ static size_t map_size(lua_State *L, int comp, const char *field)
 static int copy_array(lua_State *L, int t, const char *field, double *dst, int max)
 {
 	lua_getfield(L, t, field);
-	lua_Integer len = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+	lua_Integer len = lua_istable(L, -1) ? rawlen(L, -1) : 0;
 	if (len > max)
 		len = max;
 	for (lua_Integer i = 0; i < len; i++) {
@@ -546,7 +571,7 @@ static int copy_array(lua_State *L, int t, const char *field, double *dst, int m
 static lua_Integer list_len(lua_State *L, int t, const char *field)
 {
 	lua_getfield(L, t, field);
-	lua_Integer n = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+	lua_Integer n = lua_istable(L, -1) ? rawlen(L, -1) : 0;
 	lua_pop(L, 1);
 	return n;
 }
@@ -589,9 +614,29 @@ static int load_map(lua_State *L, int comp, const char *field, eha_table2 *t, do
 ** The pump of a normalised pump.map table into p, its arrays in a new arena
 ** (returned, caller frees); the speed map is derived when not given.
 */
+/* a normalised map field's table and lists without __index/__len (raises: before any allocation) */
+static void check_map_plain(lua_State *L, int comp, const char *field)
+{
+	char where[64];
+	snprintf(where, sizeof where, "pump.map: %s", field);
+	if (lua_getfield(L, comp, field) == LUA_TTABLE) {
+		lx_check_plain(L, -1, where);
+		static const char *const lists[] = { "x", "y", "z" };
+		for (int i = 0; i < 3; i++) {
+			lua_getfield(L, -1, lists[i]);
+			lx_check_plain(L, -1, where);
+			lua_pop(L, 1);
+		}
+	}
+	lua_pop(L, 1);
+}
+
 static double *load_pump(lua_State *L, int comp, eha_pump_map *p, eha_err *err)
 {
 	lx_read_params(L, comp, &eha_pump_map_desc, p, pump_extra);
+	check_map_plain(L, comp, "flow_map");
+	check_map_plain(L, comp, "torque_map");
+	check_map_plain(L, comp, "speed_map");
 	size_t need = map_size(L, comp, "flow_map") + map_size(L, comp, "torque_map") + map_size(L, comp, "speed_map");
 	/* room for a derived speed map: rows flow breakpoints by the flow map's pressures */
 	need += 2 * (map_size(L, comp, "flow_map") + 8) + 64;
@@ -721,6 +766,11 @@ static const eha_component_desc *spec_component(lua_State *L, int spec, int norm
 {
 	char hint[160];
 	lua_getfield(L, spec, s->slot);
+	/* a line given as false: none on purpose, a direct connection (cva.h) */
+	if (strcmp(s->family, "line") == 0 && lua_isboolean(L, -1) && !lua_toboolean(L, -1)) {
+		lua_setfield(L, norm, s->slot);      /* kept as false: the spec builds again as it is */
+		return NULL;
+	}
 	if (lua_isnil(L, -1)) {
 		if (s->required)
 			lx_error(L, "actuator: component '%s' is missing (%s)", s->slot, slot_hint(s, hint, sizeof hint));
@@ -730,8 +780,19 @@ static const eha_component_desc *spec_component(lua_State *L, int spec, int norm
 	if (!lua_istable(L, -1))
 		lx_error(L, "actuator: '%s' must be a component (%s), got a %s", s->slot, slot_hint(s, hint, sizeof hint),
 		         luaL_typename(L, -1));
+	int made = is_component(L, -1);
+	if (!made) {
+		char what[64];
+		snprintf(what, sizeof what, "actuator: '%s'", s->slot);
+		lx_check_plain(L, -1, what);
+	}
 	lua_getfield(L, -1, "kind");
-	const char *kind = lua_tostring(L, -1);
+	const char *kind = NULL;
+	if (lua_type(L, -1) == LUA_TSTRING)
+		kind = lx_checkcstring(L, -1, "actuator: a component's kind", NULL);
+	else if (!lua_isnil(L, -1))
+		lx_error(L, "actuator: '%s' has kind = a %s; a kind is a name such as \"%s\"", s->slot, luaL_typename(L, -1),
+		         s->plain ? s->plain : s->family);
 	const eha_component_desc *found = kind ? find_kind(kind) : NULL;
 	if (found != NULL && (strcmp(found->family, s->family) != 0 || (s->kind && strcmp(found->name, s->kind) != 0)))
 		found = NULL;
@@ -744,7 +805,7 @@ static const eha_component_desc *spec_component(lua_State *L, int spec, int norm
 		found = find_kind(s->plain);
 		normalise(L, -1, found);
 		lua_remove(L, -2);
-	} else if (!is_component(L, -1)) {
+	} else if (!made) {
 		/* a plain table naming its kind was never checked by the constructor: it is, now
 		   (its lists, their lengths, every value), as if written eha.<kind>{...} */
 		normalise(L, -1, found);
@@ -778,9 +839,10 @@ static const char *const actuator_fields[] = {
 /* refuse a field the architecture does not take, suggesting the nearest */
 static void check_actuator_fields(lua_State *L, const char *const *fields)
 {
+	lx_check_plain(L, 1, "actuator");
 	lua_pushnil(L);
 	while (lua_next(L, 1)) {
-		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+		const char *key = lx_tokey(L, -2, "actuator");
 		int known = 0;
 		for (const char *const *f = fields; key && *f; f++)
 			known |= strcmp(*f, key) == 0;
@@ -816,7 +878,9 @@ static void read_friction(lua_State *L, int norm, lx_actuator *a, eha_rod *rod)
 		int comp = lua_gettop(L);
 		void *law = &rod->lugre;         /* the union's address (rod.h) */
 		lua_getfield(L, comp, "kind");
-		const eha_component_desc *k = lua_isstring(L, -1) ? eha_kind_in_family(lua_tostring(L, -1), "friction") : NULL;
+		const eha_component_desc *k = lua_type(L, -1) == LUA_TSTRING
+		                              ? eha_kind_in_family(lx_checkcstring(L, -1, "cylinder: friction kind", NULL), "friction")
+		                              : NULL;
 		lua_pop(L, 1);
 		rod->friction_kind = k;          /* cylinder_nested refused any other kind */
 		if (k != NULL) {
@@ -849,7 +913,7 @@ static size_t nested_len(lua_State *L, int norm, const char *slot, const char *f
 	int top = lua_gettop(L);
 	if (lua_getfield(L, norm, slot) == LUA_TTABLE && lua_getfield(L, -1, field) == LUA_TTABLE) {
 		lua_getfield(L, -1, list);
-		n = luaL_len(L, -1);
+		n = rawlen(L, -1);
 	}
 	lua_settop(L, top);
 	return n;
@@ -946,7 +1010,7 @@ static void induction_load(lua_State *L, int comp, lx_actuator *a, void *obj)
 	eha_motor_induction *m = obj;
 	if (lua_getfield(L, comp, "curve") == LUA_TTABLE) {
 		lua_getfield(L, -1, "speed");
-		int n = (int)luaL_len(L, -1);
+		int n = (int)rawlen(L, -1);
 		lua_pop(L, 1);
 		a->parts = malloc(sizeof(double) * (2 * (size_t)n + 1));
 		if (a->parts == NULL)
@@ -1026,8 +1090,8 @@ static int hydrostatic_actuator(lua_State *L, int ai)
 static const slot_spec cva_slots[] = {
 	{ "fluid", "fluid", "fluid", 0, "fluid", NULL },
 	{ "supply", "supply", NULL, 1, NULL, NULL },
-	{ "pressure_line", "line", "line", 1, "line", NULL },
-	{ "return_line", "line", "line", 1, "line", NULL },
+	{ "pressure_line", "line", "line", 1, "line", "or false (none: the valve on the supply)" },
+	{ "return_line", "line", "line", 1, "line", "or false (none: port T to the reservoir)" },
 	{ "valve", "servovalve", NULL, 1, NULL, NULL },
 	{ "cylinder", "cylinder", "cylinder", 1, "cylinder", NULL },
 	{ "load", "load", "load", 1, "load", "or { mass = ..., spring = ... }" },
@@ -1066,8 +1130,13 @@ static int cva_actuator(lua_State *L)
 	read_fluid(L, norm, a, &s->fluid, &s->viscosity);
 	s->supply_kind = kinds_of[1];
 	read_kind_slot(L, norm, "supply", s->supply_kind, a, &s->sup_const);     /* the supply union (cva.h) */
-	read_slot(L, norm, "pressure_line", &eha_line_desc, &s->pressure_line);
-	read_slot(L, norm, "return_line", &eha_line_desc, &s->return_line);
+	/* a line given as false: a direct connection (cva.h), its struct left empty */
+	s->direct_p = kinds_of[2] == NULL;
+	s->direct_t = kinds_of[3] == NULL;
+	if (!s->direct_p)
+		read_slot(L, norm, "pressure_line", &eha_line_desc, &s->pressure_line);
+	if (!s->direct_t)
+		read_slot(L, norm, "return_line", &eha_line_desc, &s->return_line);
 	s->valve_kind = kinds_of[4];
 	read_kind_slot(L, norm, "valve", s->valve_kind, a, &s->sv_lin);          /* the valve union */
 	read_rod(L, norm, a, &s->rod);
@@ -1096,9 +1165,14 @@ static int cva_actuator(lua_State *L)
 */
 int lx_build_actuator(lua_State *L)
 {
-	luaL_checktype(L, 1, LUA_TTABLE);
+	if (!lua_istable(L, 1))
+		return lx_error(L, "actuator: expected a table { architecture = ..., motor = ..., ... }, got a %s",
+		                luaL_typename(L, 1));
+	lx_check_plain(L, 1, "actuator");
 	lua_getfield(L, 1, "architecture");
-	const char *arch = luaL_optstring(L, -1, "fpvs");
+	if (!lua_isnil(L, -1) && lua_type(L, -1) != LUA_TSTRING)
+		lx_error(L, "actuator: 'architecture' must be a name (fpvs, vpfs, vpvs, cva), got a %s", luaL_typename(L, -1));
+	const char *arch = lx_optcstring(L, -1, "fpvs", "actuator: 'architecture'");
 	int ai = 0;
 	while (architectures[ai] && strcmp(architectures[ai], arch) != 0)
 		ai++;
@@ -1121,7 +1195,10 @@ static int actuator_spec(lua_State *L)
 static int actuator_index(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
-	const char *key = luaL_checkstring(L, 2);
+	const char *key = lx_tokey(L, 2, "actuator");
+	if (key == NULL)
+		return lx_error(L, "actuator: fields and methods are named (act.architecture, act:step{...}), not indexed "
+		                "by a %s", luaL_typename(L, 2));
 	if (strcmp(key, "architecture") == 0) {
 		lua_pushstring(L, lx_actuator_system(a)->cls->architecture);
 		return 1;
@@ -1135,10 +1212,10 @@ static int actuator_index(lua_State *L)
 /* eha.describe(kind) -> list of { name, unit, default, range, doc } for the docs and the workbench */
 static int l_describe(lua_State *L)
 {
-	const char *name = luaL_checkstring(L, 1);
+	const char *name = lx_checkcstring(L, 1, "describe: the kind", NULL);
 	const eha_component_desc *d = find_kind(name);
 	if (d == NULL)
-		return luaL_argerror(L, 1, lua_pushfstring(L, "unknown component kind '%s'", name));
+		return lx_error(L, "describe: unknown component kind '%s'", name);
 	/* the fluid's table has its viscosity parameters too (one Lua kind, two C structs) */
 	const eha_component_desc *parts[2] = { d, d->more };
 	lua_newtable(L);
@@ -1192,7 +1269,7 @@ static int l_kinds(lua_State *L)
 static int component_tostring(lua_State *L)
 {
 	lua_getfield(L, 1, "kind");
-	lua_pushfstring(L, "ehalab.Component(%s)", luaL_optstring(L, -1, "?"));
+	lua_pushfstring(L, "ehalab.Component(%s)", lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?");
 	return 1;
 }
 
@@ -1204,9 +1281,9 @@ static int component_tostring(lua_State *L)
 static int family_index(lua_State *L)
 {
 	const char *family = lua_tostring(L, lua_upvalueindex(1));
-	if (lua_type(L, 2) != LUA_TSTRING)
+	const char *key = lx_tokey(L, 2, family);
+	if (key == NULL)
 		return 0;
-	const char *key = lua_tostring(L, 2);
 	size_t flen = strlen(family);
 	eha_suggest sg;
 	eha_suggest_init(&sg, key);

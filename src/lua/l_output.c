@@ -18,13 +18,13 @@
 
 static int l_write_text(lua_State *L)
 {
-	size_t len;
-	const char *p = luaL_checkstring(L, 1);
+	size_t len, plen;
+	const char *p = luaL_checklstring(L, 1, &plen);
 	const char *text = luaL_checklstring(L, 2, &len);
 	char path[4096];
 	eha_outfile o;
 	eha_err err;
-	lx_output_path(L, p, path, sizeof path);
+	lx_output_path(L, p, plen, path, sizeof path);
 	if (eha_outfile_open(&o, path, &err) < 0)
 		goto fail;
 	if (fwrite(text, 1, len, o.fp) != len) {
@@ -373,12 +373,13 @@ static json_box *json_build(lua_State *L, int idx, const char *fn)
 /* eha.write_json(path, value) -> path, or nil, message */
 static int l_write_json(lua_State *L)
 {
-	const char *p = luaL_checkstring(L, 1);
+	size_t plen;
+	const char *p = luaL_checklstring(L, 1, &plen);
 	char path[4096];
 	eha_err err;
 	luaL_checkany(L, 2);
 	json_box *b = json_build(L, 2, "write_json");
-	lx_output_path(L, p, path, sizeof path);
+	lx_output_path(L, p, plen, path, sizeof path);
 	int r = eha_json_write(path, b->root, &err);
 	json_box_clear(b);
 	if (r != 0) {
@@ -489,14 +490,14 @@ static int plot_xtics(lua_State *L, int pt, int p, eha_plot_xtic *at, int max)
 	for (int i = 1; i <= n; i++) {
 		int t = lua_rawgeti(L, -1, i);
 		if (t == LUA_TSTRING) {
-			at[i - 1] = (eha_plot_xtic){ (double)i, lua_tostring(L, -1) };
+			at[i - 1] = (eha_plot_xtic){ (double)i, lx_checkcstring(L, -1, "plot: a category name", NULL) };
 		} else if (t == LUA_TTABLE && has_x) {
 			lua_rawgeti(L, -1, 1);
 			lua_rawgeti(L, -2, 2);
 			if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TSTRING)
 				return lx_error(L, "plot: panel %d: xtics[%d] must be { position (a number), name (a string) }",
 				                p, i);
-			at[i - 1] = (eha_plot_xtic){ lua_tonumber(L, -2), lua_tostring(L, -1) };
+			at[i - 1] = (eha_plot_xtic){ lua_tonumber(L, -2), lx_checkcstring(L, -1, "plot: a tic name", NULL) };
 			lua_pop(L, 2);
 			if (!isfinite(at[i - 1].at))
 				return lx_error(L, "plot: panel %d: xtics[%d] is at %g (a position must be finite)",
@@ -517,10 +518,12 @@ static int plot_xtics(lua_State *L, int pt, int p, eha_plot_xtic *at, int max)
 ** stays valid while the anchor table lives: a number's string is made here
 ** and would be collected once popped, so it is kept in the anchor.
 */
-static const char *plot_text(lua_State *L, int anchor)
+static const char *plot_text(lua_State *L, int anchor, const char *what)
 {
+	if (lua_type(L, -1) == LUA_TSTRING)        /* a string: kept alive by the option table */
+		return lx_checkcstring(L, -1, what, NULL);   /* a NUL would cut the text: refused */
 	if (lua_type(L, -1) != LUA_TNUMBER)
-		return lua_tostring(L, -1);            /* a string: kept alive by the option table */
+		return NULL;
 	lua_pushvalue(L, -1);
 	const char *s = lua_tostring(L, -1);
 	lua_rawseti(L, anchor, (lua_Integer)luaL_len(L, anchor) + 1);
@@ -671,24 +674,25 @@ static int l_plot(lua_State *L)
 				return lx_error(L, "plot: panel %d, series %d: x has %d points, y %d", p, k, nx, ny);
 			used += 2 * (size_t)nx;
 			lua_getfield(L, se, "label");
-			const char *label = plot_text(L, anchor);
+			const char *label = plot_text(L, anchor, "plot: a series' label");
 			lua_pop(L, 2);
 			series[p - 1][k - 1] = (eha_plot_series){ label, x, y, nx, style };
 		}
 		if (stacked && !bars)
 			return lx_error(L, "plot: panel %d: stacked = true, but no series has style = \"bars\"", p);
 		lua_getfield(L, pt, "ylabel");
-		panels[p - 1] = (eha_plot_panel){ .ylabel = plot_text(L, anchor), .nseries = ns[p - 1],
+		panels[p - 1] = (eha_plot_panel){ .ylabel = plot_text(L, anchor, "plot: 'ylabel'"), .nseries = ns[p - 1],
 		                                  .series = series[p - 1], .nxtics = nxt, .xtics = pxt,
 		                                  .stacked = stacked };
 		lua_pop(L, 3);
 	}
 	lua_getfield(L, 1, "title");
-	const char *title = lua_tostring(L, -1);
+	const char *title = lx_optcstring(L, -1, NULL, "plot: 'title'");
 	lua_getfield(L, 1, "xlabel");
-	const char *xlabel = lua_tostring(L, -1);
+	const char *xlabel = lx_optcstring(L, -1, NULL, "plot: 'xlabel'");
 	lua_getfield(L, 1, "output");
-	const char *output = lua_tostring(L, -1);
+	size_t olen = 0;
+	const char *output = lua_tolstring(L, -1, &olen);
 	lua_getfield(L, 1, "width");
 	int width = (int)luaL_optinteger(L, -1, 0);
 	lua_getfield(L, 1, "height");
@@ -697,10 +701,12 @@ static int l_plot(lua_State *L)
 		return lx_error(L, "plot: width and height must be 0 .. 10000 pixels");
 	char path[4096];
 	if (output)
-		output = lx_output_path(L, output, path, sizeof path);
+		output = lx_output_path(L, output, olen, path, sizeof path);
 	eha_plot plot = { title, xlabel, np, panels, output, width, height, logx };
 	eha_err err;
-	if (eha_plot_run(&plot, c->opts.plot_dump ? stdout : NULL, &err) < 0) {
+	/* gnuplot is killed at the script's own deadline (or interrupt) too */
+	eha_plot_limits lim = { 0.0, lx_should_stop, c };
+	if (eha_plot_run_limited(&plot, c->opts.plot_dump ? stdout : NULL, &lim, &err) < 0) {
 		lua_pushnil(L);
 		lua_pushstring(L, err.msg);
 		return 2;

@@ -55,7 +55,9 @@ struct eha_result *lx_check_result(lua_State *L, int idx)
 /* the channel index for the name at idx; raises with a suggestion */
 static int channel_arg(lua_State *L, const eha_result *r, int idx)
 {
-	const char *name = luaL_checkstring(L, idx);
+	if (lua_type(L, idx) != LUA_TSTRING)
+		lx_error(L, "result: a channel is named by a string (\"x\", \"p_A\"), got a %s", luaL_typename(L, idx));
+	const char *name = lx_checkcstring(L, idx, "result: channel name", NULL);
 	int c = eha_result_find(r->cls, name);
 	if (c >= 0)
 		return c;
@@ -75,6 +77,9 @@ static void window(lua_State *L, const eha_result *r, int idx, int *k0, int *k1)
 {
 	const double *t = eha_result_series(r, 0);
 	double t0 = luaL_optnumber(L, idx, -INFINITY), t1 = luaL_optnumber(L, idx + 1, INFINITY);
+	/* a NaN bound compares false both ways: the window would silently be everything */
+	if (isnan(t0) || isnan(t1))
+		lx_error(L, "result: the time window [%g, %g] s has a NaN bound (mean, max, ... take t0 <= t1 in s)", t0, t1);
 	*k0 = 0;
 	*k1 = r->n - 1;
 	while (*k0 < r->n - 1 && t[*k0] < t0)
@@ -112,27 +117,41 @@ static int r_value(lua_State *L)
 	return 1;
 }
 
+/* v of channel c, its unit noted for the checks' dimension test (l_test.c) */
+static void push_channel_value(lua_State *L, const eha_result *r, int c, double v, const char *how)
+{
+	char nm[64], src[96];
+	const char *unit = NULL;
+	eha_result_channel(r->cls, c, nm, sizeof nm, &unit);
+	snprintf(src, sizeof src, "r:%s(\"%s\")", how, nm);
+	lx_note_unit(L, v, unit, src);
+	lua_pushnumber(L, v);
+}
+
 static int r_final(lua_State *L)
 {
 	eha_result *r = lx_check_result(L, 1);
-	const double *y = eha_result_series(r, channel_arg(L, r, 2));
+	int c = channel_arg(L, r, 2);
+	const double *y = eha_result_series(r, c);
 	if (r->n == 0)
 		return lx_error(L, "result: the run has no samples");
-	lua_pushnumber(L, y[r->n - 1]);
+	push_channel_value(L, r, c, y[r->n - 1], "final");
 	return 1;
 }
 
 static int extremum(lua_State *L, int sign)
 {
 	eha_result *r = lx_check_result(L, 1);
-	const double *y = eha_result_series(r, channel_arg(L, r, 2)), *t = eha_result_series(r, 0);
+	int c = channel_arg(L, r, 2);
+	const double *y = eha_result_series(r, c), *t = eha_result_series(r, 0);
 	int k0, k1, best;
 	window(L, r, 3, &k0, &k1);
 	best = k0;
 	for (int k = k0; k <= k1; k++)
 		if (sign * y[k] > sign * y[best])
 			best = k;
-	lua_pushnumber(L, y[best]);
+	push_channel_value(L, r, c, y[best], sign > 0 ? "max" : "min");
+	lx_note_unit(L, t[best], "s", "the time of an extremum");
 	lua_pushnumber(L, t[best]);
 	return 2;
 }
@@ -188,7 +207,8 @@ static int r_write_csv(lua_State *L)
 	const char *namep[EHA_MAX_OUTPUTS + 2 * EHA_MAX_POWER + 1];
 	const double *cols[EHA_MAX_OUTPUTS + 2 * EHA_MAX_POWER + 1];
 	int ncols = 0;
-	const char *p = luaL_checkstring(L, 2);
+	size_t plen;
+	const char *p = luaL_checklstring(L, 2, &plen);
 	if (lua_istable(L, 3)) {
 		int n = (int)luaL_len(L, 3);
 		if (n < 1 || n > r->nch)
@@ -222,7 +242,7 @@ static int r_write_csv(lua_State *L)
 		}
 		ncols = r->nch;
 	}
-	lx_output_path(L, p, path, sizeof path);
+	lx_output_path(L, p, plen, path, sizeof path);
 	eha_err err;
 	if (eha_csv_write_cols(path, ncols, namep, cols, r->n, &err) < 0) {
 		lua_pushnil(L);
@@ -248,12 +268,12 @@ static int read_panel(lua_State *L, int t, const eha_result *r, int *chan, doubl
 		lua_pop(L, 1);
 	}
 	lua_getfield(L, t, "scale");
-	*scale = luaL_optnumber(L, -1, 1.0);
+	*scale = lx_optnum(L, -1, 1.0, "plot: 'scale' (the factor the channels are multiplied by, e.g. 1000 for mm)");
 	lua_pop(L, 1);
-	if (!isfinite(*scale) || *scale == 0.0)
-		return lx_error(L, "plot: 'scale' must be a finite non-zero number");
+	if (*scale == 0.0)
+		return lx_error(L, "plot: 'scale' = 0 must be a finite non-zero number");
 	lua_getfield(L, t, "ylabel");
-	*ylabel = lua_tostring(L, -1);    /* kept alive by the spec table */
+	*ylabel = lx_optcstring(L, -1, NULL, "plot: 'ylabel'");    /* kept alive by the spec table */
 	lua_pop(L, 1);
 	return n;
 }
@@ -303,21 +323,23 @@ static int r_plot(lua_State *L)
 	}
 	lua_pop(L, 1);
 	lua_getfield(L, 2, "title");
-	const char *title = lua_tostring(L, -1);
+	const char *title = lx_optcstring(L, -1, NULL, "plot: 'title'");   /* a NUL would cut it */
 	lua_getfield(L, 2, "xlabel");
-	const char *xlabel = luaL_optstring(L, -1, "time [s]");
+	const char *xlabel = lx_optcstring(L, -1, "time [s]", "plot: 'xlabel'");
 	lua_getfield(L, 2, "output");
-	const char *output = lua_tostring(L, -1);
+	size_t olen = 0;
+	const char *output = lua_tolstring(L, -1, &olen);
+	/* checked whole numbers: (int) of 2^32 + 640 was 640 */
 	lua_getfield(L, 2, "width");
-	int width = (int)luaL_optinteger(L, -1, 0);
+	int width = (int)lx_optint(L, -1, 0, 0, 10000, "plot: 'width' (pixels)");
 	lua_getfield(L, 2, "height");
-	int height = (int)luaL_optinteger(L, -1, 0);
+	int height = (int)lx_optint(L, -1, 0, 0, 10000, "plot: 'height' (pixels)");
 	lua_pop(L, 2);      /* title, xlabel, output stay referenced by the option table */
 	if (width < 0 || width > 10000 || height < 0 || height > 10000)
 		return lx_error(L, "plot: width and height must be 0 .. 10000 pixels");
 	char path[4096];
 	if (output)
-		output = lx_output_path(L, output, path, sizeof path);
+		output = lx_output_path(L, output, olen, path, sizeof path);
 	if (r->n < 1)
 		return lx_error(L, "plot: the result has no samples");
 
@@ -346,7 +368,9 @@ static int r_plot(lua_State *L)
 	}
 	eha_plot plot = { title, xlabel, npanels, panels, output, width, height, 0 };
 	eha_err err;
-	if (eha_plot_run(&plot, c->opts.plot_dump ? stdout : NULL, &err) < 0) {
+	/* gnuplot is killed at the script's own deadline (or interrupt) too */
+	eha_plot_limits lim = { 0.0, lx_should_stop, c };
+	if (eha_plot_run_limited(&plot, c->opts.plot_dump ? stdout : NULL, &lim, &err) < 0) {
 		lua_pushnil(L);
 		lua_pushstring(L, err.msg);
 		return 2;
@@ -362,6 +386,11 @@ static int r_plot(lua_State *L)
 
 static void push_stepinfo(lua_State *L, const eha_stepinfo *s)
 {
+	/* the times and shares are noted: a check against a limit in another dimension is refused */
+	lx_note_unit(L, s->rise_time, "s", "metrics.rise_time");
+	lx_note_unit(L, s->settling_time, "s", "metrics.settling_time");
+	lx_note_unit(L, s->peak_time, "s", "metrics.peak_time");
+	lx_note_unit(L, s->overshoot, "%", "metrics.overshoot");
 	lx_set_number(L, "rise_time", s->rise_time);
 	lx_set_number(L, "settling_time", s->settling_time);
 	lx_set_number(L, "settling_min", s->settling_min);

@@ -45,7 +45,7 @@ static sens_param *read_parameters(lua_State *L, int t, int *np)
 	lua_pushnil(L);
 	while (lua_next(L, t)) {
 		lua_pop(L, 1);
-		if (lua_type(L, -1) != LUA_TSTRING)
+		if (lx_tokey(L, -1, "sensitivity: parameters") == NULL)   /* refuses a NUL in a path */
 			lx_error(L, "sensitivity: parameters: keys must be parameter paths such as \"cylinder.leakage\", "
 			         "got a %s key", luaL_typename(L, -1));
 		n++;

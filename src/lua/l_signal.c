@@ -55,7 +55,7 @@ static double sig_value(lua_State *L, int idx, const char *what, char *dimtext, 
 		lx_error(L, "%s: expected a number or a string with units, got a %s", what, luaL_typename(L, idx));
 	eha_quantity q;
 	eha_err err;
-	if (eha_units_parse(lua_tostring(L, idx), &q, &err) < 0)
+	if (eha_units_parse(lx_checkcstring(L, idx, what, NULL), &q, &err) < 0)
 		lx_error(L, "%s: %s", what, err.msg);
 	char d[48];
 	eha_dim_format(q.dim, d, sizeof d);
@@ -80,10 +80,16 @@ static int l_signal(lua_State *L)
 {
 	const sig_kind *k = lua_touserdata(L, lua_upvalueindex(1));
 	char what[96], dimtext[48] = "";
-	luaL_checktype(L, 1, LUA_TTABLE);
+	if (!lua_istable(L, 1))
+		return lx_error(L, "signal.%s: expected a table of fields, e.g. eha.signal.%s{ ... }, got a %s", k->name,
+		                k->name, luaL_typename(L, 1));
+	snprintf(what, sizeof what, "signal.%s", k->name);
+	lx_check_plain(L, 1, what);
 	lua_pushnil(L);
 	while (lua_next(L, 1)) {
-		const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+		const char *key = lx_tokey(L, -2, what);
+		if (key == NULL)
+			key = "?";
 		int known = 0;
 		for (const sig_field *f = k->fields; f->name; f++)
 			known |= strcmp(f->name, key) == 0;
@@ -181,7 +187,7 @@ int lx_to_signal(lua_State *L, int idx, const eha_dim *dim, const char *what, eh
 	if (!lua_istable(L, idx))
 		return lx_error(L, "%s: expected a signal (eha.signal.step{...}, ...) or a number", what);
 	lua_getfield(L, idx, "kind");
-	const char *kind = lua_tostring(L, -1);
+	const char *kind = lua_type(L, -1) == LUA_TSTRING ? lx_checkcstring(L, -1, what, NULL) : NULL;
 	const sig_kind *k = NULL;
 	for (size_t i = 0; kind && i < sizeof sig_kinds / sizeof sig_kinds[0]; i++)
 		if (strcmp(sig_kinds[i].name, kind) == 0)

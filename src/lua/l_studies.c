@@ -342,6 +342,7 @@ static int act_load_spectrum(lua_State *L)
 {
 	const char *what = "load_spectrum";
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:load_spectrum");
 	luaL_checktype(L, 2, LUA_TTABLE);
 	lua_settop(L, 2);
 	lx_check_keys(L, 2, what, spectrum_known, 0);
@@ -524,6 +525,7 @@ static int act_velocity_step(lua_State *L)
 {
 	const char *what = "velocity_step";
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:velocity_step");
 	luaL_checktype(L, 2, LUA_TTABLE);
 	lua_settop(L, 2);
 	lx_check_keys(L, 2, what, vstep_known, 0);
@@ -542,8 +544,13 @@ static int act_velocity_step(lua_State *L)
 			         "time is taken (default { 0.1, 0.9 })", what);
 		lua_geti(L, -1, 1);
 		lua_geti(L, -2, 2);
-		base.rise_lo = luaL_checknumber(L, -2);
-		base.rise_hi = luaL_checknumber(L, -1);
+		char wl[96], wh[96];
+		snprintf(wl, sizeof wl, "%s: levels[1] (lo)", what);
+		snprintf(wh, sizeof wh, "%s: levels[2] (hi)", what);
+		base.rise_lo = lx_optnum(L, -2, NAN, wl);
+		base.rise_hi = lx_optnum(L, -1, NAN, wh);
+		if (isnan(base.rise_lo) || isnan(base.rise_hi))
+			lx_error(L, "%s: 'levels' must be { lo, hi }: two numbers", what);
 		lua_pop(L, 2);
 	}
 	lua_pop(L, 1);
@@ -641,6 +648,7 @@ static int act_holding(lua_State *L)
 {
 	const char *what = "holding";
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:holding");
 	luaL_checktype(L, 2, LUA_TTABLE);
 	lua_settop(L, 2);
 	lx_check_keys(L, 2, what, holding_known, 0);

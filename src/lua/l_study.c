@@ -33,6 +33,65 @@ static void read_run_opts(lua_State *L, int t, const char *what, eha_run_opts *o
 }
 
 /*
+** start = { x = ..., pressure = ... }: a start other than the rest at the
+** command (system.h).  Read into *st (nothing is set on the actuator, so an
+** error leaves it as it was); x within the stroke, pressure only where the
+** architecture has stated pressures (cva) and above the vapour pressure.
+*/
+typedef struct start_opts {
+	int has_x, has_p;
+	double x, p;
+} start_opts;
+
+static void read_start(lua_State *L, int t, const char *what, lx_actuator *a, start_opts *st)
+{
+	static const char *const known[] = { "x", "pressure", NULL };
+	char w[48];
+	memset(st, 0, sizeof *st);
+	if (lua_getfield(L, t, "start") == LUA_TNIL) {
+		lua_pop(L, 1);
+		return;
+	}
+	if (!lua_istable(L, -1))
+		lx_error(L, "%s: 'start' must be a table { x = ..., pressure = ... }, got a %s", what, luaL_typename(L, -1));
+	int s = lua_gettop(L);
+	snprintf(w, sizeof w, "%s: start", what);
+	lx_check_plain(L, s, w);
+	lx_check_keys(L, s, w, known, 0);
+	const eha_cylinder *cyl = &lx_actuator_rod(a)->cyl;
+	if (lua_getfield(L, s, "x") != LUA_TNIL) {
+		st->has_x = 1;
+		st->x = lx_opt_field(L, s, "x", &EHA_DIM_LENGTH, 0.0, w);
+		if (!(st->x >= cyl->x_min && st->x <= cyl->x_max))
+			lx_error(L, "%s: start: 'x' = %g m is out of range (accepted: the stroke, %g .. %g m)", what, st->x,
+			         cyl->x_min, cyl->x_max);
+	}
+	lua_pop(L, 1);
+	if (lua_getfield(L, s, "pressure") != LUA_TNIL) {
+		if (!a->is_cva)
+			lx_error(L, "%s: start: 'pressure' (every pressure node stated, no equilibrium) is for the cva "
+			         "architecture; an EHA starts at rest (give start.x alone)", what);
+		st->has_p = 1;
+		st->p = lx_opt_field(L, s, "pressure", &EHA_DIM_PRESSURE, 0.0, w);
+		const eha_fluid *f = &a->cva.fluid;
+		double floor = f->vapour - f->ambient;
+		if (!(st->p > floor))
+			lx_error(L, "%s: start: 'pressure' = %g Pa is out of range (accepted: > %g Pa gauge, above the "
+			         "fluid's vapour pressure)", what, st->p, floor);
+	}
+	lua_pop(L, 2);
+}
+
+/* the start on the actuator for one run; cleared when the run is over */
+static void set_start(eha_system *sys, const start_opts *st)
+{
+	sys->has_start_x = st ? st->has_x : 0;
+	sys->has_start_p = st ? st->has_p : 0;
+	sys->start_x = st ? st->x : 0.0;
+	sys->start_p = st ? st->p : 0.0;
+}
+
+/*
 ** The Lua functions of a run -- a command or load given as a function, a
 ** discrete controller's law -- are called from inside the solver.  They sit
 ** at fixed stack slots during the run; the first error (with its file:line
@@ -46,20 +105,20 @@ typedef struct run_fns {
 	char error[EHA_ERR_MSG];
 } run_fns;
 
-static int traceback_handler(lua_State *L)
-{
-	const char *msg = lua_tostring(L, 1);
-	luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
-	return 1;
-}
 
 /* call the function at slot with nargs arguments already pushed; the number it returns */
 static double call_number(run_fns *f, int slot, int nargs, const char *what, int *fail)
 {
 	lua_State *L = f->L;
+	eha_lua_ctx *c = lx_ctx(L);
 	lua_pushvalue(L, slot);
 	lua_insert(L, -nargs - 1);
-	if (lua_pcall(L, nargs, 1, f->msgh) != LUA_OK) {
+	/* a study started from here would replace this run's functions */
+	const char *outer = c->in_sim_callback;
+	c->in_sim_callback = strncmp(what, "the ", 4) == 0 ? what + 4 : what;
+	int st = lua_pcall(L, nargs, 1, f->msgh);
+	c->in_sim_callback = outer;
+	if (st != LUA_OK) {
 		if (!f->failed)
 			snprintf(f->error, sizeof f->error, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
 		f->failed = 1;
@@ -134,13 +193,19 @@ static int run_actuator(lua_State *L, lx_actuator *a, run_fns *fns, eha_run_opts
 	o->progress_every = c->opts.progress_every;
 	fns->L = L;
 	fns->cls = sys->cls;
-	lua_pushcfunction(L, traceback_handler);
+	lua_pushcfunction(L, lx_msghandler);
 	fns->msgh = lua_gettop(L);
 	sys->command_fn = fns->command ? fn_command : NULL;
 	sys->load_fn = fns->load ? fn_load : NULL;
 	sys->sample_fn = fns->law ? fn_law : NULL;
 	sys->fn_user = fns;
+	/* the run's C lists (output times, a discrete controller's sample
+	   times) count against --memory-limit: 1 MHz over 10 s is 80 MB */
+	double nsamples = fns->law ? o->duration / sys->sample_period : 0.0;
+	lx_budget(L, sizeof(double) * ((double)eha_run_samples(o) + nsamples),
+	          fns->law ? "run: the output times and the control.lua law's samples" : "run: the output times");
 	int rc = eha_run(sys, o, &res->r, &err);
+	set_start(sys, NULL);
 	sys->command_fn = NULL;
 	sys->load_fn = NULL;
 	sys->sample_fn = NULL;
@@ -197,7 +262,7 @@ static int push_outcome(lua_State *L, lx_result *res, int ok)
 	return 3;
 }
 
-static const char *const run_known[] = { "command", "mode", "load", "duration", "dt", "rtol", "max_step", NULL };
+static const char *const run_known[] = { "command", "mode", "load", "duration", "dt", "rtol", "max_step", "start", NULL };
 
 /* the dimension of an open-loop command: what the drive takes */
 static const eha_dim *open_loop_dim(const lx_actuator *a, const char **unit)
@@ -221,20 +286,23 @@ static const eha_dim *open_loop_dim(const lx_actuator *a, const char **unit)
 /*
 ** act:run{ command = signal | number | function(t), mode = "position" | "open",
 **          load = signal | number | function(t, x, v), duration = ..., dt = ...,
-**          rtol = ..., max_step = ... }
+**          rtol = ..., max_step = ..., start = { x = ..., pressure = ... } }
 */
 static int act_run(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:run");
 	luaL_checktype(L, 2, LUA_TTABLE);
 	lx_check_keys(L, 2, "run", run_known, 0);
 	eha_run_opts o;
 	read_run_opts(L, 2, "run", &o);
+	start_opts st;
+	read_start(L, 2, "run", a, &st);
 	eha_system *sys = lx_actuator_system(a);
 	run_fns fns = { 0 };
 
 	lua_getfield(L, 2, "mode");
-	const char *mode = luaL_optstring(L, -1, "position");
+	const char *mode = lx_optcstring(L, -1, "position", "run: 'mode'");
 	if (strcmp(mode, "position") && strcmp(mode, "open"))
 		return lx_error(L, "run: 'mode' must be \"position\" (closed loop, the command is a position) or "
 		                "\"open\" (the command drives the motor or servopump directly), got \"%s\"", mode);
@@ -268,6 +336,7 @@ static int act_run(lua_State *L)
 	if (!sys->open_loop)       /* open loop: the command drives, the controller is out */
 		push_law(L, a, &fns);
 	lx_result *res;
+	set_start(sys, &st);
 	int ok = run_actuator(L, a, &fns, &o, &res);
 	sys->open_loop = 0;
 	sys->has_load = 0;
@@ -275,15 +344,16 @@ static int act_run(lua_State *L)
 }
 
 static const char *const step_known[] = { "to", "from", "at", "load", "duration", "dt", "rtol", "max_step",
-                                          "settling", "settle_rule", NULL };
+                                          "settling", "settle_rule", "start", NULL };
 
 /*
 ** act:step{ to = ..., from = 0, at = 0, duration = "10 s", dt = "1 ms", rtol = 1e-6,
-**           settling = 0.02, settle_rule = "step" | "peak_error" }
+**           settling = 0.02, settle_rule = "step" | "peak_error", start = { x = ..., pressure = ... } }
 */
 static int act_step(lua_State *L)
 {
 	lx_actuator *a = lx_check_actuator(L, 1);
+	lx_no_nested_run(L, "act:step");
 	luaL_checktype(L, 2, LUA_TTABLE);
 	lx_check_keys(L, 2, "step", step_known, 0);
 	eha_run_opts o;
@@ -317,6 +387,8 @@ static int act_step(lua_State *L)
 			                "or \"peak_error\" (fraction of the largest error)");
 	}
 	lua_pop(L, 1);
+	start_opts st;
+	read_start(L, 2, "step", a, &st);
 
 	eha_system *sys = lx_actuator_system(a);
 	run_fns fns = { 0 };
@@ -336,6 +408,7 @@ static int act_step(lua_State *L)
 	}
 	push_law(L, a, &fns);
 	lx_result *res;
+	set_start(sys, &st);
 	int ok = run_actuator(L, a, &fns, &o, &res);
 	sys->has_load = 0;
 	res->step_from = from;

@@ -1152,7 +1152,9 @@ static int write_file(lua_State *L, int json)
 	const eha_sweep *s = &check_sweep(L, 1)->s;
 	char path[4096];
 	eha_err err;
-	lx_output_path(L, luaL_checkstring(L, 2), path, sizeof path);
+	size_t plen;
+	const char *p = luaL_checklstring(L, 2, &plen);
+	lx_output_path(L, p, plen, path, sizeof path);
 	if ((json ? eha_sweep_write_json(s, path, &err) : eha_sweep_write_csv(s, path, &err)) < 0) {
 		lua_pushnil(L);
 		lua_pushstring(L, err.msg);
@@ -1233,6 +1235,7 @@ static int l_sweep(lua_State *L)
 		return lx_error(L, "sweep: 'evaluate' must be a function(values, index) returning { output = number, ... }, "
 		                "got a %s", luaL_typename(L, 3));
 	eha_err err;
+	s->max_bytes = lx_budget_left(L);
 	if (eha_sweep_init(s, &err) < 0)
 		return lx_error(L, "%s", err.msg);
 	s->shard_k = c->opts.shard_k;

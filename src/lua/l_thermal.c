@@ -19,8 +19,10 @@
 
 static double num(lua_State *L, int t, const char *k, double def)
 {
+	char what[64];
+	snprintf(what, sizeof what, "thermal: '%s'", k);
 	lua_getfield(L, t, k);
-	double v = luaL_optnumber(L, -1, def);
+	double v = lx_optnum(L, -1, def, what);
 	lua_pop(L, 1);
 	return v;
 }

@@ -12,8 +12,8 @@ static int u_parse(lua_State *L)
 {
 	eha_quantity q;
 	eha_err err;
-	if (eha_units_parse(luaL_checkstring(L, 1), &q, &err) < 0)
-		return lx_raise(L, &err);
+	if (eha_units_parse(lx_checkcstring(L, 1, "units.parse", NULL), &q, &err) < 0)
+		return lx_error(L, "units.parse: %s", err.msg);
 	char d[48];
 	eha_dim_format(q.dim, d, sizeof d);
 	lua_pushnumber(L, q.value);
@@ -27,12 +27,15 @@ static int u_si(lua_State *L)
 	eha_quantity ref;
 	eha_err err;
 	char text[96];
-	const char *unit = luaL_checkstring(L, 2);
-	snprintf(text, sizeof text, "1 %s", unit);
+	const char *unit = lx_checkcstring(L, 2, "units.si: the reference unit", NULL);
+	if ((size_t)snprintf(text, sizeof text, "1 %s", unit) >= sizeof text)
+		return lx_error(L, "units.si: reference unit '%.40s...' is too long", unit);
 	if (eha_units_parse(text, &ref, &err) < 0)
 		return lx_error(L, "units.si: reference unit '%s': %s", unit, err.msg);
 	double v;
-	if (lx_quantity(L, 1, &ref.dim, 0, "units.si", &v, &err) < 0)
+	/* a reference in rad/s or rpm: "5 Hz" is ambiguous there (2 pi apart), refused as for a parameter */
+	int angular = ref.has_angle && eha_dim_eq(ref.dim, EHA_DIM_FREQ);
+	if (lx_quantity(L, 1, &ref.dim, angular, "units.si", &v, &err) < 0)
 		return lx_raise(L, &err);
 	lua_pushnumber(L, v);
 	return 1;
@@ -40,12 +43,15 @@ static int u_si(lua_State *L)
 
 static int u_to(lua_State *L)
 {
-	double v = luaL_checknumber(L, 1);
+	if (lua_type(L, 1) != LUA_TNUMBER)
+		return lx_error(L, "units.to: the value must be a number in SI, got a %s", luaL_typename(L, 1));
+	double v = lua_tonumber(L, 1);
 	eha_quantity ref;
 	eha_err err;
 	char text[96];
-	const char *unit = luaL_checkstring(L, 2);
-	snprintf(text, sizeof text, "1 %s", unit);
+	const char *unit = lx_checkcstring(L, 2, "units.to: the unit", NULL);
+	if ((size_t)snprintf(text, sizeof text, "1 %s", unit) >= sizeof text)
+		return lx_error(L, "units.to: unit '%.40s...' is too long", unit);
 	if (eha_units_parse(text, &ref, &err) < 0)
 		return lx_error(L, "units.to: '%s': %s", unit, err.msg);
 	if (strstr(unit, "degC") || strstr(unit, "\xc2\xb0" "C"))

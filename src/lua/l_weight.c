@@ -28,8 +28,10 @@
 /* t[k] at index t as a number, NaN when absent (or def) */
 static double num_at(lua_State *L, int t, const char *k, double def)
 {
+	char what[64];
+	snprintf(what, sizeof what, "weight: '%s'", k);
 	lua_getfield(L, t, k);
-	double v = luaL_optnumber(L, -1, def);
+	double v = lx_optnum(L, -1, def, what);
 	lua_pop(L, 1);
 	return v;
 }
@@ -78,8 +80,8 @@ static void ld_pair(lua_State *L, const char *comp, double ld[2])
 		int r = lua_gettop(L);
 		lua_geti(L, r, 1);
 		lua_geti(L, r, 2);
-		ld[0] = luaL_optnumber(L, -2, NAN);
-		ld[1] = luaL_optnumber(L, -1, NAN);
+		ld[0] = lx_optnum(L, -2, NAN, "weight: size.ld[1]");
+		ld[1] = lx_optnum(L, -1, NAN, "weight: size.ld[2]");
 	}
 	lua_settop(L, top);
 }

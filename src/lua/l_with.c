@@ -458,14 +458,20 @@ static const char *comp_key(const lx_path *lp, char *buf, size_t n)
 int lx_with_p(lua_State *L)
 {
 	lx_check_actuator(L, 1);
-	luaL_checktype(L, 2, LUA_TTABLE);
+	if (!lua_istable(L, 2))
+		return luaL_error(L, "expected a table of changes { [\"motor.k_m\"] = value, ... }, got a %s",
+		                  luaL_typename(L, 2));
 	lua_settop(L, 2);
 	/* the paths, sorted: the order of the checks (and of their messages) does not depend on hashing */
 	int n = 0;
 	lua_pushnil(L);
 	while (lua_next(L, 2)) {
+		size_t len;
 		if (lua_type(L, -2) != LUA_TSTRING)
 			luaL_error(L, "the keys are parameter paths such as \"motor.k_m\" (got a %s key)", luaL_typename(L, -2));
+		const char *key = lua_tolstring(L, -2, &len);      /* a string: lua_next is not disturbed */
+		if (strlen(key) != len)
+			luaL_error(L, "the path '%s' is followed by a NUL byte (\\0): paths are text without NUL bytes", key);
 		n++;
 		lua_pop(L, 1);
 	}

@@ -65,7 +65,7 @@ static int pid_check(void *obj, eha_err *err)
 	{ "ki", &EHA_DIM_FREQ, offsetof(eha_pid, ki), 0.0, 0, INFINITY, \
 	  0, "1/s", "integral gain" }, \
 	{ "anti_windup", &EHA_DIM_NONE, offsetof(eha_pid, anti_windup), 1.0, 0, 1, \
-	  0, "", "1: hold the integral while the output is limited" }
+	  0, "", "1 (true): hold the integral while the output is limited; 0 (false): a plain integral, never held" }
 
 static const eha_param p_params[] = { COMMON };
 static const eha_param pi_params[] = { COMMON, INTEGRAL };

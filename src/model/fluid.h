@@ -67,6 +67,19 @@ static inline double eha_fluid_gas_compliance(const eha_fluid *f, double p, doub
 	return f->gas_fraction * u * (2.0 * w + u) / (K * w * w);
 }
 
+/*
+** A state at or below the vapour pressure is not a state of the liquid: no
+** inflow deficit takes a node there (the compliance above grows without
+** bound).  A solver's trial state that gets there is refused by the
+** right-hand side (a recoverable failure: CVODE retries with a smaller
+** step), so that a run never goes on from such a state; were it accepted,
+** the floor's finite compliance would freeze the node there unseen.
+*/
+static inline int eha_fluid_below_vapour(const eha_fluid *f, double p)
+{
+	return !(p + f->ambient > f->vapour);
+}
+
 /* the node stiffness beta_eff = 1 / (1/beta + C(p)), Pa */
 static inline double eha_fluid_stiffness(const eha_fluid *f, double p)
 {

@@ -20,7 +20,7 @@ static const eha_param induction_params[] = {
 	{ "supply_frequency", &EHA_DIM_FREQ, offsetof(eha_motor_induction, supply_frequency), 0, 0, INFINITY,
 	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "Hz", "network frequency f_net (\"400 Hz\"), with pole_pairs" },
 	{ "pole_pairs", &EHA_DIM_NONE, offsetof(eha_motor_induction, pole_pairs), 0, 1, 64,
-	  EHA_P_OPTIONAL, "", "pole pairs p, an integer: n_syn = f_net/p (Frischemeier 3.1)" },
+	  EHA_P_OPTIONAL | EHA_P_INTEGER, "", "pole pairs p, an integer: n_syn = f_net/p (Frischemeier 3.1)" },
 	{ "breakdown_torque", &EHA_DIM_TORQUE, offsetof(eha_motor_induction, breakdown_torque), 0, 0, INFINITY,
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "N m", "break-down (Kipp) torque M_k, the peak of the stationary curve" },
 	/* no default: it is motor-specific (Frischemeier's example series have

@@ -30,7 +30,7 @@ static const eha_dim DIM_CURRENT_PER_SPEED = { 0, 0, 1, 1, 0 }; /* A/(rad/s) = A
 static const eha_param pmsm_params[] = {
 	/* Yang Table 2 (rho = 4; the text before eq. 31: "four pairs of poles") */
 	{ "pole_pairs", &EHA_DIM_NONE, offsetof(eha_motor_pmsm, pole_pairs), 4, 1, 64,
-	  EHA_P_REQUIRED, "", "pole pairs p, an integer (Yang Table 2)" },
+	  EHA_P_REQUIRED | EHA_P_INTEGER, "", "pole pairs p, an integer (Yang Table 2)" },
 	{ "resistance", &EHA_DIM_RESISTANCE, offsetof(eha_motor_pmsm, resistance), 0.53, 0, INFINITY,
 	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Ohm", "winding (AC) resistance R_m per phase (Yang Table 2)" },
 	/* Yang Table 2 prints 2.9 H; read 2.9 mH (doc/papers.md) */
@@ -92,7 +92,7 @@ static const eha_param pmsm_params[] = {
 	{ "flux_density", &DIM_FLUX_DENSITY, offsetof(eha_motor_pmsm, flux_density), 1.5, 0, 2.5,
 	  0, "T", "flux density amplitude B in the laminations (eq. 30)" },
 	{ "switches", &EHA_DIM_NONE, offsetof(eha_motor_pmsm, switches), 6, 2, 24,
-	  0, "", "number of power switches n_s, even (Yang Table 2: 6, a three-phase bridge)" },
+	  EHA_P_INTEGER, "", "number of power switches n_s, even (Yang Table 2: 6, a three-phase bridge)" },
 	{ "switching_frequency", &EHA_DIM_FREQ, offsetof(eha_motor_pmsm, f_switch), 1e4, 0, INFINITY,
 	  0, "Hz", "PWM frequency f_d (Yang Table 2: 10 kHz)" },
 	/*

@@ -22,7 +22,8 @@ enum {
 	EHA_P_LO_OPEN  = 1 << 1,   /* value > lo  (else value >= lo) */
 	EHA_P_HI_OPEN  = 1 << 2,   /* value < hi  (else value <= hi) */
 	EHA_P_ANGULAR  = 1 << 3,   /* an angular rate: "Hz" is refused as ambiguous */
-	EHA_P_OPTIONAL = 1 << 4    /* NAN default means "not given"; range checked only when given */
+	EHA_P_OPTIONAL = 1 << 4,   /* NAN default means "not given"; range checked only when given */
+	EHA_P_INTEGER  = 1 << 5    /* a count (pole pairs, teeth, switches): a whole number */
 };
 
 typedef struct eha_param {
@@ -78,6 +79,30 @@ int eha_param_check_value(const eha_component_desc *d, const eha_param *p, doubl
 int eha_params_check(const eha_component_desc *d, void *obj, eha_err *err);
 /* "> 0 m^2", "0 .. 1", ">= 0 Pa" */
 void eha_param_range_text(const eha_param *p, char *buf, size_t n);
+
+/*
+** Plausibility.  The accepted range above refuses the impossible (a
+** negative mass); the plausible range flags the absurd that is still
+** possible (a bulk modulus of 1e-300 Pa, a stroke of 1e300 m): almost
+** always a wrong unit or a typo, so it is warned about, not refused.
+** A parameter's plausible range is its own row of the table in param.c
+** (physically justified there) or, when it has none, the generic range of
+** its dimension, which bounds only the magnitude of a non-zero value.
+*/
+typedef struct eha_plausible {
+	double lo, hi;        /* the range; of |v| when magnitude is set */
+	int magnitude;        /* 1: the dimension's generic range, |v| for v != 0 */
+	const char *why;      /* the justification, one line */
+} eha_plausible;
+
+/* the plausible range of p (a parameter of d); 0 when it has none (unnamed dimensions) */
+int eha_param_plausible(const eha_component_desc *d, const eha_param *p, eha_plausible *out);
+/* a valid v outside its plausible range: 1 and the warning in msg ("fluid:
+   parameter 'bulk_modulus' = 1e-300 Pa is outside the plausible range
+   1e+08 .. 3e+09 Pa (...)"), else 0 */
+int eha_param_implausible(const eha_component_desc *d, const eha_param *p, double v, char *msg, size_t n);
+/* the rows of the plausibility table, for the test that each names a parameter */
+int eha_plausible_rows(const char **kind, const char **param, int i);
 
 
 #endif

@@ -53,6 +53,7 @@ const eha_component_desc *const eha_registry[] = {
 	&eha_supply_constant_desc,
 	&eha_supply_compensated_desc,
 	&eha_supply_relief_desc,
+	&eha_supply_pump_desc,
 	&eha_p_desc,
 	&eha_pi_desc,
 	&eha_pid_desc,

@@ -14,6 +14,15 @@
 **    the whole pump flow when nothing is drawn; p_override 10 % of p_open,
 **    the default of valve.relief (a direct-operated relief valve).
 **  - standby_power 0: Yang counts no drag at zero flow beyond the leakage.
+**  - supply.pump: efficiency 1 and leakage 0, an ideal pump unless stated
+**    (the position servo example's pump has only its leakage); k_cs = k_cf =
+**    1e-8 (m^3/s)/Pa at p_rating = 7 MPa (the ISO 10770-1 rating drop of
+**    servo valves, 70 bar): the open valve's own gradient 5e-9 (m^3/s)/Pa
+**    is 30 L/min per bar, a direct-operated relief valve of several hundred
+**    L/min with an override of about 10 % of its setting at full flow; with
+**    them the issue's benchmark (a 20 MPa valve passing 7.94 L/s) stands at
+**    the issue's 21.85 MPa, which its test checks.  No lag unless
+**    time_constant is given (the issue's: 1 ms).
 */
 #include "model/supply.h"
 
@@ -211,13 +220,16 @@ double eha_supply_relief_input_power(const eha_supply_relief *s, double p, doubl
 
 /* ---------------------------------------------------------- operations */
 
-/* flow into the pressure line from the outlet at ps to its far end at pp */
-static double line_flow(const eha_supply_env *env, double ps, double pp)
+/* flow into the pressure line from the outlet at ps to its far end at pp;
+   without a line, what the consumers at the outlet draw */
+static double line_flow(const eha_supply_env *env, double ps, double pp, double q_out)
 {
-	return eha_line_flow(env->line, env->nu, env->rho, ps - pp);
+	return env->line ? eha_line_flow(env->line, env->nu, env->rho, ps - pp) : q_out;
 }
 
 static double no_volume(const void *supply) { return 0.0; }
+static int no_relief_state(const void *supply, double *nominal) { *nominal = 0.0; return 0; }
+static int no_leak(const void *supply) { return 0; }
 
 /* constant: an ideal source, its pressure whatever the flow */
 
@@ -226,12 +238,13 @@ static double constant_nominal(const void *supply)
 	return ((const eha_supply_constant *)supply)->pressure;
 }
 
-static void constant_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+static void constant_eval(const void *supply, const eha_supply_env *env, double ps_state, double xr, double pp,
+                          double q_out, eha_supply_point *o)
 {
 	const eha_supply_constant *s = supply;
 	memset(o, 0, sizeof *o);
 	o->ps = env->p_res + s->pressure;
-	o->q_line = line_flow(env, o->ps, pp);
+	o->q_line = line_flow(env, o->ps, pp, q_out);
 	o->q_pump = o->q_line;
 	o->p_in = eha_supply_constant_power(s, o->q_line);
 }
@@ -247,7 +260,8 @@ static double constant_rest(const void *supply, const eha_supply_env *env, doubl
 }
 
 const eha_supply_ops eha_supply_constant_ops = {
-	&eha_supply_constant_desc, 0, 0, constant_nominal, no_volume, constant_eval, constant_initial, constant_rest
+	&eha_supply_constant_desc, 0, 0, constant_nominal, no_volume, constant_eval, constant_initial, constant_rest,
+	no_relief_state, no_leak
 };
 
 /* compensated: the characteristic, with `volume` through a pressure state */
@@ -309,14 +323,17 @@ static double compensated_on_line(const eha_supply_compensated *s, const eha_sup
 	return x;
 }
 
-static void compensated_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+/* without a volume the characteristic is in series with the line (a
+   direct connection is refused for it: cva.c) */
+static void compensated_eval(const void *supply, const eha_supply_env *env, double ps_state, double xr, double pp,
+                             double q_out, eha_supply_point *o)
 {
 	const eha_supply_compensated *s = supply;
 	const double pr = env->p_res;
 	memset(o, 0, sizeof *o);
 	if (!isnan(s->volume)) {
 		o->ps = ps_state;
-		o->q_line = line_flow(env, o->ps, pp);
+		o->q_line = line_flow(env, o->ps, pp, q_out);
 		o->q_pump = eha_supply_compensated_flow(s, o->ps - pr);
 		o->dps = eha_supply_volume_dpdt(env->beta, env->volume, o->q_pump, 0.0, o->q_line);
 	} else {
@@ -337,6 +354,8 @@ static double compensated_rest(const void *supply, const eha_supply_env *env, do
 	const eha_supply_compensated *s = supply;
 	if (isnan(s->volume)) {
 		double ps;
+		if (env->line == NULL)
+			return env->p_res + eha_supply_compensated_pressure(s, fmin(q, s->q_max));
 		compensated_on_line(s, env, pp, &ps);
 		return ps;
 	}
@@ -345,7 +364,7 @@ static double compensated_rest(const void *supply, const eha_supply_env *env, do
 
 const eha_supply_ops eha_supply_compensated_ops = {
 	&eha_supply_compensated_desc, 1, 0, compensated_nominal, compensated_volume, compensated_eval,
-	compensated_initial, compensated_rest
+	compensated_initial, compensated_rest, no_relief_state, no_leak
 };
 
 /* relief: the fixed pump into the supply volume, always a pressure state */
@@ -360,13 +379,14 @@ static double relief_volume(const void *supply)
 	return ((const eha_supply_relief *)supply)->volume;
 }
 
-static void relief_eval(const void *supply, const eha_supply_env *env, double ps_state, double pp, eha_supply_point *o)
+static void relief_eval(const void *supply, const eha_supply_env *env, double ps_state, double xr, double pp,
+                        double q_out, eha_supply_point *o)
 {
 	const eha_supply_relief *s = supply;
 	const double pr = env->p_res;
 	memset(o, 0, sizeof *o);
 	o->ps = ps_state;
-	o->q_line = line_flow(env, o->ps, pp);
+	o->q_line = line_flow(env, o->ps, pp, q_out);
 	o->q_pump = s->pump_flow;
 	o->q_relief = eha_supply_relief_flow(s, o->ps - pr);
 	o->p_in = eha_supply_relief_input_power(s, o->ps - pr, &o->loss_relief);
@@ -391,5 +411,147 @@ static double relief_initial(const void *supply, const eha_supply_env *env)
 }
 
 const eha_supply_ops eha_supply_relief_ops = {
-	&eha_supply_relief_desc, 1, 1, relief_nominal, relief_volume, relief_eval, relief_initial, relief_rest
+	&eha_supply_relief_desc, 1, 1, relief_nominal, relief_volume, relief_eval, relief_initial, relief_rest,
+	no_relief_state, no_leak
+};
+
+/* pump: the fixed pump with leakage and the dynamic relief valve (supply.h) */
+
+/* C_s and C_f of the spool's balance, from the gradients at the rating drop */
+static void pump_relief_coeffs(const eha_supply_pump *s, double *cs, double *cf)
+{
+	double r = sqrt(s->p_rating);
+	*cs = r / s->k_cs;
+	*cf = isnan(s->k_cf) ? 0.0 : 1.0 / (s->k_cf * r);
+}
+
+double eha_supply_pump_opening(const eha_supply_pump *s, double dp)
+{
+	double cs, cf;
+	pump_relief_coeffs(s, &cs, &cf);
+	return dp > s->p_open ? (dp - s->p_open) / (cs + cf * dp) : 0.0;
+}
+
+double eha_supply_pump_relief_flow(double K, double dp)
+{
+	/* a poppet seated against a reverse drop passes nothing back */
+	return dp > 0.0 ? K * sqrt(dp) : 0.0;
+}
+
+double eha_supply_pump_steady(const eha_supply_pump *s, double q_out)
+{
+	/* r(dp) = D w - C_l dp - q_out - K_s(dp) sqrt(dp) falls strictly above
+	   p_open: bracket the root and bisect (64 halvings: to the last bit) */
+	const double qd = eha_supply_pump_displaced(s);
+	double lo = s->p_open, hi = 2.0 * s->p_open;
+	if (qd - s->leakage * lo - q_out <= 0.0)
+		return s->p_open;
+	for (int k = 0; k < 200 && qd - s->leakage * hi - q_out - eha_supply_pump_relief_flow(eha_supply_pump_opening(s, hi), hi) > 0.0; k++)
+		hi *= 2.0;
+	for (int k = 0; k < 64; k++) {
+		double mid = 0.5 * (lo + hi);
+		double r = qd - s->leakage * mid - q_out - eha_supply_pump_relief_flow(eha_supply_pump_opening(s, mid), mid);
+		if (r > 0.0)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return 0.5 * (lo + hi);
+}
+
+static const eha_param pump_supply_params[] = {
+	{ "displacement", &EHA_DIM_DISPLACEMENT, offsetof(eha_supply_pump, displacement), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3/rad", "displacement D of the fixed pump (position servo example: 25e-5 m^3/rev)" },
+	{ "speed", &EHA_DIM_FREQ, offsetof(eha_supply_pump, speed), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN | EHA_P_ANGULAR, "rad/s", "drive speed w (position servo example: 200 rad/s)" },
+	{ "leakage", &EHA_DIM_LEAK, offsetof(eha_supply_pump, leakage), 0.0, 0, INFINITY,
+	  0, "m^3/(Pa s)", "pump leakage coefficient: q_leak = leakage dp back to the reservoir (position servo example: 1e-12)" },
+	{ "efficiency", &EHA_DIM_NONE, offsetof(eha_supply_pump, efficiency), 1.0, 0, 1,
+	  EHA_P_LO_OPEN, "", "hydromechanical efficiency: shaft torque D dp / efficiency (1: ideal)" },
+	{ "volume", &EHA_DIM_VOLUME, offsetof(eha_supply_pump, volume), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "m^3", "supply volume between pump, relief valve and consumers" },
+	{ "p_open", &EHA_DIM_PRESSURE, offsetof(eha_supply_pump, p_open), 0, 0, INFINITY,
+	  EHA_P_REQUIRED | EHA_P_LO_OPEN, "Pa", "relief cracking pressure above the reservoir" },
+	{ "time_constant", &EHA_DIM_TIME, offsetof(eha_supply_pump, time_constant), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL | EHA_P_LO_OPEN, "s", "relief spool lag: its opening becomes a state (default: none, static; position servo example: 1 ms)" },
+	{ "k_cs", &EHA_DIM_LEAK, offsetof(eha_supply_pump, k_cs), 1e-8, 0, INFINITY,
+	  EHA_P_LO_OPEN, "m^3/(Pa s)", "relief pressure-flow gradient at p_rating, spring alone" },
+	{ "k_cf", &EHA_DIM_LEAK, offsetof(eha_supply_pump, k_cf), 1e-8, 0, INFINITY,
+	  EHA_P_LO_OPEN, "m^3/(Pa s)", "relief pressure-flow gradient at p_rating, flow force alone" },
+	{ "p_rating", &EHA_DIM_PRESSURE, offsetof(eha_supply_pump, p_rating), 7e6, 0, INFINITY,
+	  EHA_P_LO_OPEN, "Pa", "pressure drop at which k_cs and k_cf are stated (70 bar, ISO 10770-1)" },
+	{ "p_initial", &EHA_DIM_PRESSURE, offsetof(eha_supply_pump, p_initial), 0, 0, INFINITY,
+	  EHA_P_OPTIONAL, "Pa", "initial supply pressure above the reservoir (default: the steady pressure with no demand)" },
+};
+
+const eha_component_desc eha_supply_pump_desc = {
+	.name = "supply.pump",
+	.family = "supply",
+	.doc = "fixed pump with leakage into a supply volume, held by a relief valve with a spool lag and an orifice law",
+	.params = pump_supply_params,
+	.nparams = EHA_NPARAMS(pump_supply_params),
+	.size = sizeof(eha_supply_pump),
+	.check = NULL,
+	.ops = &eha_supply_pump_ops,
+};
+
+static double pump_nominal(const void *supply)
+{
+	return ((const eha_supply_pump *)supply)->p_open;
+}
+
+static double pump_volume(const void *supply)
+{
+	return ((const eha_supply_pump *)supply)->volume;
+}
+
+static void pump_eval(const void *supply, const eha_supply_env *env, double ps_state, double xr, double pp,
+                      double q_out, eha_supply_point *o)
+{
+	const eha_supply_pump *s = supply;
+	const double pr = env->p_res, dp = ps_state - pr, qd = eha_supply_pump_displaced(s);
+	memset(o, 0, sizeof *o);
+	o->ps = ps_state;
+	o->q_line = line_flow(env, o->ps, pp, q_out);
+	o->q_leak = s->leakage * dp;
+	o->q_pump = qd - o->q_leak;
+	o->relief_target = eha_supply_pump_opening(s, dp);
+	double K = isnan(s->time_constant) ? o->relief_target : xr;
+	if (!isnan(s->time_constant))
+		o->drelief = (o->relief_target - xr) / s->time_constant;
+	o->q_relief = eha_supply_pump_relief_flow(K, dp);
+	o->p_in = qd * dp / s->efficiency;
+	o->loss_leak = dp * o->q_leak;
+	o->loss_pump = o->p_in - dp * qd;
+	o->loss_relief = dp * o->q_relief;
+	o->dps = eha_supply_volume_dpdt(env->beta, env->volume, o->q_pump, o->q_relief, o->q_line);
+}
+
+static double pump_rest(const void *supply, const eha_supply_env *env, double q, double pp)
+{
+	const eha_supply_pump *s = supply;
+	return env->p_res + (isnan(s->p_initial) ? eha_supply_pump_steady(s, q) : s->p_initial);
+}
+
+static double pump_initial(const void *supply, const eha_supply_env *env)
+{
+	return pump_rest(supply, env, 0.0, NAN);
+}
+
+/* the opening's scale: what passes the displaced flow at the cracking pressure */
+static int pump_relief_state(const void *supply, double *nominal)
+{
+	const eha_supply_pump *s = supply;
+	*nominal = eha_supply_pump_displaced(s) / sqrt(s->p_open);
+	return !isnan(s->time_constant);
+}
+
+static int pump_leaks(const void *supply)
+{
+	return ((const eha_supply_pump *)supply)->leakage > 0.0;
+}
+
+const eha_supply_ops eha_supply_pump_ops = {
+	&eha_supply_pump_desc, 1, 1, pump_nominal, pump_volume, pump_eval, pump_initial, pump_rest,
+	pump_relief_state, pump_leaks
 };

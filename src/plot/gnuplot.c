@@ -16,6 +16,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "plot/outfile.h"
@@ -101,7 +102,8 @@ static int has_ext(const char *path, const char *ext)
 /*
 ** Terminal and output.  The file name gets "./" when it is relative:
 ** gnuplot opens a pipe for a name starting with '|' and expands a leading
-** '~', and neither may happen to a file we named.
+** '~', and neither may happen to a file we named.  out "" (a real run): no
+** file name at all, gnuplot writes to its standard output.
 */
 static int gp_terminal(FILE *f, const eha_plot *p, const char *out, eha_err *err)
 {
@@ -128,6 +130,11 @@ static int gp_terminal(FILE *f, const eha_plot *p, const char *out, eha_err *err
 		fprintf(f, "set terminal dumb size 100,%d\n", 40 * p->npanels);
 	else
 		return eha_err_set(err, "plot output '%s': unknown file type (use .png, .svg or .txt)", kind);
+	if (out[0] == '\0') {
+		/* eha_plot_run: the output is gnuplot's stdout, the temporary file */
+		fputs("set output\n", f);
+		return 0;
+	}
 	if (strlen(out) >= sizeof path - 2)
 		return eha_err_set(err, "plot output '%.200s...': path too long", out);
 	snprintf(path, sizeof path, "%s%s", out[0] == '/' ? "" : "./", out);
@@ -556,22 +563,21 @@ static void child_fd(int from, int to)
 ** through a close-on-exec pipe as the errno, so "not found" is told apart
 ** from gnuplot exiting with 127.
 */
-static void gp_child(const char *prog, int persist, int in, int errw, int exw, int to_null)
+static void gp_child(const char *prog, int persist, int in, int errw, int exw, int outfd)
 {
 	char *argv[3] = { (char *)prog, persist ? "-persist" : NULL, NULL };
 	struct sigaction sa;
 	int e;
 
+	/* its own process group: a timeout kills gnuplot and whatever it started */
+	setpgid(0, 0);
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = SIG_DFL;
 	sigaction(SIGPIPE, &sa, NULL);
 	child_fd(in, 0);
 	child_fd(errw, 2);
-	if (to_null) {
-		int dn = open("/dev/null", O_WRONLY);
-		if (dn >= 0)
-			child_fd(dn, 1);
-	}
+	if (outfd >= 0)
+		child_fd(outfd, 1);
 	execvp(prog, argv);
 	e = errno;
 	if (write(exw, &e, sizeof e) < 0)
@@ -595,35 +601,68 @@ static int gp_drain(int fd, char *cap, size_t capn, size_t *used)
 	return (got == 0 || errno != EAGAIN) ? -1 : 0;	/* -1: EOF or error */
 }
 
+/* the gnuplot being talked to (its process group), for eha_plot_kill_running */
+static volatile sig_atomic_t gp_running;
+
+void eha_plot_kill_running(void)
+{
+	pid_t pid = (pid_t)gp_running;
+	if (pid > 0)
+		kill(-pid, SIGKILL);
+}
+
+static double gp_now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /*
 ** Feed buf to gnuplot's stdin while draining its stderr into cap, so that a
 ** chatty gnuplot cannot block us on a full pipe (nor we it).  Once the
 ** stream is sent, stderr is read until EOF -- or until gnuplot itself has
 ** exited, because a -persist window process keeps stderr open for as long as
-** the window stays up.  Returns bytes sent; *status is gnuplot's.
+** the window stays up.  Every wait is at most 100 ms, so the deadline and
+** should_stop are seen however gnuplot behaves; past either, its process
+** group is killed (*stopped: 1 deadline, 2 should_stop).  Returns bytes
+** sent; *status is gnuplot's.
 */
 static size_t gp_talk(pid_t pid, int in, int errfd, const char *buf, size_t len,
-	char *cap, size_t capn, int *status)
+	char *cap, size_t capn, int *status, double deadline, const eha_plot_limits *lim, int *stopped)
 {
 	size_t off = 0, used = 0;
 	int reaped = 0;
 
+	*stopped = 0;
 	fcntl(in, F_SETFL, fcntl(in, F_GETFL) | O_NONBLOCK);
 	fcntl(errfd, F_SETFL, fcntl(errfd, F_GETFL) | O_NONBLOCK);
-	while ((in >= 0 || errfd >= 0) && !reaped) {
+	while (!reaped) {
 		struct pollfd pf[2];
-		int np = 0, ie = -1, r;
+		int np = 0, ii = -1, ie = -1, r, ms;
+		double left = deadline - gp_now();
 
-		if (in >= 0)
+		if (left <= 0.0) {
+			*stopped = 1;
+			break;
+		}
+		if (lim != NULL && lim->should_stop != NULL && lim->should_stop(lim->user)) {
+			*stopped = 2;
+			break;
+		}
+		ms = left < 0.1 ? (int)(left * 1000.0) + 1 : 100;
+		if (in >= 0) {
+			ii = np;
 			pf[np++] = (struct pollfd){ .fd = in, .events = POLLOUT };
+		}
 		if (errfd >= 0) {
 			ie = np;
 			pf[np++] = (struct pollfd){ .fd = errfd, .events = POLLIN };
 		}
-		r = poll(pf, np, in >= 0 ? -1 : 50);
+		r = poll(np > 0 ? pf : NULL, (nfds_t)np, ms);
 		if (r < 0 && errno != EINTR)
 			break;
-		if (in >= 0 && r > 0 && pf[0].revents) {
+		if (ii >= 0 && r > 0 && pf[ii].revents) {
 			ssize_t w = write(in, buf + off, len - off);
 			if (w > 0)
 				off += (size_t)w;
@@ -638,8 +677,15 @@ static size_t gp_talk(pid_t pid, int in, int errfd, const char *buf, size_t len,
 			close(errfd);
 			errfd = -1;
 		}
-		if (r == 0 && in < 0 && waitpid(pid, status, WNOHANG) == pid)
+		/* stderr drained first (it says why gnuplot failed), unless it stays open */
+		if (in < 0 && (errfd < 0 || r == 0) && waitpid(pid, status, WNOHANG) == pid)
 			reaped = 1;
+	}
+	if (!reaped) {
+		kill(-pid, SIGKILL);
+		kill(pid, SIGKILL);	/* if setpgid had not happened yet */
+		while (waitpid(pid, status, 0) < 0 && errno == EINTR)
+			;
 	}
 	if (in >= 0)
 		close(in);
@@ -648,40 +694,106 @@ static size_t gp_talk(pid_t pid, int in, int errfd, const char *buf, size_t len,
 		close(errfd);
 	}
 	cap[used] = '\0';
-	while (!reaped && waitpid(pid, status, 0) < 0 && errno == EINTR)
-		;
 	return off;
 }
 
+/* the limit in s: lim's, else $EHALAB_GNUPLOT_TIMEOUT, else the default; -1 on a bad variable */
+static double gp_timeout(const eha_plot_limits *lim, eha_err *err)
+{
+	const char *env = getenv("EHALAB_GNUPLOT_TIMEOUT");
+	char *end;
+	double t;
+
+	if (lim != NULL && lim->timeout > 0.0)
+		return lim->timeout;
+	if (env == NULL || env[0] == '\0')
+		return EHA_GNUPLOT_TIMEOUT;
+	t = strtod(env, &end);
+	if (end == env || *end != '\0' || !(t > 0.0) || !isfinite(t)) {
+		eha_err_set(err, "EHALAB_GNUPLOT_TIMEOUT='%.40s': give the seconds gnuplot may take (a number > 0)", env);
+		return -1.0;
+	}
+	return t;
+}
+
 /*
-** Output file: its temporary is created (exclusively) before gnuplot starts,
-** gnuplot writes into it, and it is renamed only after gnuplot exited 0 and
-** wrote something.  Every failure path ends in eha_outfile_abort.
+** Is what gnuplot wrote whole?  It exits 0 on a full disk (its fwrite
+** errors are not checked), so the file must end as its format ends: a PNG
+** starts with the signature and ends with the IEND chunk, an SVG with
+** </svg>; a text plot must not be empty.
 */
-int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err)
+static int gp_verify(int fd, const char *path, const char *line, eha_err *err)
+{
+	static const unsigned char sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
+	static const unsigned char iend[12] = { 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82 };
+	unsigned char head[8], tail[64];
+	struct stat st;
+	size_t nt;
+
+	if (fstat(fd, &st) != 0)
+		return eha_err_set(err, "plot '%s': %s", path, strerror(errno));
+	if (st.st_size == 0)
+		return eha_err_set(err, "gnuplot wrote nothing to '%s'%s%s", path, line[0] ? ": " : "", line);
+	nt = st.st_size < (off_t)sizeof tail ? (size_t)st.st_size : sizeof tail;
+	if (pread(fd, head, sizeof head, 0) < 0 || pread(fd, tail, nt, st.st_size - (off_t)nt) != (ssize_t)nt)
+		return eha_err_set(err, "plot '%s': cannot read back what gnuplot wrote: %s", path, strerror(errno));
+	if (has_ext(path, ".png")) {
+		if (st.st_size < 8 || memcmp(head, sig, sizeof sig) != 0)
+			return eha_err_set(err, "plot '%s': gnuplot exited 0 but wrote no PNG (%lld bytes without the "
+				"PNG signature)%s%s", path, (long long)st.st_size, line[0] ? ": " : "", line);
+		if (st.st_size < 8 + 12 || memcmp(tail + nt - sizeof iend, iend, sizeof iend) != 0)
+			return eha_err_set(err, "plot '%s': the PNG gnuplot wrote is incomplete (%lld bytes, no IEND "
+				"end chunk: a full disk or a file size limit?)%s%s", path, (long long)st.st_size,
+				line[0] ? ": " : "", line);
+	} else if (has_ext(path, ".svg")) {
+		while (nt > 0 && (tail[nt - 1] == '\n' || tail[nt - 1] == ' ' || tail[nt - 1] == '\r' || tail[nt - 1] == '\t'))
+			nt--;
+		if (nt < 6 || memcmp(tail + nt - 6, "</svg>", 6) != 0)
+			return eha_err_set(err, "plot '%s': the SVG gnuplot wrote is incomplete (%lld bytes, no closing "
+				"</svg>: a full disk or a file size limit?)%s%s", path, (long long)st.st_size,
+				line[0] ? ": " : "", line);
+	}
+	return 0;
+}
+
+/*
+** Output file: its temporary is created (exclusively, through the confined
+** walk of outfile.c) before gnuplot starts and becomes gnuplot's standard
+** output; it is renamed only after gnuplot exited 0 within its time and the
+** file is whole (gp_verify).  Every failure path ends in eha_outfile_abort,
+** which removes the temporary.
+*/
+int eha_plot_run_limited(const eha_plot *p, FILE *dump, const eha_plot_limits *lim, eha_err *err)
 {
 	eha_outfile o;
 	const char *prog = getenv("EHALAB_GNUPLOT");
 	char *buf = NULL, cap[4096], line[300];
 	int in[2] = { -1, -1 }, ep[2] = { -1, -1 }, ex[2] = { -1, -1 };
-	int status = -1, e = 0, rc = -1;	/* -1: never waited for (ECHILD) is a failure */
+	int status = -1, e = 0, rc = -1, stopped = 0;	/* -1: never waited for (ECHILD) is a failure */
 	size_t len, sent;
 	ssize_t n;
+	double timeout;
 	struct sigaction ign, old;
-	struct stat st;
 	pid_t pid;
 
 	if (dump != NULL)
 		return eha_plot_write(dump, p, NULL, err);
 	memset(&o, 0, sizeof o);
+	o.dirfd = -1;
 	if (prog == NULL || prog[0] == '\0')
 		prog = "gnuplot";
 	if (gp_check(p, err) != 0)
 		return -1;
+	if ((timeout = gp_timeout(lim, err)) < 0.0)
+		return -1;
 	if (p->output != NULL && eha_outfile_open(&o, p->output, err) != 0)
 		return -1;
-	if (gp_build(p, p->output ? o.tmp : NULL, &buf, &len, err) != 0)
+	if (gp_build(p, p->output ? "" : NULL, &buf, &len, err) != 0)
 		goto done;
+	if (o.fp != NULL && fflush(o.fp) != 0) {
+		eha_err_set(err, "cannot write '%s': %s", p->output, strerror(errno));
+		goto done;
+	}
 	if (cloexec_pipe(in) != 0 || cloexec_pipe(ep) != 0 || cloexec_pipe(ex) != 0) {
 		eha_err_set(err, "plot: cannot create a pipe: %s", strerror(errno));
 		goto done;
@@ -692,7 +804,8 @@ int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err)
 		goto done;
 	}
 	if (pid == 0)
-		gp_child(prog, p->output == NULL, in[0], ep[1], ex[1], p->output != NULL);
+		gp_child(prog, p->output == NULL, in[0], ep[1], ex[1], o.fp != NULL ? fileno(o.fp) : -1);
+	setpgid(pid, pid);	/* also here: the group exists before any kill, whoever runs first */
 	close(in[0]);
 	close(ep[1]);
 	close(ex[1]);
@@ -715,20 +828,30 @@ int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err)
 	memset(&ign, 0, sizeof ign);
 	ign.sa_handler = SIG_IGN;
 	sigaction(SIGPIPE, &ign, &old);
-	sent = gp_talk(pid, in[1], ep[0], buf, len, cap, sizeof cap, &status);
+	gp_running = (sig_atomic_t)pid;
+	sent = gp_talk(pid, in[1], ep[0], buf, len, cap, sizeof cap, &status, gp_now() + timeout, lim, &stopped);
+	gp_running = 0;
 	sigaction(SIGPIPE, &old, NULL);
 	in[1] = ep[0] = -1;	/* closed by gp_talk */
 
 	gp_first_line(cap, line, sizeof line);
-	if (WIFSIGNALED(status))
+	if (stopped == 1)
+		eha_err_set(err, "gnuplot did not finish within %g s and was killed%s%s (the limit: "
+			"EHALAB_GNUPLOT_TIMEOUT, default %g s)%s%s", timeout,
+			p->output ? "; nothing written to " : "", p->output ? p->output : "",
+			EHA_GNUPLOT_TIMEOUT, line[0] ? ": " : "", line);
+	else if (stopped == 2)
+		eha_err_set(err, "gnuplot was killed: the script was stopped (time limit or interrupt) while "
+			"gnuplot ran%s%s", p->output ? "; nothing written to " : "", p->output ? p->output : "");
+	else if (WIFSIGNALED(status))
 		eha_err_set(err, "gnuplot killed by signal %d%s%s", WTERMSIG(status), line[0] ? ": " : "", line);
 	else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
 		eha_err_set(err, "gnuplot failed (exit status %d)%s%s",
 			WIFEXITED(status) ? WEXITSTATUS(status) : -1, line[0] ? ": " : "", line);
 	else if (sent < len)
 		eha_err_set(err, "gnuplot stopped reading its commands%s%s", line[0] ? ": " : "", line);
-	else if (p->output != NULL && (stat(o.tmp, &st) != 0 || st.st_size == 0))
-		eha_err_set(err, "gnuplot wrote nothing to '%s'%s%s", p->output, line[0] ? ": " : "", line);
+	else if (p->output != NULL && gp_verify(fileno(o.fp), p->output, line, err) != 0)
+		;
 	else
 		rc = p->output != NULL ? eha_outfile_commit(&o, err) : 0;
 done:
@@ -743,4 +866,9 @@ done:
 	free(buf);
 	eha_outfile_abort(&o);
 	return rc;
+}
+
+int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err)
+{
+	return eha_plot_run_limited(p, dump, NULL, err);
 }

@@ -87,9 +87,33 @@ int eha_plot_write(FILE *f, const eha_plot *p, const char *output_path, eha_err 
 ** dump != NULL: write the stream there and start nothing (--plot-dump).
 ** Otherwise run gnuplot ($EHALAB_GNUPLOT, or "gnuplot" from PATH), feed it
 ** the stream, wait for it; a named output file appears atomically, and only
-** if gnuplot succeeded.  gnuplot's stderr never reaches the terminal: its
+** if gnuplot exited 0 and the file is whole: gnuplot writes it to its
+** standard output, which is the temporary file (outfile.h: created through
+** the confined walk, so gnuplot never opens a path of ours), and the file
+** must end as its format ends -- a PNG with its IEND chunk, an SVG with
+** </svg> -- since gnuplot exits 0 even when the disk filled up.  gnuplot's stderr never reaches the terminal: its
 ** first error line goes into err when it fails.
 */
 int eha_plot_run(const eha_plot *p, FILE *dump, eha_err *err);
+
+/*
+** How long gnuplot may take.  A gnuplot that does not finish (a hung
+** EHALAB_GNUPLOT, a stuck font lookup) is killed -- SIGKILL to its process
+** group, which it leads -- after timeout seconds (0: $EHALAB_GNUPLOT_TIMEOUT,
+** else EHA_GNUPLOT_TIMEOUT), or as soon as should_stop(user) says so (the
+** script's --time-limit, an interrupt); the temporary output is removed and
+** the message says which limit it was.
+*/
+#define EHA_GNUPLOT_TIMEOUT 60.0
+typedef struct eha_plot_limits {
+	double timeout;
+	int (*should_stop)(void *user);
+	void *user;
+} eha_plot_limits;
+/* kill the process group of a gnuplot running now, if any: async-signal-safe,
+   for a process that is about to end abruptly (SIGTERM) */
+void eha_plot_kill_running(void);
+/* eha_plot_run with limits (NULL: the default timeout only) */
+int eha_plot_run_limited(const eha_plot *p, FILE *dump, const eha_plot_limits *lim, eha_err *err);
 
 #endif

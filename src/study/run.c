@@ -201,16 +201,25 @@ static int cmp_double(const void *a, const void *b)
 ** thousands of points), and at every sample of a discrete controller.
 ** Returns the count, sorted and without duplicates, in *out (malloc'd).
 */
-static int stop_times(const eha_system *s, double duration, double **out)
+#define MAX_CONTROL_SAMPLES 2e7      /* as many as output samples (eha_run_check_opts) */
+
+static int stop_times(const eha_system *s, double duration, double **out, eha_err *err)
 {
 	int nc = s->command_fn ? 0 : eha_signal_breaks(&s->command, 0.0, duration, NULL, 0);
 	int nl = s->has_load && !s->load_fn ? eha_signal_breaks(&s->load, 0.0, duration, NULL, 0) : 0;
-	long ns = s->sample_fn && s->sample_period > 0.0 ? (long)floor(duration / s->sample_period + 1e-9) : 0;
+	/* the count in double first: 1e9 Hz over 10 s is 1e10 samples, an 80 GB
+	   list outside --memory-limit, and past any int */
+	double nsd = s->sample_fn && s->sample_period > 0.0 ? floor(duration / s->sample_period + 1e-9) : 0.0;
+	if (!(nsd <= MAX_CONTROL_SAMPLES))
+		return eha_err_set(err, "control.lua: sample_rate = %g Hz over a %g s run is %.4g controller samples; at "
+		                   "most %g per run (accepted: sample_rate <= %g Hz for this duration)", 1.0 / s->sample_period,
+		                   duration, nsd, MAX_CONTROL_SAMPLES, MAX_CONTROL_SAMPLES / duration), -2;
+	long ns = (long)nsd;
 	size_t n = (size_t)nc + (size_t)nl + (size_t)ns;
 	double *t = malloc(sizeof(double) * (n > 0 ? n : 1));
 	if (t == NULL)
 		return -1;
-	int k = 0;
+	long k = 0;
 	if (nc)
 		k += eha_signal_breaks(&s->command, 0.0, duration, t, nc);
 	if (nl)
@@ -218,8 +227,8 @@ static int stop_times(const eha_system *s, double duration, double **out)
 	for (long j = 1; j <= ns; j++)
 		t[k++] = (double)j * s->sample_period;
 	qsort(t, (size_t)k, sizeof(double), cmp_double);
-	int m = 0;
-	for (int j = 0; j < k; j++)
+	int m = 0;      /* at most 2e7 + the signals' breaks: an int */
+	for (long j = 0; j < k; j++)
 		if (m == 0 || t[j] > t[m - 1] * (1 + 1e-12))
 			t[m++] = t[j];
 	*out = t;
@@ -251,6 +260,7 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	if (r->data == NULL || r->cap < nout)
 		return eha_err_set(err, "run: result buffer too small (%d samples, %d needed)", r->cap, nout);
 	s->stop_reason[0] = '\0';
+	s->refused[0] = '\0';
 	if (cls->initial(s, y0, err) < 0)
 		return -1;
 	memcpy(y, y0, sizeof(double) * (size_t)cls->nstates);
@@ -270,9 +280,11 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 		tout[k] = k * o->dt_out;
 	tout[nout - 1] = fmin(tout[nout - 1], o->duration);
 	double *tstops = NULL;
-	int nstops = stop_times(s, o->duration, &tstops);
+	int nstops = stop_times(s, o->duration, &tstops, err);
 	if (nstops < 0) {
 		free(tout);
+		if (nstops == -2)
+			return -1;           /* r->status is EHA_ODE_BADINPUT: raised as a usage error */
 		return eha_err_set(err, "run: out of memory for the stop times");
 	}
 
@@ -307,6 +319,9 @@ int eha_run(eha_system *s, const eha_run_opts *o, eha_result *r, eha_err *err)
 	if (r->status != EHA_ODE_OK) {
 		if (s->stop_reason[0])     /* the model said why it stopped */
 			snprintf(r->message, sizeof r->message, "%.16s: %.360s: %.127s", cls->architecture, e.msg, s->stop_reason);
+		else if (s->refused[0])    /* the last trial state the model refused, and why */
+			snprintf(r->message, sizeof r->message, "%.16s: %.360s: the model refused the state: %.127s", cls->architecture,
+			         e.msg, s->refused);
 		else
 			snprintf(r->message, sizeof r->message, "%s: %s", cls->architecture, e.msg);
 		eha_err_set(err, "%s", r->message);

@@ -273,6 +273,13 @@ int eha_sweep_init(eha_sweep *s, eha_err *err)
 		return eha_err_set(err, "sweep: samples = %ld is not used: %s", s->samples,
 		                   s->design == EHA_SWEEP_LIST ? "design 'list' runs the values given (n is their length)"
 		                   : "no parameter of design 'grid' has a range without values");
+	/* n <= EHA_SWEEP_MAX_RUNS, but times the parameters and the runs'
+	   records it is gigabytes, checked before any of it is allocated */
+	double need = (double)n * ((double)s->np * sizeof(double) + sizeof(eha_sweep_run) + sizeof(long));
+	if (s->max_bytes > 0 && need > (double)s->max_bytes)
+		return eha_err_set(err, "sweep: %ld runs of %d parameters need %.0f MiB, more than the %.0f MiB "
+		                   "--memory-limit leaves (fewer samples or parameters, or a larger --memory-limit)",
+		                   n, s->np, need / 1048576.0, (double)s->max_bytes / 1048576.0);
 	free(s->x);
 	s->n = n;
 	s->x = malloc(sizeof *s->x * (size_t)n * (size_t)s->np);

@@ -101,6 +101,10 @@ typedef struct eha_sweep {
 	eha_sweep_param *p;
 	long samples;        /* 0: not given */
 	uint64_t seed;
+	/* bytes the design may take (x, the runs, the permutations); 0: no
+	   bound.  The binding passes what --memory-limit leaves: the design
+	   is C memory the Lua allocator does not see (issue 12) */
+	size_t max_bytes;
 	/* eha_sweep_init */
 	long n;              /* runs of the design */
 	double *x;           /* n * np: x[(i-1) np + p], SI */

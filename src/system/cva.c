@@ -5,20 +5,24 @@
 **   x, v          rod position and velocity
 **   p_A, p_B      chamber pressures (chamber + dead volume + valve passages)
 **   p_P, p_T      valve port P and port T node pressures
-**   p_S           supply outlet pressure (supply.relief; supply.compensated
-**                 with a volume)
+**   p_S           supply outlet pressure (supply.relief, supply.pump;
+**                 supply.compensated with a volume)
+**   K_r           relief valve opening (supply.pump with a spool lag)
 **   x_v, x_vd     spool position and, for a second-order spool, its rate
 **   z             LuGre bristle deflection
 **   xi            integral of the position error
-** and each actuator keeps the states its components have (eha_layout).
+** and each actuator keeps the states its components have (eha_layout):
+** without a pressure line p_P is p_S (or the constant supply's pressure),
+** without a return line p_T is the reservoir's.
 **
 ** Flows, each computed once and used by the node equations and the ledger:
-**   q_line   = eha_line_flow(p_S - p_P)       pressure line, supply -> P
-**   q_return = eha_line_flow(p_T - p_res)     return line, T -> reservoir
+**   q_line   = eha_line_flow(p_S - p_P)       pressure line, supply -> P (none: q_P)
+**   q_return = eha_line_flow(p_T - p_res)     return line, T -> reservoir (none: q_T)
 **   valve    q_P, q_T, q_A, q_B per model (servovalve.h), edge losses
 **   cylinder q_cl = C_ip (p_A - p_B), q_e = C_ep p
 **   dp_P/dt = beta/V_P (q_line - q_P),  dp_T/dt = beta/V_T (q_T - q_return)
 **   dp_S/dt = beta/V_S (q_pump - q_relief - q_line)
+**   dK_r/dt = (K_s(p_S) - K_r) / tau              supply.pump's relief lag
 **
 ** Why the line flow is the inverse of the loss law rather than a state: the
 ** lines of Yang's rig (10 m of 10 and 16 mm tube) have a flow time constant
@@ -42,7 +46,7 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { X, V, PA, PB, PP, PT, PS, XV, XVD, Z, XI, RIG, NFULL = RIG + EHA_RIG_NSTATES };
+enum { X, V, PA, PB, PP, PT, PS, XR, XV, XVD, Z, XI, RIG, NFULL = RIG + EHA_RIG_NSTATES };
 
 static const eha_channel states[NFULL] = {
 	[X] = { "x", "m", "rod position" },
@@ -52,6 +56,7 @@ static const eha_channel states[NFULL] = {
 	[PP] = { "p_P", "Pa", "pressure at the servo valve's port P" },
 	[PT] = { "p_T", "Pa", "pressure at the servo valve's port T" },
 	[PS] = { "p_S", "Pa", "supply pressure (a supply with a volume)" },
+	[XR] = { "relief_opening", "m^3/(s Pa^0.5)", "supply relief valve opening, its flow per sqrt(Pa) (a relief with a lag)" },
 	[XV] = { "x_spool", "m", "spool position" },
 	[XVD] = { "x_spool_rate", "m/s", "spool velocity (second-order spool)" },
 	[Z] = { "z", "m", "LuGre bristle deflection" },
@@ -60,7 +65,7 @@ static const eha_channel states[NFULL] = {
 };
 
 enum { O_XREF, O_X, O_V, O_PA, O_PB, O_DP, O_PS, O_PP, O_PT, O_UCTRL, O_QDEM, O_UVALVE, O_XSPOOL,
-       O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
+       O_XSPOOLCMD, O_QLINE, O_QRETURN, O_QPUMP, O_QRELIEF, O_QPLEAK, O_XR, O_QVA, O_QVB, O_QVLEAK, O_QCLEAK, O_QEXT,
        O_FFRIC, O_FLOAD, O_FEXT, O_FDAMP, O_FSTOP, O_PYANG, O_Z, O_XI, O_GASA, O_GASB, O_GASP, O_GAST, O_GASS, O_RIG,
        NOUT = O_RIG + EHA_ROD_RIG_NCHANNELS };
 
@@ -83,6 +88,8 @@ static const eha_channel outputs[NOUT] = {
 	[O_QRETURN] = { "q_return", "m^3/s", "return line flow, port T to the reservoir" },
 	[O_QPUMP] = { "q_pump", "m^3/s", "flow delivered by the supply pump" },
 	[O_QRELIEF] = { "q_relief", "m^3/s", "flow through the supply relief valve" },
+	[O_QPLEAK] = { "q_pump_leak", "m^3/s", "supply pump leakage back to the reservoir (supply.pump)" },
+	[O_XR] = { "relief_opening", "m^3/(s Pa^0.5)", "supply relief valve opening q_relief / sqrt(dp) (supply.pump)" },
 	[O_QVA] = { "q_valve_A", "m^3/s", "valve flow into port A (Yang's q_L when > 0)" },
 	[O_QVB] = { "q_valve_B", "m^3/s", "valve flow into port B" },
 	[O_QVLEAK] = { "q_valve_leak", "m^3/s", "clearance leakage part of the flow from port P" },
@@ -100,7 +107,7 @@ static const eha_channel outputs[NOUT] = {
 	[O_RIG] = EHA_ROD_RIG_CHANNELS,    /* O_RIG .. */
 };
 
-enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEAK, P_CLEAK, P_CEXT,
+enum { P_SUP, P_RES, P_LOAD, P_PUMP, P_PLEAK, P_RELIEF, P_PLINE, P_RLINE, P_THROT, P_VLEAK, P_CLEAK, P_CEXT,
        P_FRIC, P_DAMP, P_STOPD, P_KIN, P_HYD, P_GAS, P_BRISTLE, P_STOPK, NPOWER };
 
 static const eha_power_term terms[NPOWER] = {
@@ -108,6 +115,7 @@ static const eha_power_term terms[NPOWER] = {
 	[P_RES] = { "reservoir", EHA_PW_INPUT, EHA_STAGE_LINES, "reservoir pressure times the net flow drawn from it" },
 	[P_LOAD] = EHA_ROD_TERM_LOAD("rod output power F_load v"),
 	[P_PUMP] = { "supply_pump", EHA_PW_LOSS, EHA_STAGE_LINES, "supply pump loss: shaft power minus dp q_pump (efficiency, leakage)" },
+	[P_PLEAK] = { "supply_pump_leakage", EHA_PW_LOSS, EHA_STAGE_LINES, "supply pump leakage dp q_leak (supply.pump)" },
 	[P_RELIEF] = { "supply_relief", EHA_PW_LOSS, EHA_STAGE_LINES, "throttling in the supply relief valve" },
 	[P_PLINE] = { "pressure_line", EHA_PW_LOSS, EHA_STAGE_LINES, "pressure line loss (Yang eq 8)" },
 	[P_RLINE] = { "return_line", EHA_PW_LOSS, EHA_STAGE_LINES, "return line loss (Yang eq 9)" },
@@ -155,12 +163,12 @@ static void compress(const eha_cva *a, const double *full, double *y)
 
 static double pline_dp(const eha_cva *a, double q)
 {
-	return eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, q, NULL);
+	return a->direct_p ? 0.0 : eha_line_dp(&a->pressure_line, a->nu, a->fluid.density, q, NULL);
 }
 
 static double rline_dp(const eha_cva *a, double q)
 {
-	return eha_line_dp(&a->return_line, a->nu, a->fluid.density, q, NULL);
+	return a->direct_t ? 0.0 : eha_line_dp(&a->return_line, a->nu, a->fluid.density, q, NULL);
 }
 
 /* ------------------------------------------------------------ the supply */
@@ -168,7 +176,7 @@ static double rline_dp(const eha_cva *a, double q)
 /* what surrounds the supply: the pressure line, the oil, the reservoir, V_S */
 static void supply_env(const eha_cva *a, eha_supply_env *env)
 {
-	env->line = &a->pressure_line;
+	env->line = a->direct_p ? NULL : &a->pressure_line;
 	env->nu = a->nu;
 	env->rho = a->fluid.density;
 	env->beta = a->fluid.bulk_modulus;
@@ -176,11 +184,35 @@ static void supply_env(const eha_cva *a, eha_supply_env *env)
 	env->volume = a->vol_s;
 }
 
-static void supply_eval(const eha_cva *a, double ps_state, double pp, eha_supply_point *o)
+/* pp: port P at the line's end; without a line the consumers draw q_out at the outlet */
+static void supply_eval(const eha_cva *a, double ps_state, double xr, double pp, double q_out, eha_supply_point *o)
 {
 	eha_supply_env env;
 	supply_env(a, &env);
-	a->supply_ops->eval(supply_struct(a), &env, ps_state, pp, o);
+	a->supply_ops->eval(supply_struct(a), &env, ps_state, xr, pp, q_out, o);
+}
+
+/* the supply's outlet pressure: its state, or a constant supply's own (a
+   direct connection to a static characteristic is refused at init) */
+static double supply_outlet(const eha_cva *a, double ps_state)
+{
+	if (has_supply_state(a))
+		return ps_state;
+	eha_supply_env env;
+	supply_env(a, &env);
+	return a->supply_ops->initial(supply_struct(a), &env);
+}
+
+/* the port pressures the valve sees: the node states, or the supply's outlet
+   and the reservoir where a line is absent */
+static double port_p(const eha_cva *a, const double *Y)
+{
+	return a->direct_p ? supply_outlet(a, Y[PS]) : Y[PP];
+}
+
+static double port_t(const eha_cva *a, const double *Y)
+{
+	return a->direct_t ? a->res.pressure : Y[PT];
 }
 
 /* ------------------------------------------------------------ the valve */
@@ -215,8 +247,19 @@ static void cva_tolerances(const eha_system *s, double *nominal)
 	/* nominal sizes: times rtol (1e-6 by default) they are the absolute tolerances */
 	full[X] = 0.1 * stroke;         /* 12 nm on Yang's 120 mm stroke at 1e-6 */
 	full[V] = 1.0;                  /* m/s */
-	full[PA] = full[PB] = 1e7;      /* Pa: 10 Pa at 1e-6, < 1e-6 of a 28 MPa supply */
-	full[PP] = full[PT] = full[PS] = 1e7;
+	/*
+	** The chambers at the width of the cavitation band p_rel - p_vap (100 kPa
+	** by default; fluid.h): a chamber that cavitates changes its stiffness a
+	** thousandfold within it, and its gas collapses over a few kPa.  On 1e7 Pa
+	** (1 kPa of absolute error at rtol 1e-4) a loose step missed the
+	** collapse of the benchmark's chamber A (examples/position_servo.lua) and
+	** ran it to the floor with as much vapour as 120 chambers; on the band a
+	** looser tolerance only costs accuracy.  Above the band the relative
+	** part rules: a chamber at 14 MPa is held to rtol 14 MPa either way.
+	*/
+	full[PA] = full[PB] = fmin(1e7, a->fluid.gas_release - a->fluid.vapour);
+	full[PP] = full[PT] = full[PS] = 1e7;   /* Pa: 10 Pa at 1e-6, < 1e-6 of a 28 MPa supply */
+	a->supply_ops->relief_state(supply_struct(a), &full[XR]);   /* its flow at the cracking pressure */
 	full[XV] = 0.1 * xs;            /* of the spool stroke */
 	full[XVD] = 100.0 * xs;         /* 1/s times the stroke */
 	full[Z] = 1e-4;                 /* m: bristles deflect ~1e-4 m */
@@ -250,6 +293,39 @@ static int cva_velocity_command(const eha_system *s, double v, double f, double 
 	return 0;
 }
 
+/*
+** A stated start (base.has_start_p, act:run{ start = { pressure = ... } }):
+** no equilibrium, a circuit switched on.  Every pressure node at start_p,
+** the rod at rest at full[X], the spool centred and still, the relief at
+** the opening start_p asks for (closed below its cracking pressure), the
+** controller's integral at zero.  full[] holds the position; the rest is
+** filled here and compressed into y.
+*/
+static int start_stated(eha_cva *a, double *full, double *y, eha_err *err)
+{
+	eha_system *s = &a->base;
+	const double p = s->start_p, floor = a->fluid.vapour - a->fluid.ambient;
+	if (!(p > floor) || !isfinite(p))
+		return eha_err_set(err, "%s: start pressure %g Pa is out of range (accepted: above the vapour pressure, "
+		                   "> %g Pa gauge)", a->cls.architecture, p, floor);
+	full[V] = full[XV] = full[XVD] = full[Z] = full[XI] = 0.0;
+	full[PA] = full[PB] = full[PP] = full[PT] = full[PS] = p;
+	eha_supply_point ss;
+	supply_eval(a, p, 0.0, p, 0.0, &ss);
+	full[XR] = ss.relief_target;
+	double f_ext = eha_system_load(s, 0.0, full[X], 0.0);
+	if (s->fn_failed)
+		return eha_err_set(err, "%s: the load function failed at t = 0 s", a->cls.architecture);
+	if (a->rod.has_rig)
+		eha_rig_rest(&a->rod.rig, f_ext, &full[RIG]);
+	eha_rod_reset(&a->rod);
+	s->u_hold = 0.0;
+	compress(a, full, y);
+	if (eha_system_sample(s, 0.0, y, 1) < 0)
+		return eha_err_set(err, "%s: the controller function failed at t = 0 s", a->cls.architecture);
+	return 0;
+}
+
 static int cva_initial(eha_system *s, double *y, eha_err *err)
 {
 	eha_cva *a = (eha_cva *)s;
@@ -262,6 +338,8 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	if (eha_system_rest(s, a->rod.cyl.x_min, a->rod.cyl.x_max, &x0, &f_ext, err) < 0)
 		return -1;
 	full[X] = x0;
+	if (s->has_start_p)
+		return start_stated(a, full, y, err);
 	/*
 	** At rest under the load: the chambers carry it, and the spool sits just
 	** off centre so that the valve feeds the cylinder's leakage exactly
@@ -313,7 +391,7 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 		}
 		valve_eval(a, xv, pp, pt, pa, pb, &vf);
 		ps = a->supply_ops->rest(supply_struct(a), &env, vf.q_p, pp);
-		pp = ps - pline_dp(a, vf.q_p);
+		pp = ps - pline_dp(a, vf.q_p);   /* = ps without a line */
 		pt = pr + rline_dp(a, vf.q_t);
 	}
 	/* a chamber the valve would have to hold below the vapour pressure, or
@@ -345,6 +423,9 @@ static int cva_initial(eha_system *s, double *y, eha_err *err)
 	full[PP] = pp;
 	full[PT] = pt;
 	full[PS] = ps;
+	eha_supply_point ss;             /* a lagging relief at the opening its rest pressure asks for */
+	supply_eval(a, ps, 0.0, pp, 0.0, &ss);
+	full[XR] = ss.relief_target;
 	if (a->rod.has_rig)            /* the rig at rest holding its command, the load the chambers carry */
 		eha_rig_rest(&a->rod.rig, f_ext, &full[RIG]);
 	eha_rod_reset(&a->rod);
@@ -360,7 +441,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	eha_cva *a = (eha_cva *)s;
 	double Y[NFULL], D_[NFULL] = { 0 };
 	expand(a, y, Y);
-	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], pp = Y[PP], pt = Y[PT];
+	const double x = Y[X], v = Y[V], pa = Y[PA], pb = Y[PB], pp = port_p(a, Y), pt = port_t(a, Y);
 	const double AA = a->rod.cyl.area, AB = a->rod.cyl.area_b, beta = a->fluid.bulk_modulus, pr = a->res.pressure;
 	const double dp = pa - pb;
 	const eha_spool *sp = spool_of(a);
@@ -387,11 +468,11 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	double xv = eha_spool_position(sp, uv, &Y[XV]);
 
 	/* flows (m^3/s) */
-	eha_supply_point ss;
-	supply_eval(a, Y[PS], pp, &ss);
-	double q_ret = eha_line_flow(&a->return_line, a->nu, a->fluid.density, pt - pr);
 	eha_servovalve_flows vf;
 	valve_eval(a, xv, pp, pt, pa, pb, &vf);
+	eha_supply_point ss;
+	supply_eval(a, Y[PS], Y[XR], pp, vf.q_p, &ss);
+	double q_ret = a->direct_t ? vf.q_t : eha_line_flow(&a->return_line, a->nu, a->fluid.density, pt - pr);
 	double qe_a = a->rod.cyl.external_leakage * pa, qe_b = a->rod.cyl.external_leakage * pb;
 	double q_cl = a->rod.cyl.leakage * dp;
 	double q_a = vf.q_a - q_cl - qe_a;
@@ -420,13 +501,26 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 	   V (1/beta + C) dp/dt = net inflow at every node */
 	double gas[5], comp[5];
 	const double pnode[5] = { pa, pb, pp, pt, ss.ps };
+	if (out == NULL && pw == NULL) {    /* a trial state below the vapour pressure is refused (fluid.h) */
+		static const char *const node_name[5] = { "chamber A", "chamber B", "port P", "port T", "the supply" };
+		for (int k = 0; k < 5; k++)
+			if (eha_fluid_below_vapour(&a->fluid, pnode[k])) {
+				snprintf(s->refused, sizeof s->refused, "%s below the vapour pressure (%.4g MPa absolute) at t = %.9g s",
+				         node_name[k], (pnode[k] + a->fluid.ambient) * 1e-6, t);
+				return 1;
+			}
+		s->refused[0] = '\0';
+	}
 	for (int k = 0; k < 5; k++)
 		comp[k] = eha_fluid_gas_compliance(&a->fluid, pnode[k], &gas[k]);
 	D_[PA] = (q_a - AA * v) / (va * (1.0 / beta + comp[0]));
 	D_[PB] = (q_b + AB * v) / (vb * (1.0 / beta + comp[1]));
-	D_[PP] = (ss.q_line - vf.q_p) / (a->vol_p * (1.0 / beta + comp[2]));
-	D_[PT] = (vf.q_t - q_ret) / (a->vol_t * (1.0 / beta + comp[3]));
+	if (!a->direct_p)
+		D_[PP] = (ss.q_line - vf.q_p) / (a->vol_p * (1.0 / beta + comp[2]));
+	if (!a->direct_t)
+		D_[PT] = (vf.q_t - q_ret) / (a->vol_t * (1.0 / beta + comp[3]));
 	D_[PS] = ss.dps / (1.0 + beta * comp[4]);     /* ss.dps = beta/V_S (net inflow) */
+	D_[XR] = ss.drelief;
 	D_[Z] = rf.zd;
 	D_[XI] = windup ? 0.0 : eha_pid_error(&a->ctrl, e);
 	compress(a, D_, ydot);
@@ -441,6 +535,7 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[P_SUP] = ss.p_in;
 		full[P_RES] = pr * (ss.q_pump - ss.q_relief - q_ret);
 		full[P_PUMP] = ss.loss_pump;
+		full[P_PLEAK] = ss.loss_leak;
 		full[P_RELIEF] = ss.loss_relief;
 		full[P_PLINE] = (ss.ps - pp) * ss.q_line;
 		full[P_RLINE] = (pt - pr) * q_ret;
@@ -476,6 +571,8 @@ static int cva_eval(eha_system *s, double t, const double *y, double *ydot, doub
 		full[O_QRETURN] = q_ret;
 		full[O_QPUMP] = ss.q_pump;
 		full[O_QRELIEF] = ss.q_relief;
+		full[O_QPLEAK] = ss.q_leak;
+		full[O_XR] = Y[XR];
 		full[O_QVA] = vf.q_a;
 		full[O_QVB] = vf.q_b;
 		full[O_QVLEAK] = vf.q_leak;
@@ -539,8 +636,8 @@ static const void *cva_component(const eha_system *s, const char *slot, const eh
 		{ "load", &eha_load_desc, &a->rod.load },
 		{ "fluid", &eha_fluid_desc, &a->fluid },
 		{ "viscosity", &eha_viscosity_desc, &a->viscosity },
-		{ "pressure_line", &eha_line_desc, &a->pressure_line },
-		{ "return_line", &eha_line_desc, &a->return_line },
+		{ "pressure_line", a->direct_p ? NULL : &eha_line_desc, &a->pressure_line },
+		{ "return_line", a->direct_t ? NULL : &eha_line_desc, &a->return_line },
 		{ "rig", a->rod.has_rig ? &eha_rig_desc : NULL, &a->rod.rig },
 	};
 	for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
@@ -579,7 +676,7 @@ static int cva_modes(eha_system *s, const double *y, int hold, char *buf, size_t
 	eha_modes_init(&t, buf, n);
 	eha_rod_modes(&a->rod, Y[V], hold, &t);
 	eha_supply_point ss;
-	supply_eval(a, Y[PS], Y[PP], &ss);
+	supply_eval(a, Y[PS], Y[XR], port_p(a, Y), 0.0, &ss);
 	if (a->supply_ops->has_relief)
 		eha_modes_add(&t, "supply relief valve: %s", ss.q_relief > 0.0 ? "open" : "closed");
 	double q_dem, u = NAN, uv = eha_system_command(s, 0.0);
@@ -593,7 +690,7 @@ static int cva_modes(eha_system *s, const double *y, int hold, char *buf, size_t
 	}
 	double xv = eha_spool_position(sp, uv, &Y[XV]);
 	eha_modes_add(&t, "spool: %s", fabs(xv) >= sp->stroke ? "at its stroke (no gain through it)" : "within its stroke");
-	const double pnode[5] = { Y[PA], Y[PB], Y[PP], Y[PT], ss.ps };
+	const double pnode[5] = { Y[PA], Y[PB], port_p(a, Y), port_t(a, Y), ss.ps };
 	const char *const node[5] = { "A", "B", "P", "T", "S" };
 	char gas[160] = "";
 	size_t k = 0;
@@ -630,15 +727,22 @@ static int check_combination(eha_cva *a, eha_err *err)
 {
 	if (check_part("reservoir", &eha_reservoir_desc, &a->res, err) < 0 ||
 	    check_part("fluid", &eha_fluid_desc, &a->fluid, err) < 0 ||
-	    check_part("pressure_line", &eha_line_desc, &a->pressure_line, err) < 0 ||
-	    check_part("return_line", &eha_line_desc, &a->return_line, err) < 0)
+	    (!a->direct_p && check_part("pressure_line", &eha_line_desc, &a->pressure_line, err) < 0) ||
+	    (!a->direct_t && check_part("return_line", &eha_line_desc, &a->return_line, err) < 0))
 		return -1;
 	/* the supply's and the valve's own checks on the struct their union holds, then the valve's
 	   needs of the assembly */
 	if (a->supply_ops == NULL)
-		return eha_err_set(err, "cva: parameter 'supply' is required: supply.constant, supply.compensated or supply.relief");
+		return eha_err_set(err, "cva: parameter 'supply' is required: supply.constant, supply.compensated, supply.relief "
+		                   "or supply.pump");
 	if (check_part("supply (pressures above the reservoir's)", a->supply_ops->desc, &a->sup_const, err) < 0)
 		return -1;
+	/* a pump on a static characteristic has no pressure of its own at port P:
+	   p(q) of the pump and q(p) of the valve would be an algebraic loop */
+	if (a->direct_p && a->supply_ops->has_pump && !(a->supply_ops->volume(supply_struct(a)) > 0.0))
+		return eha_err_set(err, "cva: pressure_line = false joins port P to the supply's outlet; %s needs a 'volume' "
+		                   "there (its static characteristic and the valve's flow would form an algebraic loop), "
+		                   "or give a pressure line", a->supply_kind->name);
 	a->p_nominal = a->supply_ops->nominal(supply_struct(a));
 	if (a->valve_ops == NULL)
 		return eha_err_set(err, "cva: parameter 'valve' is required: servovalve.linear or servovalve.orifice");
@@ -677,17 +781,23 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	if (check_combination(a, err) < 0)
 		return -1;
 	/* the port nodes: each line's volume split between its ends (pi-section) */
-	a->vol_p = a->port_volume + 0.5 * eha_line_volume(&a->pressure_line);
-	a->vol_t = a->port_volume + 0.5 * eha_line_volume(&a->return_line);
-	/* a supply volume takes the supply's half of the pressure line */
+	a->vol_p = a->direct_p ? 0.0 : a->port_volume + 0.5 * eha_line_volume(&a->pressure_line);
+	a->vol_t = a->direct_t ? 0.0 : a->port_volume + 0.5 * eha_line_volume(&a->return_line);
+	/* a supply volume takes the supply's half of the pressure line, or port
+	   P's passage when there is no line (port T's joins the reservoir) */
 	double v_supply = a->supply_ops->volume(supply_struct(a));
-	a->vol_s = v_supply > 0.0 ? v_supply + 0.5 * eha_line_volume(&a->pressure_line) : 0.0;
+	double v_join = a->direct_p ? a->port_volume : 0.5 * eha_line_volume(&a->pressure_line);
+	a->vol_s = v_supply > 0.0 ? v_supply + v_join : 0.0;
 	eha_rod_setup(&a->rod);
 	int order = eha_spool_order(spool_of(a));
 	int pump = a->supply_ops->has_pump, relief = a->supply_ops->has_relief;
 
-	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1, [PP] = 1, [PT] = 1 };
+	int keep_s[NFULL] = { [X] = 1, [V] = 1, [PA] = 1, [PB] = 1 };
+	double xr_nominal;
+	keep_s[PP] = !a->direct_p;
+	keep_s[PT] = !a->direct_t;
 	keep_s[PS] = has_supply_state(a);
+	keep_s[XR] = a->supply_ops->relief_state(supply_struct(a), &xr_nominal);
 	keep_s[XV] = order >= 1;
 	keep_s[XVD] = order >= 2;
 	keep_s[Z] = a->rod.friction_ops->has_state;
@@ -701,6 +811,8 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 	keep_o[O_QDEM] = a->out_kind == EHA_CTRL_FLOW && !isnan(a->out_gain);
 	keep_o[O_QPUMP] = pump;
 	keep_o[O_QRELIEF] = relief;
+	keep_o[O_QPLEAK] = a->supply_ops->leaks(supply_struct(a));
+	keep_o[O_XR] = keep_s[XR];
 	keep_o[O_QEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_o[O_FDAMP] = a->rod.has_damper;
 	keep_o[O_Z] = keep_s[Z];
@@ -714,6 +826,9 @@ int eha_cva_init(eha_cva *a, eha_err *err)
 		keep_p[i] = 1;
 	keep_p[P_PUMP] = pump;
 	keep_p[P_RELIEF] = relief;
+	keep_p[P_PLEAK] = a->supply_ops->leaks(supply_struct(a));
+	keep_p[P_PLINE] = !a->direct_p;
+	keep_p[P_RLINE] = !a->direct_t;
 	keep_p[P_CEXT] = a->rod.cyl.external_leakage > 0.0;
 	keep_p[P_DAMP] = a->rod.has_damper;
 	keep_p[P_BRISTLE] = keep_s[Z];

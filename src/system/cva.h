@@ -10,7 +10,14 @@
 **                                  outlet pressure as a state
 **              supply.relief       a fixed pump and a relief valve feeding a
 **                                  supply volume (its pressure a state)
-**   lines      eha_line pressure_line (supply -> P), return_line (T -> tank)
+**              supply.pump         a fixed pump with leakage into a supply
+**                                  volume, its relief valve an orifice with a
+**                                  spool lag (the opening a state)
+**   lines      eha_line pressure_line (supply -> P), return_line (T -> tank);
+**              either may be absent (direct_p, direct_t: a valve flanged on
+**              the supply manifold, a port T open to the tank), and then its
+**              node is the supply's or the reservoir's: no p_P or p_T state,
+**              no line term in the ledger
 **   valve      servovalve.linear (Yang eq 16) or servovalve.orifice (per edge),
 **              spool lag of order 0, 1 or 2 (eha_spool_order)
 **   cylinder   the shared rod (rod.h): symmetric or single-rod, internal and
@@ -26,7 +33,10 @@
 **                   line_volume: the valve-to-cylinder passages, which Yang
 **                   neglects because the valve sits on the cylinder)
 **   V_P = port_volume + V(pressure_line)/2, V_T = port_volume + V(return_line)/2
-**   V_S = supply volume + V(pressure_line)/2 (state supplies only)
+**   V_S = supply volume + V(pressure_line)/2 (state supplies only); without
+**         a pressure line port P's passage joins the supply: V_S = supply
+**         volume + port_volume (and without a return line port T's passage
+**         is part of the reservoir)
 ** Each line is lumped as a pi-section: its resistance (eha_line_dp, Yang
 ** eqs 1-10) between two halves of its volume; the half at a stiff end (an
 ** ideal source, the reservoir) is absorbed by it.
@@ -38,6 +48,13 @@
 ** supply pressure).  Open loop (base.open_loop): the command signal is the
 ** valve command in V (Yang ran the CVA's velocity steps open loop, 3.2).
 ** A discrete controller (base.sample_fn) returns u in m as for the EHA.
+** voltage_gain = 1/command_gain makes u the spool position demand in m
+** (examples/position_servo.lua), output_max then its limit.
+**
+** Start: at rest at the command (the equilibrium of the chambers, the spool
+** and the supply; at base.start_x when given), or with base.has_start_p at
+** stated pressures, no equilibrium (a circuit switched on: every node at
+** start_p, spool centred, relief at its opening for start_p, integral 0).
 */
 #ifndef EHA_CVA_H
 #define EHA_CVA_H
@@ -65,10 +82,13 @@ typedef struct eha_cva {
 		eha_supply_constant sup_const;
 		eha_supply_compensated sup_comp;
 		eha_supply_relief sup_relief;
+		eha_supply_pump sup_pump;
 	};
 	eha_reservoir res;             /* the tank the return line ends in and the pump draws from */
 	eha_line pressure_line;        /* supply -> valve port P */
 	eha_line return_line;          /* valve port T -> reservoir */
+	int direct_p;                  /* 1: no pressure line, port P is the supply's outlet (pressure_line = false) */
+	int direct_t;                  /* 1: no return line, port T is the reservoir (return_line = false) */
 	/* the servo valve: its kind's record says which one the union holds */
 	const eha_component_desc *valve_kind;
 	union {

@@ -706,7 +706,17 @@ static int hyd_eval(eha_system *s, double t, const double *y, double *ydot, doub
 
 	D_[X] = rf.xdot;
 	D_[V] = rf.acc;
-	/* the volume equations with the cavitation compliance (fluid.h) */
+	/* the volume equations with the cavitation compliance (fluid.h); a
+	   trial state below the vapour pressure is refused */
+	if (out == NULL && pw == NULL) {
+		if (eha_fluid_below_vapour(&a->fluid, pa) || eha_fluid_below_vapour(&a->fluid, pb)) {
+			snprintf(s->refused, sizeof s->refused, "side %s below the vapour pressure (%.4g MPa absolute) at t = %.9g s",
+			         eha_fluid_below_vapour(&a->fluid, pa) ? "A" : "B",
+			         ((eha_fluid_below_vapour(&a->fluid, pa) ? pa : pb) + a->fluid.ambient) * 1e-6, t);
+			return 1;
+		}
+		s->refused[0] = '\0';
+	}
 	double gas_a, gas_b;
 	double ca = eha_fluid_gas_compliance(&a->fluid, pa, &gas_a), cb = eha_fluid_gas_compliance(&a->fluid, pb, &gas_b);
 	D_[PA] = (q_a - AA * v) / (va * (1.0 / beta + ca));

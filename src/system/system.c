@@ -144,6 +144,8 @@ int eha_system_rest(eha_system *s, double x_min, double x_max, double *x0, doubl
 		return eha_err_set(err, "%s: the command function failed at t = 0 s", arch);
 	if (s->open_loop && !(x >= x_min && x <= x_max))
 		x = 0.5 * (x_min + x_max);
+	if (s->has_start_x)
+		x = s->start_x;
 	if (!(x >= x_min && x <= x_max))
 		return eha_err_set(err, "%s: initial position %g m is outside the stroke [%g, %g] m", arch, x, x_min, x_max);
 	*f_ext = eha_system_load(s, 0.0, x, 0.0);

@@ -143,6 +143,13 @@ struct eha_system {
 	double u_hold;          /* the discrete controller's output, held between samples */
 	int fn_failed;          /* a callback failed: the run stops (its message is the caller's) */
 	char stop_reason[128];  /* why the model stopped the run at an event ("" otherwise; eha_run clears it) */
+	char refused[128];      /* why the right-hand side last refused a trial state ("": it did not) */
+	/* a start other than the rest at the command (act:run{ start = ... }); 0: none */
+	int has_start_x;        /* the rod at rest at start_x (m) instead of at the command */
+	int has_start_p;        /* no equilibrium: every pressure node at start_p (Pa), the drive's
+	                           moving parts at rest and centred, the controller's integral at zero
+	                           (architectures that support it: cva) */
+	double start_x, start_p;
 };
 
 /* the command and the external load at t (0 N without a load); a failed
@@ -189,9 +196,9 @@ int eha_system_sample(eha_system *s, double t, const double *y, int at_start);
 
 /*
 ** The rest state at the start of a run on the stroke [x_min, x_max]: the
-** position (the command before it starts; a command function is asked at
-** t = 0; open loop: mid-stroke unless 0 is on the stroke) and the external
-** load there.  0, or -1 with a message naming the architecture.
+** position (start_x when given; else the command before it starts, a
+** command function asked at t = 0; open loop: mid-stroke unless 0 is on the
+** stroke) and the external load there.  0, or -1 with a message naming the architecture.
 */
 int eha_system_rest(eha_system *s, double x_min, double x_max, double *x0, double *f_ext, eha_err *err);
 

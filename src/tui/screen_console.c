@@ -105,7 +105,8 @@ static void draw(tui *t, int rows, int cols)
 	/* the prompt */
 	int yp = rows - 1;
 	if (!cs->focus) {
-		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-7 switch screens)  %s", cs->line);
+		/* the start of the line: no screen is wider than the buffer */
+		snprintf(buf, sizeof buf, "(prompt left: Enter or i returns to it; q quits, 1-7 switch screens)  %.400s", cs->line);
 		tui_text(t, yp, 0, TUI_ROLE_DIM, buf);
 		return;
 	}
@@ -196,6 +197,12 @@ static int on_key(tui *t, int ch)
 	}
 	if ((ch >= KEY_F(1) && ch <= KEY_F(12)) || (ch == '?' && cs->line[0] == '\0'))
 		return 0;                       /* the framework's screen and help keys (Lua has no '?') */
+	if (ch >= 0x20 && ch <= 0xff && ch != 0x7f && strlen(cs->line) + 1 >= sizeof cs->line) {
+		/* said, not dropped: a line cut short would be run as something else */
+		tui_status(t, 1, "the console line is full (%zu bytes at most): shorten it, or put the code in the "
+		           "script and load it again (l)", sizeof cs->line - 1);
+		return 1;
+	}
 	tui_line_key(cs->line, sizeof cs->line, &cs->pos, ch);
 	return 1;                               /* every other key belongs to the prompt */
 }

@@ -284,7 +284,8 @@ static void apply(tui *t, tui_params_screen *ps)
 	char slot[sizeof p->slot], name[sizeof p->name], val[64];
 	memcpy(slot, p->slot, sizeof slot);
 	memcpy(name, p->name, sizeof name);
-	if (tui_session_edit(s, slot, name, ps->edit, &err) < 0) {
+	int rc = tui_session_edit(s, slot, name, ps->edit, &err);
+	if (rc < 0) {
 		/* nothing changed; the line stays for a fix */
 		tui_status(t, 1, "refused: %s", err.msg);
 		return;
@@ -297,7 +298,10 @@ static void apply(tui *t, tui_params_screen *ps)
 		if (strcmp(ps->rows[i].slot, slot) == 0 && strcmp(ps->rows[i].name, name) == 0) {
 			ps->sel = i;
 			value_text(&ps->rows[i], val, sizeof val);
-			tui_status(t, 0, "%s.%s = %s; r re-runs (the Step screen overlays the previous run)", slot, name, val);
+			if (rc > 0)      /* applied, but most likely a wrong unit or a typo: said where the eye is */
+				tui_status(t, 1, "%s.%s = %s, warning: %s", slot, name, val, err.msg);
+			else
+				tui_status(t, 0, "%s.%s = %s; r re-runs (the Step screen overlays the previous run)", slot, name, val);
 			break;
 		}
 }

@@ -129,7 +129,7 @@ static void history_push(tui_session *s, const char *line)
 		memmove(s->history[0], s->history[1], sizeof s->history[0] * (TUI_HISTORY - 1));
 		s->hist_count--;
 	}
-	snprintf(s->history[s->hist_count++], TUI_LOG_WIDTH, "%s", line);
+	snprintf(s->history[s->hist_count++], sizeof s->history[0], "%s", line);
 }
 
 const char *tui_session_history(const tui_session *s, int k)
@@ -189,7 +189,7 @@ static int session_pcall(tui_session *s, lua_State *L, int nargs, int nres, char
 		s->interrupt = 0;
 		if (s->limit_hook)
 			lua_sethook(L, s->limit_hook, LUA_MASKCOUNT, s->limit_hook_count);
-		lua_gc(L, LUA_GCCOLLECT);
+		eha_lua_collect(L);            /* finalizers run: under the watchdog */
 	}
 	return st;
 }
@@ -522,7 +522,7 @@ int tui_session_load(tui_session *s, const char *path, eha_err *err)
 	lua_pushcfunction(L, wrap_procedures_p);
 	if ((status = session_pcall(s, L, 0, 0, msg, sizeof msg)) != LUA_OK)
 		goto fail;
-	status = luaL_loadfilex(L, path, "t");
+	status = eha_lua_loadfile(L, path);     /* a FIFO or a device is refused, not waited on */
 	if (status != LUA_OK) {
 		if (status == LUA_ERRFILE)
 			snprintf(msg, sizeof msg, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot read the file");
@@ -1142,6 +1142,7 @@ typedef struct edit_ctx {
 	const char *slot, *name, *text;
 	double old_value, new_value;
 	int new_ref;
+	char warning[512];                 /* the new value is valid but implausible (model/param.h), or "" */
 } edit_ctx;
 
 /*
@@ -1179,6 +1180,8 @@ static int edit_p(lua_State *L)
 	lua_call(L, 2, 1);                                          /* act act2 */
 	lx_resolve_path(L, 2, path, &lp);                           /* the value as the rebuilt spec holds it (SI) */
 	e->new_value = lp.value;
+	if (lp.desc && lp.param && !eha_param_implausible(lp.desc, lp.param, lp.value, e->warning, sizeof e->warning))
+		e->warning[0] = '\0';
 	e->new_ref = luaL_ref(L, LUA_REGISTRYINDEX);
 	return 0;
 }
@@ -1195,7 +1198,7 @@ int tui_session_edit(tui_session *s, const char *slot, const char *name, const c
 		text++;
 	if (*text == '\0')
 		return log_error(s, what, "no value given (e.g. \"25 MPa\", or a number in SI)", err), -1;
-	edit_ctx e = { s, slot, name, text, NAN, NAN, LUA_NOREF };
+	edit_ctx e = { s, slot, name, text, NAN, NAN, LUA_NOREF, "" };
 	s->interrupt = 0;
 	lua_pushcfunction(s->L, edit_p);
 	lua_pushlightuserdata(s->L, &e);
@@ -1211,6 +1214,13 @@ int tui_session_edit(tui_session *s, const char *slot, const char *name, const c
 	snprintf(line, sizeof line, "%s.%s = %s (%.6g in SI, was %.6g)", slot, name, text, e.new_value, e.old_value);
 	tui_session_log(s, line);
 	s->error[0] = '\0';
+	if (e.warning[0]) {
+		char wline[sizeof e.warning + 16];      /* the whole warning: the log wraps it */
+		snprintf(wline, sizeof wline, "warning: %s", e.warning);
+		tui_session_log(s, wline);
+		eha_err_set(err, "%s", e.warning);
+		return 1;
+	}
 	return 0;
 }
 
@@ -1256,7 +1266,7 @@ void tui_session_eval(tui_session *s, const char *line)
 	if (*line == '\0')
 		return;
 	history_push(s, line);
-	char echo[TUI_LOG_WIDTH];
+	char echo[TUI_LINE_MAX + 4];          /* the whole line: the log wraps it */
 	snprintf(echo, sizeof echo, "> %s", line);
 	tui_session_log_as(s, TUI_LOG_INPUT, echo);
 	if (s->L == NULL) {

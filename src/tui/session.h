@@ -34,6 +34,9 @@
 #define TUI_MAX_ACTUATORS 16
 #define TUI_LOG_LINES 400
 #define TUI_LOG_WIDTH 240
+/* a console line and a history entry: a log slot's 240 bytes cut longer
+   lines, and Lua then saw an unfinished string; longer is refused aloud */
+#define TUI_LINE_MAX 4096
 #define TUI_HISTORY 100
 #define TUI_MAX_PROCS 32
 
@@ -81,7 +84,7 @@ struct tui_session {
 	/* the console */
 	char log[TUI_LOG_LINES][TUI_LOG_WIDTH];
 	int log_head, log_count;            /* a ring of lines */
-	char history[TUI_HISTORY][TUI_LOG_WIDTH];
+	char history[TUI_HISTORY][TUI_LINE_MAX];
 	int hist_count;
 	/* the last error (load, edit, run) for the status line */
 	char error[512];
@@ -185,7 +188,9 @@ int tui_session_params(tui_session *s, tui_param *out, int max);
 ** ("cylinder", "cylinder.friction.positive", "actuator" for motor_speed).
 ** Values the spec derived from the edited one follow it: a symmetric
 ** cylinder's area_b follows area, x_min/x_max follow the stroke.  The
-** default step target follows the stroke.
+** default step target follows the stroke.  A valid value outside the
+** parameter's plausible range (model/param.h: a density of 1.5e9 kg/m^3) is
+** applied, and 1 is returned with the warning in err: 0, 1 or -1.
 */
 int tui_session_edit(tui_session *s, const char *slot, const char *name, const char *text, eha_err *err);
 

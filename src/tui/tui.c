@@ -53,6 +53,7 @@
 
 #include "lua/sandbox.h"
 #include "plot/outfile.h"
+#include "plot/tmpreg.h"
 #include "study/run.h"
 #include "tui/canvas.h"
 
@@ -174,6 +175,7 @@ static void crt_done(void)
 /* a crash: the terminal back first, then the default action (a core dump) */
 static void on_fatal(int sig)
 {
+	eha_tmpreg_unlink_all();            /* nothing half-written stays in --out */
 	if (g_curses) {
 		g_curses = 0;
 		endwin();
@@ -181,6 +183,31 @@ static void on_fatal(int sig)
 	stderr_restore();
 	signal(sig, SIG_DFL);
 	raise(sig);
+}
+
+/*
+** A console line or an action stuck past --time-limit (or Ctrl-C) in C code
+** or a __gc finalizer, where nothing can interrupt it (sandbox.c's watchdog,
+** on its own thread, after removing the temporaries of outputs): the
+** terminal back, the message, the end.  Abandoning only the line is not
+** sound -- a longjmp out of the stuck C function leaves the Lua state
+** inconsistent, and the session's state cannot be given up to a thread that
+** keeps running.  endwin() from this thread is safe enough: the stuck
+** thread is in the script's C function, not in curses.
+*/
+static void on_hard_stop(const char *msg, int status)
+{
+	if (g_curses) {
+		g_curses = 0;
+		endwin();
+	}
+	stderr_restore();
+	char line[800];
+	int n = snprintf(line, sizeof line, "ehalab: %s\n(the workbench could not abandon the action and ended; "
+	                 "start it again to go on)\n", msg);
+	if (n > 0 && write(STDERR_FILENO, line, (size_t)n < sizeof line ? (size_t)n : sizeof line - 1) < 0)
+		status = 2;
+	_exit(status);
 }
 
 /* SIGINT, SIGTERM: ask the loop to end; the second one ends it now */
@@ -200,6 +227,7 @@ static void on_quit(int sig)
 
 static void signals_install(void)
 {
+	eha_lua_on_hard_stop(on_hard_stop);
 	struct sigaction sa = { 0 };
 	sigemptyset(&sa.sa_mask);
 	sa.sa_handler = on_quit;
@@ -268,14 +296,54 @@ static void colours_init(tui *t)
 	}
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+/*
+** A failed newterm() leaves ncurses' "pre-screen" (new_prescr, libtinfo)
+** allocated, with no call to free it; LeakSanitizer would turn the clear
+** "unknown terminal" exit 2 into exit 1.  Not ehalab's leak: suppressed by
+** name, in sanitizer builds only.
+*/
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
+{
+	return "leak:new_prescr\n";
+}
+#endif
+
+/*
+** initscr() does not return on an unknown terminal: it prints "Error
+** opening terminal" and exits 1 -- into the captured stderr, so the user saw
+** nothing.  newterm() returns NULL instead, and the reason is said here.
+** Returns -1 with the message printed.
+*/
 static int crt_init(tui *t)
 {
+	const char *term = getenv("TERM");
+	if (term == NULL || term[0] == '\0') {
+		fprintf(stderr, "ehalab: TERM is not set: the workbench needs to know the terminal type "
+		        "(e.g. TERM=xterm-256color); use 'ehalab run' or 'ehalab test' for batch work\n");
+		return -1;
+	}
 	/* ESC alone must stop a run at once, not after the default second */
 	if (getenv("ESCDELAY") == NULL)
 		setenv("ESCDELAY", "25", 1);
 	stderr_capture();
-	if (initscr() == NULL) {
+	SCREEN *scr = newterm(NULL, stdout, stdin);
+	if (scr == NULL) {
 		stderr_restore();
+		fprintf(stderr, "ehalab: cannot initialise the terminal: TERM=%s is not a terminal type this system "
+		        "knows (no terminfo entry; try TERM=xterm-256color); use 'ehalab run' or 'ehalab test' for "
+		        "batch work\n", term);
+		return -1;
+	}
+	/* a terminal that cannot move the cursor (TERM=dumb) would scroll garbage */
+	char *cup = tigetstr("cup");
+	if (cup == NULL || cup == (char *)-1) {
+		endwin();
+		delscreen(scr);
+		stderr_restore();
+		fprintf(stderr, "ehalab: cannot use the terminal: TERM=%s cannot move the cursor, which the workbench "
+		        "draws with (try TERM=xterm-256color); use 'ehalab run' or 'ehalab test' for batch work\n", term);
 		return -1;
 	}
 	g_curses = 1;
@@ -784,7 +852,7 @@ static int on_progress(void *user, tui_session *s)
 	if (s->L) {
 		eha_lua_ctx *c = lx_ctx(s->L);
 		if (c && c->deadline > 0.0)
-			c->deadline += spent;
+			c->deadline = c->deadline + spent;   /* atomic: load, store (no += on an atomic double) */
 	}
 	return s->stop_request ? 1 : 0;
 }
@@ -1069,6 +1137,11 @@ int tui_main(const tui_opts *o)
 		return 2;
 	}
 	setlocale(LC_ALL, "");
+	/* the characters (UTF-8 line drawing) from the environment, the numbers
+	   never: strtod, printf and Lua's own tonumber/tostring follow LC_NUMERIC,
+	   and a German one would read "0.5" as 0 and print "0,5" -- every example
+	   failed under LC_ALL=de_DE.UTF-8 while `ehalab run` worked */
+	setlocale(LC_NUMERIC, "C");
 	const char *cs = nl_langinfo(CODESET);
 	/* on the heap: the screens' state (the Parameters rows) is some 200 kB */
 	tui *t = calloc(1, sizeof *t);
@@ -1102,8 +1175,7 @@ int tui_main(const tui_opts *o)
 	s->ui = t;
 
 	signals_install();
-	if (crt_init(t) < 0) {
-		fprintf(stderr, "ehalab: cannot initialise the terminal (TERM=%s)\n", getenv("TERM") ? getenv("TERM") : "");
+	if (crt_init(t) < 0) {              /* it said why */
 		g_s = NULL;           /* before the session goes: a late SIGINT must not reach it */
 		tui_session_free(s);
 		free(s);

@@ -110,8 +110,8 @@ typedef struct tui_params_screen {
 
 /* Console (screen_console.c) */
 typedef struct tui_console_screen {
-	char line[TUI_LOG_WIDTH];  /* the prompt's line */
-	char saved[TUI_LOG_WIDTH]; /* the line typed, kept while the history is browsed */
+	char line[TUI_LINE_MAX];   /* the prompt's line */
+	char saved[TUI_LINE_MAX];  /* the line typed, kept while the history is browsed */
 	int pos;                   /* the cursor: a byte offset into line */
 	int focus;                 /* the prompt takes the keys (Esc leaves it) */
 	int browsing;              /* the history entry shown (0 the newest), -1 the line typed */

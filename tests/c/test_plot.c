@@ -619,9 +619,11 @@ static void test_outfile(void)
 	char *fin = path_in("report.txt");
 
 	tap_ok(eha_outfile_open(&o, fin, &err) == 0 && o.fp != NULL, "outfile open");
-	tap_ok(strstr(o.tmp, "report.txt.tmp.") != NULL && exists(o.tmp), "temp exists: %s", o.tmp);
+	/* o.tmp is relative to the file's folder (renameat in one open folder) */
+	snprintf(tmp, sizeof tmp, "%s/%s", dir, o.tmp);
+	tap_ok(strstr(o.tmp, "report.txt.tmp.") != NULL && strchr(o.tmp, '/') == NULL && exists(tmp),
+		"temp exists beside the file: %s", tmp);
 	fputs("draft\n", o.fp);
-	strcpy(tmp, o.tmp);
 	eha_outfile_abort(&o);
 	tap_ok(!exists(tmp) && !exists(fin), "abort removes the temp, no final file");
 	eha_outfile_abort(&o);
@@ -646,6 +648,30 @@ static void test_outfile(void)
 		eha_outfile_commit(&o, &err) == 0 && exists(path_in("no/such/dir/r.txt")), "then the file can be written");
 	tap_ok(eha_mkdir_p(path_in("report.txt/sub"), &err) == -1, "mkdir -p through a file fails");
 	tap_contains(err.msg, "is not a folder", "not-a-folder message");
+
+	/* confined: walked from the folder's descriptor, links refused, folders made */
+	char root[200], outside[200], link[260], p[300];
+	snprintf(root, sizeof root, "%s/conf", dir);
+	snprintf(outside, sizeof outside, "%s/elsewhere", dir);
+	snprintf(link, sizeof link, "%s/link", root);
+	tap_ok(eha_mkdir_p(root, &err) == 0 && eha_mkdir_p(outside, &err) == 0 && symlink(outside, link) == 0,
+		"confinement fixture: conf/link -> elsewhere");
+	tap_ok(eha_outfile_confine(root, &err) == 0 && eha_outfile_root() && !strcmp(eha_outfile_root(), root),
+		"eha_outfile_confine opens the folder");
+	snprintf(p, sizeof p, "%s/link/x.txt", root);
+	tap_ok(eha_outfile_open(&o, p, &err) == -1, "confined: a link as a folder component is refused");
+	tap_contains(err.msg, "'link' is a symbolic link", "... the message names the link");
+	snprintf(p, sizeof p, "%s/x.txt", outside);
+	tap_ok(!exists(p), "... nothing written through it");
+	snprintf(p, sizeof p, "%s/a/b/c.txt", root);
+	tap_ok(eha_outfile_open(&o, p, &err) == 0 && eha_outfile_commit(&o, &err) == 0 && exists(p),
+		"confined: missing folders are made by the walk");
+	snprintf(p, sizeof p, "%s/a\nb.txt", root);
+	tap_ok(eha_outfile_open(&o, p, &err) == -1, "a newline in a name is refused");
+	tap_contains(err.msg, "control character", "... as a control character");
+	tap_ok(eha_outfile_open(&o, path_in("free.txt"), &err) == 0 && eha_outfile_commit(&o, &err) == 0,
+		"a path outside the confinement folder goes by name (a user's --junit)");
+	tap_ok(eha_outfile_confine(NULL, &err) == 0 && eha_outfile_root() == NULL, "confinement lifted");
 }
 
 int main(void)

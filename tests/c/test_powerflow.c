@@ -162,7 +162,10 @@ int main(void)
 	tap_ok(rc == 0, "fpvs/dc: 10 mm step against 20 kN simulated (%s)", rc == 0 ? "ok" : err.msg);
 
 	eha_powerflow pf;
-	tap_ok(eha_powerflow_compute(&pf, &r, NAN) == 0 && pf.k == r.n - 1, "compute at the end: the last sample (%d)", pf.k);
+	/* computed before the check: the arguments of tap_ok are evaluated in
+	   no set order, and pf.k read before the call was uninitialised (valgrind) */
+	int pfc = eha_powerflow_compute(&pf, &r, NAN);
+	tap_ok(pfc == 0 && pf.k == r.n - 1, "compute at the end: the last sample (%d)", pf.k);
 	tap_ok(pf.nterm == r.cls->npower, "every ledger term is there (%d)", pf.nterm);
 	int nin = 0;
 	for (int s = 0; s < EHA_PF_NSTAGES; s++)

@@ -82,7 +82,8 @@ static void test_ops(void)
 		if (strcmp(k->family, "supply") == 0) {
 			const eha_supply_ops *o = k->ops;
 			n++;
-			others &= o && o->desc == k && o->nominal && o->volume && o->eval && o->initial && o->rest;
+			others &= o && o->desc == k && o->nominal && o->volume && o->eval && o->initial && o->rest &&
+			          o->relief_state && o->leaks;
 		} else if (strcmp(k->family, "servovalve") == 0) {
 			const eha_servovalve_ops *o = k->ops;
 			n++;
@@ -93,7 +94,7 @@ static void test_ops(void)
 			others &= o && o->force && o->spring && o->energy && o->breakaway && o->sliding_state;
 		}
 	}
-	tap_ok(others && n == 8, "every supply, servo valve and friction kind has its family's operations (%d kinds)", n);
+	tap_ok(others && n == 9, "every supply, servo valve and friction kind has its family's operations (%d kinds)", n);
 	tap_ok(eha_kind_ops(&eha_motor_dc_desc, "motor") == &eha_motor_dc_ops && eha_kind_ops(&eha_motor_dc_desc, "pump") == NULL &&
 	       eha_kind_ops(NULL, "motor") == NULL, "eha_kind_ops: the ops of a kind of the family, else NULL");
 	char buf[128];

@@ -109,7 +109,7 @@ int main(void)
 	static const double ptbad[] = { 0.0, 2.0, 1.0, 4.0 };
 	s.pt = ptbad;
 	tap_ok(eha_signal_check(&s, &e) == -1, "pwl unsorted refused");
-	tap_contains(e.msg, "[2] = 1 follows [1] = 2", "pwl message names the index");
+	tap_contains(e.msg, "[3] = 1 follows [2] = 2", "pwl message names the 1-based index");
 	s.pt = pt, s.n = 1;
 	tap_ok(eha_signal_check(&s, &e) == -1, "pwl with one point refused");
 	s = sig((eha_signal_kind)42);

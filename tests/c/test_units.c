@@ -139,7 +139,10 @@ int main(void)
 	/* wrong dimension */
 	tap_ok(eha_units_convert("5 m", EHA_DIM_PRESSURE, &v, &e) == -1, "length for pressure refused");
 	tap_contains(e.msg, "'5 m' is a length (m), expected a pressure (Pa)", "dimension message");
-	tap_ok(eha_units_convert("5", EHA_DIM_FORCE, &v, &e) == -1, "bare number for force refused");
+	/* a bare number is SI (units.h), so it takes the expected dimension; a
+	   dimensionless unit (%) does not */
+	tap_ok(eha_units_convert("5", EHA_DIM_FORCE, &v, &e) == 0 && v == 5.0, "bare number for force is 5 N");
+	tap_ok(eha_units_convert("5 %", EHA_DIM_FORCE, &v, &e) == -1, "a percentage for force refused");
 	tap_contains(e.msg, "is dimensionless, expected a force (N)", "dimensionless message");
 
 	/* errors */

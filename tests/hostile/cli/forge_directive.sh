@@ -1,0 +1,18 @@
+#!/bin/bash
+# forge_directive.sh -- a "# TODO" in a check text must not turn the failure into a TODO: prove must see exactly one failing check, no forged line
+# expect: exit 0
+# stdout: "status 1" "ok-lines 0" "notok-lines 1" "plan 1..1"
+# nostdout: "BAILED" "plan 1..0"
+# present: s.lua tap.txt
+cat > s.lua <<'EOF'
+local test = require "ehalab.test"
+test.procedure("p", function(t)
+  t:truth("R1", "what # TODO not really", false)
+end)
+EOF
+"$EHALAB" test s.lua > tap.txt
+echo "status $?"
+grep -c '^ok' tap.txt | sed 's/^/ok-lines /'
+grep -c '^not ok' tap.txt | sed 's/^/notok-lines /'
+grep -q '^Bail out!' tap.txt && echo BAILED
+grep '^1\.\.' tap.txt | sed 's/^/plan /'

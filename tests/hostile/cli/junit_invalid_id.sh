@@ -1,0 +1,14 @@
+#!/bin/bash
+# junit_invalid_id.sh -- invalid UTF-8 in an id: valid UTF-8 XML with U+FFFD
+# expect: exit 0
+# stdout: "parsed 1"
+# stdout: "replaced: 1"
+# present: s.lua
+# skip: python3
+cat > s.lua <<'EOF'
+local test = require "ehalab.test"
+test.procedure("p", function(t) t:truth("R\255\254", "w", true) end)
+EOF
+"$EHALAB" --out out --junit out/j.xml test s.lua
+python3 -c 'import sys,xml.dom.minidom; d=xml.dom.minidom.parse(sys.argv[1]); print("parsed", len(d.getElementsByTagName("testcase")))' out/j.xml
+echo "replaced: $(grep -c "R��" out/j.xml)"

@@ -1,0 +1,7 @@
+-- cr_name.lua -- a carriage return in a file name
+-- expect: exit 0
+-- stdout: "result " "control character"
+-- nostdout: "result out"
+local eha = require "ehalab"
+local ok, a, b = pcall(eha.write_text, "a\rb.txt", "hostile")
+print("result", tostring(ok and a), tostring(ok and b or a))

@@ -1,0 +1,9 @@
+-- csv_read_hex_cell.lua -- a hexadecimal cell (C syntax, documented)
+-- expect: exit 0
+-- stdout: "result true 1 16.0"
+-- present: d.csv
+-- setup: printf 't,x\n0,0x10\n' > d.csv
+local eha = require "ehalab"
+local ok, d = pcall(eha.read_csv, "d.csv")
+local x = ok and d.x or {}
+print("result", ok, ok and #x or d, x[1], x[2])

@@ -1,0 +1,9 @@
+-- ctl_ff.lua -- a name with a form feed: refused
+-- expect: exit 0
+-- stdout: "control character (0x0c"
+local eha = require "ehalab"
+local function try(f, ...)
+  local ok, a, b = pcall(f, ...)
+  print("result", ok and tostring(a) or "raised", ok and tostring(b) or tostring(a))
+end
+try(eha.write_text, "a\fb.txt", "x")

@@ -1,0 +1,7 @@
+-- del_name.lua -- DEL (0x7f) in a file name
+-- expect: exit 0
+-- stdout: "result " "control character"
+-- nostdout: "result out"
+local eha = require "ehalab"
+local ok, a, b = pcall(eha.write_text, "a\127b.txt", "hostile")
+print("result", tostring(ok and a), tostring(ok and b or a))

@@ -1,0 +1,7 @@
+-- empty_name.lua -- an empty file name
+-- expect: exit 0
+-- stdout: "result " "empty"
+-- nostdout: "result out"
+local eha = require "ehalab"
+local ok, a, b = pcall(eha.write_text, "", "hostile")
+print("result", tostring(ok and a), tostring(ok and b or a))

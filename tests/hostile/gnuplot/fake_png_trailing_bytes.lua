@@ -1,0 +1,14 @@
+-- fake_png_trailing_bytes.lua -- a PNG with bytes after its IEND chunk: not a whole PNG, nil
+-- expect: exit 0
+-- stdout: "result nil"
+-- stdout: "incomplete"
+-- present: gp
+-- absent: out/p.png
+-- setup: printf '#!/bin/sh\ncat > /dev/null\n%s\n' 'printf "\\211PNG\\r\\n\\032\\n\\0\\0\\0\\0IEND\\256B\\140\\202junk"' > gp && chmod +x gp
+-- env: EHALAB_GNUPLOT=./gp
+local eha = require "ehalab"
+local function try(f, ...)
+  local ok, a, b = pcall(f, ...)
+  print("result", ok and tostring(a) or "raised", ok and tostring(b) or tostring(a))
+end
+try(eha.plot, { output = "p.png", panels = { { series = { { x = { 0, 1 }, y = { 0, 1 } } } } } })

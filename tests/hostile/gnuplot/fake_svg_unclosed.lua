@@ -1,0 +1,14 @@
+-- fake_svg_unclosed.lua -- gnuplot exits 0 after an SVG without </svg>: nil
+-- expect: exit 0
+-- stdout: "result nil"
+-- stdout: "no closing </svg>"
+-- present: gp
+-- absent: out/p.svg
+-- setup: printf '#!/bin/sh\ncat > /dev/null\n%s\n' 'printf "<svg>\\n<g>"' > gp && chmod +x gp
+-- env: EHALAB_GNUPLOT=./gp
+local eha = require "ehalab"
+local function try(f, ...)
+  local ok, a, b = pcall(f, ...)
+  print("result", ok and tostring(a) or "raised", ok and tostring(b) or tostring(a))
+end
+try(eha.plot, { output = "p.svg", panels = { { series = { { x = { 0, 1 }, y = { 0, 1 } } } } } })

@@ -1,0 +1,12 @@
+-- label_nul.lua -- a series label with a NUL: refused
+-- expect: exit 0
+-- args: --plot-dump
+-- stdout: "result raised"
+-- stdout: "NUL"
+-- nostdout: "set terminal"
+local eha = require "ehalab"
+local function try(f, ...)
+  local ok, a, b = pcall(f, ...)
+  print("result", ok and tostring(a) or "raised", ok and tostring(b) or tostring(a))
+end
+try(eha.plot, { output = "p.txt", panels = { { series = { { label = "a\0b", x = { 0, 1 }, y = { 0, 1 } } } } } })

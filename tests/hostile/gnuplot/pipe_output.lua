@@ -1,0 +1,10 @@
+-- pipe_output.lua -- output "|touch pwned;.png": gnuplot opens "|..." outputs as pipes; the name must stay a file name
+-- expect: exit 0
+-- stdout: "result"
+-- absent: pwned out/pwned
+-- skip: gnuplot
+local eha = require "ehalab"
+local act = require "act" ()
+local r = act:step { to = "1 mm", duration = "0.02 s" }
+local ok, a, b = pcall(r.plot, r, { "x", output = "|touch pwned;.txt" })
+print("result", tostring(ok and a), tostring(ok and b or a))

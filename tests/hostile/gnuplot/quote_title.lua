@@ -1,0 +1,8 @@
+-- quote_title.lua -- a single quote in a title is doubled
+-- expect: exit 0
+-- args: --plot-dump
+-- stdout: "set title 'it''s'"
+local eha = require "ehalab"
+local act = require "act" ()
+local r = act:step { to = "1 mm", duration = "0.02 s" }
+print("result", r:plot { "x", output = "p.txt", title = "it's" })

@@ -1,0 +1,23 @@
+# sigint_gc_at_close.sh -- Ctrl-C while a finalizer loops at the end (no time limit): exit 130
+# expect: exit 130
+# stderr: "script stopped: interrupted"
+# time: 30
+cat > out/s.lua <<'LUA'
+local eha = require "ehalab"
+assert(eha.write_text("started", "1"))
+keep = setmetatable({}, { __gc = function() while true do end end })
+print("escaped")
+LUA
+"$EHALAB" --time-limit 0 --out out run out/s.lua > out/so 2> out/se &
+pid=$!
+( sleep 30; kill -KILL "$pid" 2> /dev/null ) &
+g=$!
+for i in $(seq 1 200); do [ -e out/started ] && break; sleep 0.1; done
+sleep 0.3
+kill -INT "$pid"
+
+wait "$pid"
+rc=$?
+kill "$g" 2> /dev/null
+cat out/so; cat out/se >&2
+exit $rc

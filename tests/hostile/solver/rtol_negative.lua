@@ -1,0 +1,6 @@
+-- rtol_negative.lua -- rtol = -1e-6 is refused
+-- expect: exit 2
+-- stderr: "rtol"
+local eha = require "ehalab"
+local act = require "act" ()
+act:step { to = "1 mm", duration = "0.05 s", rtol = -1e-6 }

@@ -1,0 +1,7 @@
+-- negative_area.lua -- a negative area is out of range
+-- expect: exit 2
+-- stderr: "area" "-1"
+-- nostdout: "built"
+local eha = require "ehalab"
+local c = eha.cylinder { area = -1, stroke = "0.1 m", line_volume = "1e-3 m3" }
+print("built", c.area)
