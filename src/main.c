@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -403,6 +404,17 @@ static int cmd_test(cli *c, int nfiles, char **files)
 {
 	eha_tap tap = { 0 };
 	int worst = 0, checks = 0, failed = 0;
+	/* a report over one of the test files would replace the source with XML */
+	struct stat js;
+	if (c->junit && stat(c->junit, &js) == 0)
+		for (int i = 0; i < nfiles; i++) {
+			struct stat fs;
+			if (stat(files[i], &fs) == 0 && fs.st_dev == js.st_dev && fs.st_ino == js.st_ino) {
+				fprintf(stderr, "ehalab: --junit %s is the test file %s itself: the report would replace it "
+				        "(name another file)\n", c->junit, files[i]);
+				return 2;
+			}
+		}
 	if (c->junit) {
 		tap.junit = tmpfile();
 		if (tap.junit == NULL) {

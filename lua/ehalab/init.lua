@@ -19,14 +19,25 @@ M.design_trade = require("ehalab.design").trade
 
 -- format(value, unit [, digits]): an SI value written in a unit, "12.35 mm"
 function M.format(value, unit, digits)
+  if digits ~= nil and not (math.type(digits) == "integer" or (type(digits) == "number" and digits == math.floor(digits)))
+     or digits ~= nil and not (digits >= 1 and digits <= 17) then
+    error(string.format("format: digits = %s must be a whole number from 1 to 17 (significant digits)", tostring(digits)), 2)
+  end
   if value == nil then return "n/a" end
   if value ~= value then return "n/a" end
   local v = unit and unit ~= "" and core.units.to(value, unit) or value
-  return string.format("%." .. (digits or 4) .. "g%s%s", v, unit and unit ~= "" and " " or "", unit or "")
+  return string.format("%." .. math.tointeger(digits or 4) .. "g%s%s", v, unit and unit ~= "" and " " or "", unit or "")
 end
 
 -- text_table{ header = {...}, rows = {{...}, ...} }: aligned columns for reports
 function M.text_table(t)
+  if type(t) ~= "table" or type(t.header) ~= "table" or type(t.rows) ~= "table" then
+    error("text_table: expects { header = { ... }, rows = { { ... }, ... } }, got " ..
+          (type(t) ~= "table" and "a " .. type(t) or type(t.header) ~= "table" and "no header list" or "no rows list"), 2)
+  end
+  for i, row in ipairs(t.rows) do
+    if type(row) ~= "table" then error(string.format("text_table: row %d is a %s, not a list of cells", i, type(row)), 2) end
+  end
   local widths, lines = {}, {}
   local function measure(row)
     for i, cell in ipairs(row) do
@@ -55,6 +66,9 @@ end
 
 -- ledger_table(r): the energy of every power term of a result, by kind
 function M.ledger_table(r)
+  if type(r) ~= "userdata" and type(r) ~= "table" or not pcall(function() return r.balance.input, r.ledger end) then
+    error("ledger_table: expects a run's result (act:step or act:run), got " .. (r == nil and "nil" or "a " .. type(r)), 2)
+  end
   local rows, input = {}, r.balance.input
   for _, term in ipairs(r.ledger) do
     rows[#rows + 1] = { term.name, term.kind, string.format("%.3f", term.energy),

@@ -9,6 +9,7 @@
 ** locale restored, so an error (or a memory limit) never leaks either.
 */
 #include <errno.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <stdio.h>
@@ -48,6 +49,20 @@ static char *slurp(lua_State *L, const char *path, const char *what, size_t *len
 		         tried[0] ? tried[0] : "", tried[0] ? " and " : "", "the current folder");
 	if (!S_ISREG(st.st_mode))
 		lx_error(L, "%s: '%s' is not a regular file", what, path);
+	/* sandboxed: the file as its links resolve must stay below the folder
+	   it was found in (a link in the script's folder to /etc/passwd is not
+	   a file of the script's) */
+	if (!c->opts.trust) {
+		char base_real[PATH_MAX], file_real[PATH_MAX];
+		const char *base = tried[1] ? "." : tried[0];
+		if (realpath(base, base_real) == NULL || realpath(full, file_real) == NULL)
+			lx_error(L, "%s: cannot resolve '%s' (%s)", what, path, strerror(errno));
+		size_t nb = strlen(base_real);
+		if (!(strncmp(file_real, base_real, nb) == 0 && (file_real[nb] == '/' || (nb == 1 && base_real[0] == '/'))))
+			lx_error(L, "%s: '%s' leads out of the %s through a symbolic link: sandboxed scripts read files only "
+			         "below the script's folder or the current folder (run with --trust to follow it)", what, path,
+			         tried[1] ? "current folder" : "script's folder");
+	}
 	if ((size_t)st.st_size > CSV_MAX_BYTES)
 		lx_error(L, "%s: '%s' has %lld bytes, more than the %zu MB a CSV may have", what, path,
 		         (long long)st.st_size, CSV_MAX_BYTES >> 20);
@@ -171,6 +186,12 @@ static void parse(char *text, csv_parse *cp)
 				double v = strtod(f, &end);
 				if (bad || !f[0] || *end != '\0') {
 					snprintf(cp->err, sizeof cp->err, "column '%s': '%.40s' is not a number", cp->names[c], f);
+					cp->err_col = c + 1;
+					break;
+				}
+				if (errno == ERANGE && isinf(v)) {      /* 1e999: not a measured value, an overflow */
+					snprintf(cp->err, sizeof cp->err, "column '%s': '%.40s' is beyond the range of a double "
+					         "(about 1.8e308)", cp->names[c], f);
 					cp->err_col = c + 1;
 					break;
 				}

@@ -33,9 +33,24 @@ static int u_si(lua_State *L)
 	if (eha_units_parse(text, &ref, &err) < 0)
 		return lx_error(L, "units.si: reference unit '%s': %s", unit, err.msg);
 	double v;
-	/* a reference in rad/s or rpm: "5 Hz" is ambiguous there (2 pi apart), refused as for a parameter */
-	int angular = ref.has_angle && eha_dim_eq(ref.dim, EHA_DIM_FREQ);
-	if (lx_quantity(L, 1, &ref.dim, angular, "units.si", &v, &err) < 0)
+	/* cycles and radians per second are 2 pi apart with one SI dimension: a
+	   text in one asked in the other ("5 Hz" for rad/s, "60 rpm" for Hz)
+	   is ambiguous and refused; a text with both ("1 Hz/rev") or neither
+	   is converted */
+	if (eha_dim_eq(ref.dim, EHA_DIM_FREQ) && lua_type(L, 1) == LUA_TSTRING) {
+		eha_quantity q;
+		const char *text1 = lua_tostring(L, 1);
+		if (eha_units_parse(text1, &q, NULL) == 0 && !q.bare) {
+			int ref_angle = ref.has_angle && !ref.has_hz, ref_hz = ref.has_hz && !ref.has_angle;
+			int q_angle = q.has_angle && !q.has_hz, q_hz = q.has_hz && !q.has_angle;
+			if ((ref_angle && q_hz) || (ref_hz && q_angle))
+				return lx_error(L, "units.si: '%s' is %s, '%s' %s: they are 2 pi apart; give the value in the "
+				                "reference's kind (%s)", text1, q_hz ? "in cycles per second" : "an angular rate",
+				                unit, ref_hz ? "cycles per second" : "an angular rate",
+				                ref_hz ? "Hz, 1/s" : "rad/s, rpm");
+		}
+	}
+	if (lx_quantity(L, 1, &ref.dim, 0, "units.si", &v, &err) < 0)
 		return lx_raise(L, &err);
 	lua_pushnumber(L, v);
 	return 1;

@@ -4,7 +4,7 @@
 # stdout: "status 2" "local test"
 # nostdout: "<?xml"
 # present: s.lua
-# todo: new (h12corpus): ehalab test s.lua --junit s.lua replaces the script with the JUnit report
+# (a defect found by the corpus, fixed)
 cat > s.lua <<'EOF'
 local test = require "ehalab.test"
 test.procedure("p", function(t) t:truth("R1", "one is one", 1 == 1) end)

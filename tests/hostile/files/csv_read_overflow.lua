@@ -1,10 +1,10 @@
 -- csv_read_overflow.lua -- a cell of 1e999 overflows a double: refused, not read as inf
 -- expect: exit 0
--- stdout: "result false"
+-- stdout: "result false" "beyond the range of a double"
 -- nostdout: "result true"
 -- present: d.csv
 -- setup: printf 't,x\n0,1e999\n' > d.csv
--- todo: new (h12corpus): read_csv reads 1e999 (strtod ERANGE) as inf silently
+-- (a defect found by the corpus, fixed)
 local eha = require "ehalab"
 local ok, d = pcall(eha.read_csv, "d.csv")
 local x = ok and d.x or {}
