@@ -225,6 +225,14 @@ void lx_kill(lua_State *L, const char *reason)
 static pthread_mutex_t wd_lock = PTHREAD_MUTEX_INITIALIZER;
 static eha_lua_ctx *wd_list;               /* every live state's context */
 static int wd_running;                     /* the thread exists (in this process) */
+/* the thread ends when the last state closes (joined there, so that none
+   outlives the program's states: valgrind found one alive at exit); a new
+   state starts a new one.  Each thread runs while wd_gen is the generation
+   it was started in, so that a thread told to end never resumes because a
+   new one was started before it woke. */
+static pthread_cond_t wd_wake = PTHREAD_COND_INITIALIZER;
+static pthread_t wd_thread;
+static unsigned wd_gen;
 static eha_lua_stop_fn wd_stop_fn;         /* how the owner ends the process */
 
 void eha_lua_on_hard_stop(eha_lua_stop_fn fn)
@@ -337,14 +345,22 @@ static void wd_check(double now)
 
 static void *wd_main(void *arg)
 {
-	(void)arg;
-	for (;;) {
-		struct timespec ts = { 0, (long)(WD_PERIOD * 1e9) };
-		nanosleep(&ts, NULL);
-		pthread_mutex_lock(&wd_lock);
+	unsigned gen = (unsigned)(uintptr_t)arg;
+	pthread_mutex_lock(&wd_lock);
+	while (gen == wd_gen) {
+		struct timespec until;
+		clock_gettime(CLOCK_REALTIME, &until);
+		until.tv_nsec += (long)(WD_PERIOD * 1e9);
+		if (until.tv_nsec >= 1000000000L) {
+			until.tv_sec++;
+			until.tv_nsec -= 1000000000L;
+		}
+		pthread_cond_timedwait(&wd_wake, &wd_lock, &until);
+		if (gen != wd_gen)
+			break;
 		wd_check(lx_now());
-		pthread_mutex_unlock(&wd_lock);
 	}
+	pthread_mutex_unlock(&wd_lock);
 	return NULL;
 }
 
@@ -356,6 +372,7 @@ static void *wd_main(void *arg)
 static void wd_atfork_child(void)
 {
 	pthread_mutex_init(&wd_lock, NULL);
+	pthread_cond_init(&wd_wake, NULL);
 	wd_running = 0;
 }
 
@@ -370,18 +387,13 @@ static void wd_add(eha_lua_ctx *c)
 	c->wd_next = wd_list;
 	wd_list = c;
 	if (!wd_running) {
-		pthread_t th;
-		pthread_attr_t at;
-		pthread_attr_init(&at);
-		pthread_attr_setdetachstate(&at, PTHREAD_CREATE_DETACHED);
 		/* the watchdog must not hold signals the program handles (SIGINT) */
 		sigset_t all, old;
 		sigfillset(&all);
 		pthread_sigmask(SIG_SETMASK, &all, &old);
-		if (pthread_create(&th, &at, wd_main, NULL) == 0)
+		if (pthread_create(&wd_thread, NULL, wd_main, (void *)(uintptr_t)wd_gen) == 0)
 			wd_running = 1;
 		pthread_sigmask(SIG_SETMASK, &old, NULL);
-		pthread_attr_destroy(&at);
 	}
 }
 
@@ -393,7 +405,16 @@ static void wd_remove(eha_lua_ctx *c)
 			*p = c->wd_next;
 			break;
 		}
+	int last = wd_list == NULL && wd_running;
+	pthread_t th = wd_thread;
+	if (last) {                  /* the last state: its thread ends, and is joined */
+		wd_gen++;
+		wd_running = 0;
+		pthread_cond_broadcast(&wd_wake);
+	}
 	pthread_mutex_unlock(&wd_lock);
+	if (last && !pthread_equal(th, pthread_self()))
+		pthread_join(th, NULL);
 }
 
 /* --------------------------------------------- slow C functions, named */
